@@ -62,6 +62,17 @@ struct Scenario {
 std::expected<ShipParams, Diagnostics> LoadShipFile(const std::string& path);
 std::expected<Scenario, Diagnostics> LoadScenarioFile(const std::string& path);
 
+// A ship file's optional `hull_geometry:` section: the hull offsets the panel mesher reads
+// (config/hull_offsets.h).
+struct HullGeometrySpec {
+  std::string offsets_file;  // absolute, normalised path (the file gives it relative to itself)
+  std::string format;        // "shipx_mgf"
+  std::string source;        // where the offsets come from
+};
+// Validates the whole ship file as LoadShipFile does (including the offsets file the section names, which must
+// read without error) and returns its `hull_geometry:`, nullopt when the file has none.
+std::expected<std::optional<HullGeometrySpec>, Diagnostics> LoadHullGeometry(const std::string& ship_file);
+
 // Validates a ship or a scenario file (told apart by their top-level key, `ship:` or `scenario:`). A scenario's
 // ship file is validated too; its errors name the ship file. Empty result: the file is valid.
 Diagnostics CheckFile(const std::string& path);

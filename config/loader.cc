@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "config/config.h"
+#include "config/hull_offsets.h"
 
 namespace shipsim::config {
 
@@ -971,7 +972,47 @@ void ReadSonNomoto(Reporter& rep, const Entry& entry, SonNomotoHull* h) {
   sn.Finish();
 }
 
-void ReadShipDocument(Reporter& rep, const YAML::Node& root, ShipParams* p) {
+constexpr std::string_view kHullFormats[] = {"shipx_mgf"};
+
+// `hull_geometry:` (optional): the hull offsets for the panel mesher, a file relative to the ship file. The file is
+// read here too, so that check-config reports a broken one (its errors name the offsets file).
+void ReadHullGeometry(Reporter& rep, const Entry& entry, std::optional<HullGeometrySpec>* out) {
+  Section s(rep, entry);
+  if (!s.valid()) return;
+  const size_t before = rep.count();
+  HullGeometrySpec h;
+  if (const auto e = s.Require("source", "where the offsets come from")) {
+    if (auto v = ReadStringNode(rep, *e)) h.source = std::move(*v);
+  }
+  const auto format = s.Enum("format", kHullFormats);
+  if (format) h.format = std::string(kHullFormats[*format]);
+  std::string file;
+  int file_line = entry.line;
+  if (s.String("offsets_file", &file)) {
+    const auto e = s.Find("offsets_file");
+    file_line = e->line;
+    fs::path p(file);
+    if (p.is_relative()) p = fs::path(rep.file()).parent_path() / p;
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) {
+      rep.Error(e->line, e->path, fmt::format("no such hull offsets file: {}", p.lexically_normal().string()));
+    } else {
+      h.offsets_file = fs::absolute(p, ec).lexically_normal().string();
+    }
+  }
+  s.Finish();
+  if (rep.count() != before) return;
+  if (auto offsets = LoadShipxMgf(h.offsets_file); !offsets) {
+    rep.Error(file_line, JoinPath(entry.path, "offsets_file"),
+              fmt::format("the hull offsets file {} has errors", h.offsets_file));
+    rep.Append(offsets.error());
+    return;
+  }
+  *out = std::move(h);
+}
+
+void ReadShipDocument(Reporter& rep, const YAML::Node& root, ShipParams* p,
+                      std::optional<HullGeometrySpec>* hull_geometry) {
   Section top(rep, root, "", 0);
   if (!top.valid()) return;
   if (top.Has("scenario") && !top.Has("ship")) {
@@ -1057,14 +1098,18 @@ void ReadShipDocument(Reporter& rep, const YAML::Node& root, ShipParams* p) {
       s.Finish();
     }
   }
+  if (const auto e = top.Find("hull_geometry")) ReadHullGeometry(rep, *e, hull_geometry);
   top.Finish();
 }
 
-std::expected<ShipParams, Diagnostics> LoadShip(const std::string& path) {
+std::expected<ShipParams, Diagnostics> LoadShip(const std::string& path,
+                                                std::optional<HullGeometrySpec>* hull_geometry = nullptr) {
   Reporter rep(path);
   ShipParams p;
-  if (const auto root = ParseFile(rep, path)) ReadShipDocument(rep, *root, &p);
+  std::optional<HullGeometrySpec> hull;
+  if (const auto root = ParseFile(rep, path)) ReadShipDocument(rep, *root, &p, &hull);
   if (!rep.ok()) return std::unexpected(rep.Take());
+  if (hull_geometry != nullptr) *hull_geometry = std::move(hull);
   return p;
 }
 
@@ -1521,6 +1566,18 @@ std::expected<ShipParams, Diagnostics> LoadShipFile(const std::string& path) {
     return std::unexpected(InternalError(path, e.what()));
   } catch (...) {
     return std::unexpected(InternalError(path, "unknown exception"));
+  }
+}
+
+std::expected<std::optional<HullGeometrySpec>, Diagnostics> LoadHullGeometry(const std::string& ship_file) {
+  try {
+    std::optional<HullGeometrySpec> hull;
+    if (auto ship = LoadShip(ship_file, &hull); !ship) return std::unexpected(std::move(ship.error()));
+    return hull;
+  } catch (const std::exception& e) {
+    return std::unexpected(InternalError(ship_file, e.what()));
+  } catch (...) {
+    return std::unexpected(InternalError(ship_file, "unknown exception"));
   }
 }
 

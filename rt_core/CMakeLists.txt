@@ -15,3 +15,6 @@ target_sources(shipsim_rt_core PRIVATE loop/clock.cc loop/histogram.cc loop/work
 find_package(Threads REQUIRED)
 target_link_libraries(shipsim_rt_core PUBLIC Threads::Threads)
 target_sources(shipsim_rt_core PRIVATE geodesy.cc)  # WGS84 <-> local north/east plane (issue #4)
+target_sources(shipsim_rt_core PRIVATE panel/spline_gradient.cc)  # B-spline derivatives on panel grids (issue #6)
+target_sources(shipsim_rt_core PRIVATE panel/influence.cc panel/bvp.cc panel/time_domain.cc panel/radiation.cc panel/free_decay.cc)  # Rankine panel solver (issue #6)
+target_sources(shipsim_rt_core PRIVATE panel/mesh.cc)  # panel meshes and hydrostatics (issue #6)

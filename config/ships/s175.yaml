@@ -100,3 +100,8 @@ engine:
   time_constant: 18.83 s
   inverse_rps_coefficient: 5.65
   inverse_rps_threshold: 0.3 rps
+
+hull_geometry:
+  source: "S4: MSS HYDRO/vessels_shipx/s175, shipx_geometry.mgf from S175.shipx_ship (ShipX/VERES 4.02.3, T = 9.5 m), cybergalactic/MSS commit 736a3d1, MIT licence; see ../hulls/README.md [V]"
+  format: shipx_mgf
+  offsets_file: ../hulls/s175_shipx_geometry.mgf

@@ -1,6 +1,9 @@
 // A counting global operator new for the no-allocation tests. Include it in exactly one .cc of a test binary.
 // Only allocations made on a thread that has armed the counter are counted, so a worker thread may allocate.
 #pragma once
+// GCC 12 pairs the inlined malloc of operator new with the free of operator delete across Eigen's aligned
+// allocation paths and warns (-Wmismatched-new-delete); the pairing here is new/delete throughout.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
 #include <atomic>
 #include <cstdlib>

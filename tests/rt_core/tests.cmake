@@ -6,3 +6,8 @@ shipsim_test(rt_core_maneuver_test rt_core/maneuver_test.cc LIBS shipsim_rt_core
 shipsim_test(rt_core_physics_test rt_core/physics_test.cc LIBS shipsim_rt_core shipsim_config)
 shipsim_test(rt_core_loop_test rt_core/loop_test.cc LIBS shipsim_rt_core shipsim_config)
 shipsim_test(rt_core_loop_no_alloc_test rt_core/loop_no_alloc_test.cc LIBS shipsim_rt_core shipsim_config)
+shipsim_test(rt_core_panel_spline_gradient_test rt_core/panel_spline_gradient_test.cc LIBS shipsim_rt_core)
+shipsim_test(rt_core_panel_solver_test rt_core/panel_solver_test.cc LIBS shipsim_rt_core)
+shipsim_test(rt_core_panel_hulme_test rt_core/panel_hulme_test.cc LIBS shipsim_rt_core LABELS slow)
+shipsim_test(rt_core_panel_mesh_test rt_core/panel_mesh_test.cc LIBS shipsim_rt_core shipsim_config)
+shipsim_test(rt_core_panel_s175_decay_test rt_core/panel_s175_decay_test.cc LIBS shipsim_rt_core shipsim_config LABELS slow)

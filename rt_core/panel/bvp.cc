@@ -1,0 +1,129 @@
+#include "rt_core/panel/bvp.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <thread>
+#include <vector>
+
+#include "rt_core/panel/influence.h"
+
+namespace shipsim::panel {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void AssembleBoundaryMatrices(const Mesh& body, const Mesh& fs, double far_ratio, int threads, Eigen::MatrixXd& a,
+                              Eigen::MatrixXd& r, const ProgressFn& progress) {
+  const int nb = body.size(), nf = fs.size(), n = nb + nf;
+  a.resize(n, n);
+  r.resize(n, n);
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  // Column j is one source panel: fill it for every collocation row. Columns are independent: split them over the
+  // threads; each thread writes its own columns (column-major storage: no false sharing to speak of).
+  std::atomic<int> next{0}, done{0};
+  auto worker = [&] {
+    for (;;) {
+      const int j = next.fetch_add(1);
+      if (j >= n) return;
+      const bool j_body = j < nb;
+      const Mesh& mj = j_body ? body : fs;
+      const Panel& pj = mj.panels[static_cast<std::size_t>(j_body ? j : j - nb)];
+      for (int i = 0; i < n; ++i) {
+        const Panel& pi = i < nb ? body.panels[static_cast<std::size_t>(i)]
+                                 : fs.panels[static_cast<std::size_t>(i - nb)];
+        Influence inf;
+        if (i == j) {
+          inf = PanelInfluenceExact(mj, pj, pi.centroid);
+          inf.dipole = 0;  // principal value on the panel itself
+        } else {
+          inf = PanelInfluence(mj, pj, pi.centroid, far_ratio);
+        }
+        const double self = i == j ? kTwoPi : 0.0;
+        // Out of the fluid: -n on the body (stored normals point into the fluid there), +n on the free surface.
+        if (j_body) {  // phi_j unknown, phin_j known: 2 pi phi_i + ... - D phi_j ... ; see bvp.h
+          a(i, j) = self - inf.dipole;
+          r(i, j) = -inf.source;
+        } else {       // phi_z_j unknown, phi_j known
+          a(i, j) = -inf.source;
+          r(i, j) = -(self + inf.dipole);
+        }
+      }
+      const int d = done.fetch_add(1) + 1;
+      if (progress && (d % 256 == 0 || d == n)) progress("influence", static_cast<double>(d) / n);
+    }
+  };
+  // progress is called from the workers; callers' callbacks must tolerate that (the CLI's only prints).
+  std::vector<std::thread> pool;
+  const int nt = std::max(1, threads);
+  for (int t = 1; t < nt; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
+
+std::expected<BoundarySystem, std::string> BoundarySystem::Build(const Mesh& body, const Mesh& fs,
+                                                                 const BoundarySystemOptions& options,
+                                                                 const ProgressFn& progress) {
+  if (body.size() == 0) return std::unexpected("the body mesh has no panels");
+  if (options.max_rhs < 1) return std::unexpected("max_rhs must be at least 1");
+  BoundarySystem s;
+  s.n_body_ = body.size();
+  s.n_fs_ = fs.size();
+  Eigen::MatrixXd a;
+  auto t0 = std::chrono::steady_clock::now();
+  AssembleBoundaryMatrices(body, fs, options.far_ratio, options.assembly_threads, a, s.r_, progress);
+  s.timings_.assembly_s = Seconds(t0);
+  if (progress) progress("LU factorisation", 0.0);
+  t0 = std::chrono::steady_clock::now();
+  s.lu_.compute(a);
+  s.timings_.factor_s = Seconds(t0);
+  // A singular or badly posed system shows as a vanishing pivot.
+  const auto& m = s.lu_.matrixLU();
+  double min_pivot = std::abs(m(0, 0)), max_pivot = min_pivot;
+  for (int i = 1; i < m.rows(); ++i) {
+    min_pivot = std::min(min_pivot, std::abs(m(i, i)));
+    max_pivot = std::max(max_pivot, std::abs(m(i, i)));
+  }
+  if (!(min_pivot > 1e-13 * max_pivot)) return std::unexpected("the boundary matrix is singular (degenerate panels?)");
+  if (progress) progress("LU factorisation", 1.0);
+  s.mode_ = SolveMode::kLu;
+  if (options.mode == SolveMode::kOperator) s.FormOperator(progress);
+  s.work_.resize(s.size(), options.max_rhs);
+  return s;
+}
+
+void BoundarySystem::FormOperator(const ProgressFn& progress) {
+  if (mode_ == SolveMode::kOperator) return;
+  if (progress) progress("solution operator", 0.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  op_ = lu_.solve(r_);
+  timings_.operator_s = Seconds(t0);
+  r_.resize(0, 0);  // R is folded into the operator; the LU factors stay for lu() (tests, diagnostics)
+  mode_ = SolveMode::kOperator;
+  if (progress) progress("solution operator", 1.0);
+}
+
+std::size_t BoundarySystem::memory_bytes() const {
+  return sizeof(double) * static_cast<std::size_t>(r_.size() + lu_.matrixLU().size() + op_.size() + work_.size());
+}
+
+void BoundarySystem::Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen::Ref<Eigen::MatrixXd> unknown) {
+  const Eigen::Index m = known.cols();
+  if (mode_ == SolveMode::kOperator) {
+    unknown.noalias() = op_ * known;
+    return;
+  }
+  auto w = work_.leftCols(m);
+  w.noalias() = r_ * known;
+  // x = U^-1 L^-1 P w, in place in `unknown`
+  unknown = lu_.permutationP() * w;
+  lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(unknown);
+  lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(unknown);
+}
+
+}  // namespace shipsim::panel

@@ -1,0 +1,83 @@
+// The mixed boundary-value problem of the linear Rankine panel method (issue #6, part 2): Green's second identity
+// with Rankine sources 1/r on the body and the free surface, collocated at panel centroids,
+//
+//   2 pi phi_i = sum_j [ S_ij dphi/dn_j - D_ij phi_j ]     (n out of the fluid; S, D from influence.h),
+//
+// Neumann on the body (dphi/dn known, phi unknown) and Dirichlet on the free surface (phi known from the
+// time-stepped free-surface conditions, phi_z unknown), as in WISH. In the unknowns x = [phi_body; phi_z_fs] and
+// the knowns k = [phin_body; phi_fs] (phin along the stored panel normal: out of the body, +z on the free surface)
+// it reads A x = R k. The panels are fixed in the body frame, so A and R are constant in time: A is factorised once
+// (partial-pivoting LU, Eigen on OpenBLAS/LAPACKE). Each time step then solves for one or more right-hand sides.
+//
+// Two ways to solve a step, chosen at build time (both are exact to rounding; the benchmark reports both):
+//  * kLu:       x = A^-1 (R k): one matrix product with R and one LU forward/back substitution per step.
+//  * kOperator: x = (A^-1 R) k with A^-1 R formed once from the LU: one matrix product per step, half the memory
+//               traffic of kLu (the step is memory-bound: it streams N^2 doubles once).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <expected>
+#include <functional>
+#include <string>
+
+#include "rt_core/panel/mesh.h"
+
+namespace shipsim::panel {
+
+enum class SolveMode { kLu, kOperator };
+
+struct BoundarySystemOptions {
+  double far_ratio = 4.0;        // exact influence within far_ratio * panel diameter, multipole beyond
+  SolveMode mode = SolveMode::kOperator;
+  int assembly_threads = 2;
+  int max_rhs = 8;               // columns of the preallocated workspace (Solve accepts up to this many)
+};
+
+// Progress of a long build: (stage, fraction 0..1).
+using ProgressFn = std::function<void(const char* stage, double fraction)>;
+
+class BoundarySystem {
+ public:
+  struct Timings {
+    double assembly_s = 0, factor_s = 0, operator_s = 0;
+  };
+
+  // Assembles and factorises. Fails (with the reason) on an empty body or a singular matrix.
+  static std::expected<BoundarySystem, std::string> Build(const Mesh& body, const Mesh& free_surface,
+                                                          const BoundarySystemOptions& options = {},
+                                                          const ProgressFn& progress = {});
+
+  int n_body() const { return n_body_; }
+  int n_fs() const { return n_fs_; }
+  int size() const { return n_body_ + n_fs_; }
+  SolveMode mode() const { return mode_; }
+  const Timings& timings() const { return timings_; }
+  std::size_t memory_bytes() const;
+
+  // known: size() x m (m <= max_rhs) = [phin_body; phi_fs]; unknown (same shape) receives [phi_body; phi_z_fs].
+  // No allocation: the products go to BLAS on preallocated storage.
+  void Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen::Ref<Eigen::MatrixXd> unknown);
+
+  // kLu -> kOperator: forms A^-1 R from the factors and drops R (Build does this for kOperator).
+  void FormOperator(const ProgressFn& progress = {});
+
+  // The assembled matrices (for tests and the benchmark).
+  const Eigen::MatrixXd& rhs_matrix() const { return r_; }
+  const Eigen::PartialPivLU<Eigen::MatrixXd>& lu() const { return lu_; }
+
+ private:
+  int n_body_ = 0, n_fs_ = 0;
+  SolveMode mode_ = SolveMode::kOperator;
+  Eigen::MatrixXd r_;          // R (kLu) ; emptied in kOperator mode after forming op_
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::MatrixXd op_;         // A^-1 R (kOperator)
+  Eigen::MatrixXd work_;       // size() x max_rhs
+  Timings timings_;
+};
+
+// Assembles A and R (exposed for tests): rows/cols ordered body panels first, then free-surface panels.
+void AssembleBoundaryMatrices(const Mesh& body, const Mesh& free_surface, double far_ratio, int threads,
+                              Eigen::MatrixXd& a, Eigen::MatrixXd& r, const ProgressFn& progress = {});
+
+}  // namespace shipsim::panel

@@ -1,0 +1,92 @@
+#include "rt_core/panel/radiation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace shipsim::panel {
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+}  // namespace
+
+FreeSurfaceSpec RadiationFreeSurface(const Mesh& /*body*/, const RadiationSettings& s) {
+  const double lambda = 2.0 * kPi * s.length_m / s.ka;
+  FreeSurfaceSpec fs;
+  fs.max_panel_m = lambda / s.panels_per_wavelength;
+  fs.outer_distance_m = std::max(s.domain_wavelengths * lambda, s.min_domain_lengths * s.length_m);
+  fs.beach_width_m = std::min(s.beach_wavelengths * lambda, 0.6 * fs.outer_distance_m);
+  fs.growth = s.growth;
+  return fs;
+}
+
+std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const RadiationSettings& s,
+                                                         const ProgressFn& progress) {
+  if (!(s.ka > 0)) return std::unexpected("ka must be positive");
+  if (s.mode < 0 || s.mode > 5) return std::unexpected("mode must be 0..5");
+  if (s.analysis_periods < 1 || s.analysis_periods + s.ramp_periods > s.periods)
+    return std::unexpected("periods must cover the ramp and the analysis window");
+  RadiationResult res;
+  res.ka = s.ka;
+  res.omega_rad_s = std::sqrt(s.ka * s.g_m_s2 / s.length_m);
+  res.wavelength_m = 2.0 * kPi * s.length_m / s.ka;
+  const double w = res.omega_rad_s, period = 2.0 * kPi / w;
+  const FreeSurfaceSpec spec = RadiationFreeSurface(body, s);
+  res.fs_outer_m = spec.outer_distance_m;
+  res.fs_panel_m = spec.max_panel_m;
+  const Mesh fs = MakeFreeSurface(body, spec);
+  res.n_body = body.size();
+  res.n_fs = fs.size();
+  TimeDomainOptions o;
+  o.dt_s = period / s.steps_per_period;
+  o.rho_kg_m3 = s.rho_kg_m3;
+  o.g_m_s2 = s.g_m_s2;
+  o.beach_nu_max_1_s = s.beach_strength * w;
+  res.dt_s = o.dt_s;
+  auto system = BoundarySystem::Build(body, fs, s.system, progress);
+  if (!system) return std::unexpected(system.error());
+  res.timings = system->timings();
+  auto td = RankineTimeDomain::Create(body, fs, std::move(*system), o);
+  if (!td) return std::unexpected(td.error());
+  double volume = s.volume_m3;
+  if (!(volume > 0)) volume = ComputeHydrostatics(body, s.rho_kg_m3, s.g_m_s2, 0.0).volume_m3;
+  const double scale = s.rho_kg_m3 * volume * (s.mode >= 3 ? s.length_m * s.length_m : 1.0);
+  res.a_inf_nd = td->infinite_frequency_added_mass()(s.mode, s.mode) / scale;
+
+  PrescribedMotion m;
+  m.mode = s.mode;
+  m.amplitude = s.amplitude;
+  m.omega_rad_s = w;
+  m.ramp_s = s.ramp_periods * period;
+  td->SetPrescribedMotion(m);
+  const long total = static_cast<long>(s.periods) * s.steps_per_period;
+  const long first = total - static_cast<long>(s.analysis_periods) * s.steps_per_period;
+  double fc = 0, fsn = 0;
+  res.time_s.reserve(static_cast<std::size_t>(total));
+  res.force.reserve(static_cast<std::size_t>(total));
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < total; ++k) {
+    td->Step();
+    const double f = td->disturbance_force()(s.mode), t = td->time_s();
+    res.time_s.push_back(t);
+    res.force.push_back(f);
+    if (k >= first) {
+      fc += f * std::cos(w * t);
+      fsn += f * std::sin(w * t);
+    }
+    if (progress && (k % s.steps_per_period == 0 || k + 1 == total))
+      progress("time stepping", static_cast<double>(k + 1) / static_cast<double>(total));
+  }
+  res.stepping_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double nsamp = static_cast<double>(total - first);
+  fc *= 2.0 / nsamp;
+  fsn *= 2.0 / nsamp;
+  res.added_mass = fsn / (s.amplitude * w * w);
+  res.damping = -fc / (s.amplitude * w);
+  res.added_mass_nd = res.added_mass / scale;
+  res.damping_nd = res.damping / (scale * w);
+  return res;
+}
+
+}  // namespace shipsim::panel

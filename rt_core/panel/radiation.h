@@ -1,0 +1,60 @@
+// Added mass and radiation damping from forced harmonic oscillation in the time domain (issue #6, part 3).
+//
+// For one frequency (ka = omega^2 a / g, a the body's characteristic length): a free-surface mesh is sized to the
+// wavelength (panels per wavelength, domain and beach widths in wavelengths), the body is oscillated in one mode
+// with a smooth start, and once the transient has left the force is projected on cos and sin over whole periods:
+// F = -A xi_ddot - B xi_dot with xi = xi_a sin(omega t) gives A = F_s / (xi_a omega^2), B = -F_c / (xi_a omega).
+// Nondimensional as Hulme (1982): A' = A / (rho V), B' = B / (rho V omega), V the displaced volume (for moments,
+// rho V a^2).
+#pragma once
+
+#include <expected>
+#include <string>
+
+#include "rt_core/panel/bvp.h"
+#include "rt_core/panel/mesh.h"
+#include "rt_core/panel/time_domain.h"
+
+namespace shipsim::panel {
+
+struct RadiationSettings {
+  int mode = 2;                       // 0..5 (surge .. yaw)
+  double ka = 1.0;
+  double length_m = 1.0;              // a
+  double volume_m3 = 0;               // for the nondimensional values; 0: from the mesh
+  double rho_kg_m3 = 1025.0;
+  double g_m_s2 = 9.81;
+  double panels_per_wavelength = 20;  // free-surface panel size far out: lambda / this (rings grow to it from the body's waterline panel size)
+  double domain_wavelengths = 5.0;    // waterline to outer edge, in wavelengths (beach included) ...
+  double min_domain_lengths = 6.0;    // ... and at least this many a
+  double beach_wavelengths = 2.0;     // width of the beach (a 2-wavelength beach after 3 clear ones: docs/seakeeping.md)
+  double beach_strength = 1.0;        // nu_max = this * omega
+  double growth = 1.15;
+  int steps_per_period = 40;
+  int periods = 14;
+  int ramp_periods = 3;
+  int analysis_periods = 5;           // the last ones
+  double amplitude = 0.01;            // of the motion, in m (or rad); the problem is linear
+  BoundarySystemOptions system;
+};
+
+struct RadiationResult {
+  double ka = 0, omega_rad_s = 0, wavelength_m = 0;
+  double added_mass = 0, damping = 0;          // kg, kg/s (or kg m^2, kg m^2/s)
+  double added_mass_nd = 0, damping_nd = 0;
+  double a_inf_nd = 0;                         // A_inf / (rho V) of the same mode
+  int n_body = 0, n_fs = 0;
+  double dt_s = 0, fs_outer_m = 0, fs_panel_m = 0;
+  BoundarySystem::Timings timings;
+  double stepping_s = 0;
+  // the force history of the last run (time, force of the mode), for plots
+  std::vector<double> time_s, force;
+};
+
+std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const RadiationSettings& s,
+                                                         const ProgressFn& progress = {});
+
+// The free-surface spec RunRadiation uses for these settings (exposed for the CLI's --out mesh files and tests).
+FreeSurfaceSpec RadiationFreeSurface(const Mesh& body, const RadiationSettings& s);
+
+}  // namespace shipsim::panel

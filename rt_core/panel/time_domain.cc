@@ -1,0 +1,297 @@
+#include "rt_core/panel/time_domain.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <cstdio>
+
+namespace shipsim::panel {
+namespace {
+constexpr double kPi = std::numbers::pi;
+}
+
+std::array<double, 3> Ramp::Eval(double t) const {
+  if (duration_s <= 0 || t >= duration_s) return {1.0, 0.0, 0.0};
+  if (t <= 0) return {0.0, 0.0, 0.0};
+  const double a = kPi / duration_s;
+  return {0.5 * (1.0 - std::cos(a * t)), 0.5 * a * std::sin(a * t), 0.5 * a * a * std::cos(a * t)};
+}
+
+namespace {
+
+// Smallest edge of the free-surface panels (and which panel).
+std::pair<double, int> SmallestEdge(const Mesh& fs) {
+  double dx_min = std::numeric_limits<double>::infinity();
+  int which = -1;
+  for (int k = 0; k < fs.size(); ++k) {
+    const Panel& p = fs.panels[static_cast<std::size_t>(k)];
+    const int nv = p.v[3] == p.v[2] ? 3 : 4;
+    for (int e = 0; e < nv; ++e) {
+      const double l = (fs.vertices[static_cast<std::size_t>(p.v[static_cast<std::size_t>(e)])] -
+                        fs.vertices[static_cast<std::size_t>(p.v[static_cast<std::size_t>((e + 1) % nv)])])
+                           .norm();
+      if (l > 0 && l < dx_min) {
+        dx_min = l;
+        which = k;
+      }
+    }
+  }
+  return {dx_min, which};
+}
+
+}  // namespace
+
+std::expected<void, std::string> CheckStability(const Mesh& fs, double dt_s, double g) {
+  char buf[400];
+  if (!(dt_s > 0)) {
+    std::snprintf(buf, sizeof buf, "time step %g s: must be positive", dt_s);
+    return std::unexpected(std::string(buf));
+  }
+  const auto [dx_min, which] = SmallestEdge(fs);
+  if (which < 0) return {};
+  const double limit = 2.0 * std::sqrt(dx_min / (kPi * g));
+  if (dt_s > limit) {
+    std::snprintf(buf, sizeof buf,
+                  "time step %.4g s exceeds the free-surface stability limit 2 sqrt(dx/(pi g)) = %.4g s set by the "
+                  "smallest free-surface panel edge dx = %.4g m (panel %d); use a smaller time step or larger panels",
+                  dt_s, limit, dx_min, which);
+    return std::unexpected(std::string(buf));
+  }
+  return {};
+}
+
+std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Mesh& body, const Mesh& fs,
+                                                                        BoundarySystem system,
+                                                                        const TimeDomainOptions& o) {
+  if (system.n_body() != body.size() || system.n_fs() != fs.size())
+    return std::unexpected("the boundary system was built for other meshes");
+  if (!(o.dt_s > 0)) return std::unexpected("time step must be positive");
+  RankineTimeDomain s;
+  s.o_ = o;
+  s.system_ = std::move(system);
+  s.nb_ = body.size();
+  s.nf_ = fs.size();
+  s.body_centroids_.resize(3, s.nb_);
+  s.body_normals_.resize(3, s.nb_);
+  s.body_area_.resize(s.nb_);
+  s.normals_.resize(6, s.nb_);
+  for (int i = 0; i < s.nb_; ++i) {
+    const Panel& p = body.panels[static_cast<std::size_t>(i)];
+    s.body_centroids_.col(i) = p.centroid;
+    s.body_normals_.col(i) = p.normal;
+    s.body_area_(i) = p.area_m2;
+    s.normals_.col(i).head<3>() = p.normal;
+    s.normals_.col(i).tail<3>() = (p.centroid - o.reference_point).cross(p.normal);
+  }
+  s.normals_area_ = s.normals_ * s.body_area_.asDiagonal();
+  s.fs_centroids_.resize(3, s.nf_);
+  s.nu_.resize(s.nf_);
+  for (int i = 0; i < s.nf_; ++i) {
+    const Panel& p = fs.panels[static_cast<std::size_t>(i)];
+    s.fs_centroids_.col(i) = p.centroid;
+    s.nu_(i) = o.beach_nu_max_1_s * p.beach_weight;
+  }
+  const int n = s.nb_ + s.nf_;
+  s.zeta_.setZero(s.nf_);
+  s.zeta_prev_.setZero(s.nf_);
+  s.zeta_now_.setZero(s.nf_);
+  s.phi_fs_.setZero(s.nf_);
+  s.phiz_fs_.setZero(s.nf_);
+  s.phi_body_.setZero(s.nb_);
+  s.phit_body_.setZero(s.nb_);
+  s.dphiI_dn_.setZero(s.nb_);
+  s.dphiIt_dn_.setZero(s.nb_);
+  s.phiIt_body_.setZero(s.nb_);
+  s.known_.setZero(n, 2);
+  s.unknown_.setZero(n, 2);
+  // A_inf: psi_j with dpsi/dn = n_j on the body and psi = 0 on z = 0; A_jk = -rho int psi_k n_j dS
+  Eigen::MatrixXd known = Eigen::MatrixXd::Zero(n, 6), psi(n, 6);
+  known.topRows(s.nb_) = s.normals_.transpose();
+  s.system_.Solve(known, psi);
+  s.a_inf_ = -o.rho_kg_m3 * s.normals_area_ * psi.topRows(s.nb_);
+
+  // Stability: power iteration on the free-surface Dirichlet-to-Neumann map K (phi_fs -> phi_z, body held).
+  if (s.nf_ > 0) {
+    Eigen::MatrixXd k(n, 1), out(n, 1);
+    k.setZero();
+    for (int i = 0; i < s.nf_; ++i) k(s.nb_ + i) = 1.0 + 0.5 * std::sin(12.9898 * i);  // deterministic start
+    double lambda = 0;
+    int it = 0;
+    for (; it < 200; ++it) {
+      k.topRows(s.nb_).setZero();
+      k /= k.norm();
+      s.system_.Solve(k, out);
+      out.topRows(s.nb_).setZero();
+      const double next = k.col(0).dot(out.col(0));  // Rayleigh quotient of the normalised iterate
+      k = out;
+      if (it > 20 && std::abs(next - lambda) <= 1e-4 * std::abs(next)) {
+        lambda = next;
+        break;
+      }
+      lambda = next;
+    }
+    StabilityReport& r = s.stability_;
+    r.iterations = it + 1;
+    r.k_max_1_m = lambda;
+    r.omega_max_rad_s = std::sqrt(std::max(0.0, lambda) * o.g_m_s2);
+    r.dt_limit_s = r.omega_max_rad_s > 0 ? 2.0 / r.omega_max_rad_s : std::numeric_limits<double>::infinity();
+    const auto [dx_min, which] = SmallestEdge(fs);
+    r.dt_estimate_s = 2.0 * std::sqrt(dx_min / (kPi * o.g_m_s2));
+    char buf[600];
+    if (!(lambda > 0)) {
+      std::snprintf(buf, sizeof buf,
+                    "the free-surface operator's dominant eigenvalue is %.4g (not positive): the discretisation "
+                    "is unstable for any time step (check the meshes)",
+                    lambda);
+      return std::unexpected(std::string(buf));
+    }
+    if (o.dt_s > r.dt_limit_s) {
+      std::snprintf(buf, sizeof buf,
+                    "time step %.4g s exceeds the free-surface stability limit %.4g s: the discrete free surface "
+                    "carries waves up to omega_max = %.4g rad/s (k_max = %.4g 1/m) and the scheme needs "
+                    "omega_max dt <= 2; the smallest free-surface panel edge is %.4g m (panel %d; the panel-size "
+                    "estimate 2 sqrt(dx/(pi g)) is %.4g s); use a smaller time step or larger panels",
+                    o.dt_s, r.dt_limit_s, r.omega_max_rad_s, lambda, dx_min, which, r.dt_estimate_s);
+      return std::unexpected(std::string(buf));
+    }
+    const double nu_max = o.beach_nu_max_1_s;
+    if (nu_max * o.dt_s > 1.0) {
+      std::snprintf(buf, sizeof buf,
+                    "beach damping %.4g 1/s times the time step %.4g s exceeds 1: the explicit beach is unstable",
+                    nu_max, o.dt_s);
+      return std::unexpected(std::string(buf));
+    }
+  }
+  return s;
+}
+
+void RankineTimeDomain::SetPrescribedMotion(const PrescribedMotion& m) {
+  kind_ = MotionKind::kPrescribed;
+  prescribed_ = m;
+  Motion(t_, xi_, xi_dot_, xi_ddot_);
+}
+
+void RankineTimeDomain::SetFreeMotion(const FreeMotion& m) {
+  kind_ = MotionKind::kFree;
+  free_ = m;
+  free_mask_.setZero();
+  for (int j = 0; j < 6; ++j) free_mask_(j, j) = m.free[static_cast<std::size_t>(j)] ? 1.0 : 0.0;
+  // held modes: identity rows so their acceleration solves to 0
+  Matrix6d lhs = free_mask_ * (m.mass + a_inf_) * free_mask_ + (Matrix6d::Identity() - free_mask_);
+  free_lu_.compute(lhs);
+  xi_ = free_mask_ * m.initial_position;
+  xi_dot_ = free_mask_ * m.initial_velocity;
+  SolveAndForces();
+}
+
+void RankineTimeDomain::Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6d& xi_ddot) const {
+  xi.setZero();
+  xi_dot.setZero();
+  xi_ddot.setZero();
+  if (kind_ != MotionKind::kPrescribed) return;
+  const auto [r, r1, r2] = Ramp{prescribed_.ramp_s}.Eval(t);
+  const double w = prescribed_.omega_rad_s, a = prescribed_.amplitude;
+  const double s = std::sin(w * t), c = std::cos(w * t);
+  const int j = prescribed_.mode;
+  xi(j) = a * r * s;
+  xi_dot(j) = a * (r1 * s + r * w * c);
+  xi_ddot(j) = a * (r2 * s + 2.0 * r1 * w * c - r * w * w * s);
+}
+
+double RankineTimeDomain::IncidentElevation(const Eigen::Vector3d& x, double t) const {
+  if (!wave_.active()) return 0;
+  const double k = wave_.omega_rad_s * wave_.omega_rad_s / o_.g_m_s2;
+  const double th = k * (x.x() * std::cos(wave_.direction_rad) + x.y() * std::sin(wave_.direction_rad)) -
+                    wave_.omega_rad_s * t + wave_.phase_rad;
+  return wave_.amplitude_m * Ramp{wave_.ramp_s}.Eval(t)[0] * std::cos(th);
+}
+
+void RankineTimeDomain::IncidentOnBody(double t) {
+  if (!wave_.active()) {
+    dphiI_dn_.setZero();
+    dphiIt_dn_.setZero();
+    phiIt_body_.setZero();
+    return;
+  }
+  const double w = wave_.omega_rad_s, g = o_.g_m_s2, k = w * w / g;
+  const double cb = std::cos(wave_.direction_rad), sb = std::sin(wave_.direction_rad);
+  const auto [r, r1, r2] = Ramp{wave_.ramp_s}.Eval(t);
+  (void)r2;
+  const double amp = g * wave_.amplitude_m / w;
+  for (int i = 0; i < nb_; ++i) {
+    const double x = body_centroids_(0, i), y = body_centroids_(1, i), z = body_centroids_(2, i);
+    const double th = k * (x * cb + y * sb) - w * t + wave_.phase_rad;
+    const double e = std::exp(k * z), s = std::sin(th), c = std::cos(th);
+    // phi_I = amp r e^{kz} sin(th); grad = amp r e^{kz} (k cb cos, k sb cos, k sin)
+    const Eigen::Vector3d grad_dir(k * cb * c, k * sb * c, k * s);
+    // d/dt: r' sin(th) - r w cos(th) for the value; for the gradient: (r' (k cb c, k sb c, k s) + r w (k cb s,
+    // k sb s, -k c))
+    const Eigen::Vector3d gradt_dir(k * cb * (r1 * c + r * w * s), k * sb * (r1 * c + r * w * s),
+                                    k * (r1 * s - r * w * c));
+    const Eigen::Vector3d n = body_normals_.col(i);
+    dphiI_dn_(i) = amp * e * r * grad_dir.dot(n);
+    dphiIt_dn_(i) = amp * e * gradt_dir.dot(n);
+    phiIt_body_(i) = amp * e * (r1 * s - r * w * c);
+  }
+}
+
+void RankineTimeDomain::SolveAndForces() {
+  IncidentOnBody(t_);
+  // column 0: phi; column 1: phi_t (free motion: without the A_inf part)
+  known_.col(0).head(nb_).noalias() = normals_.transpose() * xi_dot_;
+  known_.col(0).head(nb_) -= dphiI_dn_;
+  known_.col(0).tail(nf_) = phi_fs_;
+  if (kind_ == MotionKind::kPrescribed) {
+    known_.col(1).head(nb_).noalias() = normals_.transpose() * xi_ddot_;
+    known_.col(1).head(nb_) -= dphiIt_dn_;
+  } else {
+    known_.col(1).head(nb_) = -dphiIt_dn_;
+  }
+  known_.col(1).tail(nf_) = -o_.g_m_s2 * zeta_now_;
+  system_.Solve(known_, unknown_);
+  phi_body_ = unknown_.col(0).head(nb_);
+  phiz_fs_ = unknown_.col(0).tail(nf_);
+  phit_body_ = unknown_.col(1).head(nb_);
+  f_dist_.noalias() = o_.rho_kg_m3 * normals_area_ * phit_body_;
+  f_fk_.noalias() = o_.rho_kg_m3 * normals_area_ * phiIt_body_;
+  if (kind_ == MotionKind::kFree) {
+    f_rest_.noalias() = -free_.restoring * xi_;
+    Vector6d rhs = f_dist_ + f_fk_ + f_rest_ - free_.extra_damping * xi_dot_;
+    rhs = free_mask_ * rhs;
+    xi_ddot_ = free_lu_.solve(rhs);
+  } else {
+    f_rest_.setZero();
+  }
+}
+
+void RankineTimeDomain::Step() {
+  const double dt = o_.dt_s, g = o_.g_m_s2;
+  zeta_prev_ = zeta_;
+  // kinematic condition, explicit in phi_z^n, with the beach
+  zeta_.array() += dt * (phiz_fs_.array() - 2.0 * nu_.array() * zeta_.array() +
+                         nu_.array().square() / g * phi_fs_.array());
+  // dynamic condition, implicit in the new zeta
+  phi_fs_ -= (dt * g) * zeta_;
+  // zeta is the half-step value zeta^{n+1/2} of the leapfrog reading of the scheme; phi_t = -g zeta at t^{n+1}
+  // needs zeta at t^{n+1}: second-order extrapolation from the last two half steps
+  zeta_now_ = 1.5 * zeta_ - 0.5 * zeta_prev_;
+  t_ += dt;
+  ++steps_;
+  if (kind_ == MotionKind::kFree) {
+    // leapfrog: velocities at half steps, positions at whole steps; the body condition at t^{n+1} takes the
+    // velocity extrapolated from the half step with the last acceleration (second-order; symplectic Euler's
+    // half-step lag cost 1.2 % of the S-175 heave period at dt = 0.2 s)
+    if (steps_ == 1) xi_dot_half_ = xi_dot_ + (0.5 * dt) * xi_ddot_;
+    else xi_dot_half_ += dt * xi_ddot_;
+    xi_dot_half_ = free_mask_ * xi_dot_half_;
+    xi_ += dt * xi_dot_half_;
+    xi_dot_ = xi_dot_half_ + (0.5 * dt) * xi_ddot_;
+  } else {
+    Motion(t_, xi_, xi_dot_, xi_ddot_);
+  }
+  SolveAndForces();
+}
+
+}  // namespace shipsim::panel

@@ -1,0 +1,167 @@
+// Time-domain linear seakeeping at zero speed with the Rankine panel method (issue #6, part 2).
+//
+// Potentials: total = incident (linear Airy, deep water) + disturbance. The disturbance obeys, on z = 0,
+//   d zeta/dt = d phi/dz - 2 nu zeta + (nu^2 / g) phi,     d phi/dt = -g zeta      (source paper eqs. 5-6 at U = 0,
+// with the numerical beach of panel_method_reference.md 3.4: nu = nu_max * beach_weight, non-dispersive), marched
+// with the mixed explicit-implicit ("emplicit", symplectic) Euler scheme: zeta explicitly, then phi implicitly in
+// the new zeta, then the boundary-value problem (bvp.h) for the new phi_z. It is neutrally stable iff
+// omega_max dt <= 2 with omega_max = sqrt(g pi / dx_min) (CheckStability). Read as leapfrog (zeta at half steps,
+// phi at whole steps) the scheme is second-order; the pressure's phi_t = -g zeta at whole steps uses zeta
+// extrapolated from the last two half steps, which keeps the forces second-order in dt (first-order without it:
+// A' of the heaving hemisphere at ka = 1 moved 1.7 % between 60 and 120 steps per period).
+//
+// Body condition on the mean wetted surface: dphi/dn = sum_j xi_dot_j n_j - dphi_I/dn (n out of the body,
+// generalised normals n_4..6 = (x - x_ref) x n). The pressure needs d phi/dt on the body; it is not differenced in
+// time but solved for as a second right-hand side of the same system: d(phi_t)/dn = sum_j xi_ddot_j n_j -
+// d(phi_I,t)/dn on the body, phi_t = -g zeta on z = 0. For free motions the xi_ddot part is split off as the
+// infinite-frequency added mass A_inf (psi_j: dpsi_j/dn = n_j on the body, psi_j = 0 on z = 0), so the equation
+// of motion (source paper eq. 7)
+//   (M + A_inf) xi_ddot = F_memory + F_diffraction + F_Froude-Krylov - C xi - B_extra xi_dot
+// is explicit. Linear pressure p = -rho phi_t - rho g z; forces F_j = rho int phi_t n_j dS.
+//
+// Step() allocates nothing, takes no locks and throws nothing: it can run on the seakeeping worker.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <expected>
+#include <string>
+
+#include "rt_core/panel/bvp.h"
+#include "rt_core/panel/mesh.h"
+
+namespace shipsim::panel {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+// Smooth start: 0.5 (1 - cos(pi t / T)) for t < T, then 1; and its first two derivatives.
+struct Ramp {
+  double duration_s = 0;
+  std::array<double, 3> Eval(double t) const;
+};
+
+// Linear deep-water incident wave: zeta_I = A r(t) cos(k (x cos b + y sin b) - omega t + phase), b the direction
+// the wave travels to, counter-clockwise from +x (b = pi: head seas for a ship heading +x).
+struct AiryWave {
+  double amplitude_m = 0;
+  double omega_rad_s = 0;
+  double direction_rad = 0;
+  double phase_rad = 0;
+  double ramp_s = 0;
+  bool active() const { return amplitude_m != 0 && omega_rad_s > 0; }
+};
+
+struct PrescribedMotion {  // xi_mode(t) = amplitude r(t) sin(omega t)
+  int mode = 2;            // 0..5: surge, sway, heave, roll, pitch, yaw
+  double amplitude = 0;    // m or rad
+  double omega_rad_s = 0;
+  double ramp_s = 0;
+};
+
+struct FreeMotion {
+  Matrix6d mass = Matrix6d::Zero();        // rigid-body mass matrix about the reference point
+  Matrix6d restoring = Matrix6d::Zero();   // C (hydrostatics.h / mesh.h ComputeHydrostatics)
+  Matrix6d extra_damping = Matrix6d::Zero();
+  Vector6d initial_position = Vector6d::Zero();
+  Vector6d initial_velocity = Vector6d::Zero();
+  std::array<bool, 6> free{false, false, true, false, true, false};  // modes not free are held at 0
+};
+
+struct TimeDomainOptions {
+  double dt_s = 0.05;
+  double rho_kg_m3 = 1025.0;
+  double g_m_s2 = 9.81;
+  Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  // rotations and moments about this point
+  double beach_nu_max_1_s = 0;  // damping rate at the outer edge of the beach
+};
+
+// The reference's estimate of the limit, dt <= 2 sqrt(dx/(pi g)) with dx the smallest free-surface panel edge
+// (panel_method_reference.md 3.3): cheap, before any assembly, but conservative for slivers (a 0.2 m wide panel at
+// a ship's stem next to 4 m ones). The error names the panel, its size, the limit and dt.
+std::expected<void, std::string> CheckStability(const Mesh& free_surface, double dt_s, double g_m_s2);
+
+// The check Create() applies: the largest eigenvalue k_max (1/m) of the discrete Dirichlet-to-Neumann map on the
+// free surface (phi_fs -> phi_z with the body held), by power iteration through the factorised system, gives
+// omega_max = sqrt(g k_max); the scheme is stable iff omega_max dt <= 2 (and the beach's explicit damping
+// nu_max dt <= 1).
+struct StabilityReport {
+  double k_max_1_m = 0;
+  double omega_max_rad_s = 0;
+  double dt_limit_s = 0;          // 2 / omega_max
+  double dt_estimate_s = 0;       // CheckStability's panel-size estimate, for comparison
+  int iterations = 0;
+};
+
+class RankineTimeDomain {
+ public:
+  static std::expected<RankineTimeDomain, std::string> Create(const Mesh& body, const Mesh& free_surface,
+                                                              BoundarySystem system, const TimeDomainOptions& o);
+
+  void SetIncidentWave(const AiryWave& w) { wave_ = w; }
+  void SetPrescribedMotion(const PrescribedMotion& m);
+  void SetFreeMotion(const FreeMotion& m);  // starts from its initial state at the current time
+
+  void Step();
+
+  double time_s() const { return t_; }
+  long steps() const { return steps_; }
+  const Matrix6d& infinite_frequency_added_mass() const { return a_inf_; }
+  const StabilityReport& stability() const { return stability_; }
+  const Vector6d& position() const { return xi_; }
+  const Vector6d& velocity() const { return xi_dot_; }
+  const Vector6d& acceleration() const { return xi_ddot_; }
+  // rho int phi_t n dS of the disturbance (radiation + diffraction). With a prescribed motion it includes the
+  // A_inf xi_ddot part; with free motion it is the memory + diffraction part only (total = this - A_inf xi_ddot).
+  const Vector6d& disturbance_force() const { return f_dist_; }
+  const Vector6d& froude_krylov_force() const { return f_fk_; }
+  const Vector6d& restoring_force() const { return f_rest_; }
+  // wave elevation of the disturbance at time_s() (extrapolated from the half steps, see Step())
+  const Eigen::VectorXd& fs_elevation() const { return zeta_now_; }
+  const Eigen::VectorXd& fs_potential() const { return phi_fs_; }
+  const Eigen::VectorXd& fs_phi_z() const { return phiz_fs_; }
+  const Eigen::VectorXd& body_potential() const { return phi_body_; }
+  const Eigen::VectorXd& body_phi_t() const { return phit_body_; }
+  const Matrix6Xd& generalised_normals() const { return normals_; }
+  BoundarySystem& system() { return system_; }
+
+  // Incident wave at a point (for tests and output): elevation, potential and its time derivative and gradient.
+  double IncidentElevation(const Eigen::Vector3d& x, double t) const;
+
+ private:
+  void Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6d& xi_ddot) const;
+  void IncidentOnBody(double t);  // fills dphiI_dn_, dphiIt_dn_, phiIt_body_
+  void SolveAndForces();
+
+  TimeDomainOptions o_;
+  BoundarySystem system_;
+  int nb_ = 0, nf_ = 0;
+  Eigen::MatrixXd body_centroids_;   // 3 x nb
+  Eigen::MatrixXd body_normals_;     // 3 x nb
+  Eigen::VectorXd body_area_;
+  Eigen::MatrixXd fs_centroids_;     // 3 x nf
+  Eigen::VectorXd nu_;               // beach damping per free-surface panel
+  Matrix6Xd normals_;                // 6 x nb generalised normals
+  Matrix6Xd normals_area_;           // 6 x nb, times panel area
+  Matrix6d a_inf_ = Matrix6d::Zero();
+  StabilityReport stability_;
+
+  AiryWave wave_;
+  enum class MotionKind { kFixed, kPrescribed, kFree } kind_ = MotionKind::kFixed;
+  PrescribedMotion prescribed_;
+  FreeMotion free_;
+  Eigen::PartialPivLU<Matrix6d> free_lu_;
+  Matrix6d free_mask_ = Matrix6d::Zero();
+
+  double t_ = 0;
+  long steps_ = 0;
+  Vector6d xi_ = Vector6d::Zero(), xi_dot_ = Vector6d::Zero(), xi_ddot_ = Vector6d::Zero();
+  Vector6d xi_dot_half_ = Vector6d::Zero();
+  Vector6d f_dist_ = Vector6d::Zero(), f_fk_ = Vector6d::Zero(), f_rest_ = Vector6d::Zero();
+  Eigen::VectorXd zeta_, zeta_prev_, zeta_now_, phi_fs_, phiz_fs_, phi_body_, phit_body_;
+  Eigen::VectorXd dphiI_dn_, dphiIt_dn_, phiIt_body_;
+  Eigen::MatrixXd known_, unknown_;  // N x 2
+};
+
+}  // namespace shipsim::panel

@@ -1,0 +1,61 @@
+// Validation (issue #6, part 3): added mass and damping of a floating hemisphere in forced heave and surge from
+// the time-domain Rankine panel solver, against Hulme (1982), J. Fluid Mech. 121:443-463, Tables 1 and 2, as
+// transcribed in ../shared/reference/panel_method_reference.md 1a (heave: LHEEA/Hulme_Heaving_Sphere
+// comparison/HulmeResult.dat [V]; surge: a partial third-party transcription [V-partial]). Goal: within 5 % for
+// 0.3 <= ka <= 2.0. Surge damping for ka >= 1.6 is missing from the transcription: at ka = 2.0 it is compared with
+// the HAMS value computed independently on this machine (reference 1a: 0.3412 [M]) and labelled so.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "rt_core/panel/mesh.h"
+#include "rt_core/panel/radiation.h"
+
+namespace shipsim::panel {
+namespace {
+
+struct Case {
+  int mode;
+  double ka, a_nd, b_nd;
+  const char* b_source;
+};
+
+// Hulme (1982) Table 1 (heave) and Table 2 (surge); one surge damping from HAMS where the table is cut.
+constexpr Case kCases[] = {
+    {2, 0.3, 0.7157, 0.3254, "Hulme"}, {2, 0.5, 0.5861, 0.3391, "Hulme"}, {2, 0.7, 0.4999, 0.3098, "Hulme"},
+    {2, 1.0, 0.4284, 0.2484, "Hulme"}, {2, 1.4, 0.3924, 0.1756, "Hulme"}, {2, 2.0, 0.3884, 0.1031, "Hulme"},
+    {0, 0.3, 0.5848, 0.0255, "Hulme"}, {0, 0.5, 0.6439, 0.0987, "Hulme"}, {0, 1.0, 0.5740, 0.3535, "Hulme"},
+    {0, 1.4, 0.4038, 0.4060, "Hulme"}, {0, 2.0, 0.2493, 0.3412, "HAMS 384 panels (reference 1a) [M]"},
+};
+
+class HulmeTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HulmeTest, WithinFivePercent) {
+  const Case& c = GetParam();
+  const Mesh body = MakeHemisphere(1.0, 32, 12);
+  RadiationSettings s;
+  s.mode = c.mode;
+  s.ka = c.ka;
+  s.length_m = 1.0;
+  s.volume_m3 = 2.0 / 3.0 * std::numbers::pi;  // Hulme's nondimensionalisation: the exact hemisphere volume
+  auto r = RunRadiation(body, s);
+  ASSERT_TRUE(r.has_value()) << r.error();
+  std::printf("%s ka %.2f: A' %.4f (Hulme %.4f, %+.1f %%)  B' %.4f (%s %.4f, %+.1f %%)  N %d+%d\n",
+              c.mode == 2 ? "heave" : "surge", c.ka, r->added_mass_nd, c.a_nd,
+              100 * (r->added_mass_nd / c.a_nd - 1), r->damping_nd, c.b_source, c.b_nd,
+              100 * (r->damping_nd / c.b_nd - 1), r->n_body, r->n_fs);
+  EXPECT_NEAR(r->added_mass_nd, c.a_nd, 0.05 * c.a_nd);
+  EXPECT_NEAR(r->damping_nd, c.b_nd, 0.05 * c.b_nd);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hemisphere, HulmeTest, ::testing::ValuesIn(kCases), [](const auto& info) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_ka%03d", info.param.mode == 2 ? "heave" : "surge",
+                static_cast<int>(std::lround(info.param.ka * 100)));
+  return std::string(name);
+});
+
+}  // namespace
+}  // namespace shipsim::panel
