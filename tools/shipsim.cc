@@ -9,6 +9,8 @@
 #include "tools/dds_tools.h"
 #include "tools/helm_command.h"
 #include "tools/maneuver_command.h"
+#include "tools/panel_mesh_command.h"
+#include "tools/panel_radiation_command.h"
 #include "tools/run_command.h"
 
 int main(int argc, char** argv) {
@@ -143,6 +145,14 @@ int main(int argc, char** argv) {
   helm_cmd->add_option("--scenario", helm.scenario_file, "take the CAN settings from this scenario's can: section")
       ->check(CLI::ExistingFile);
 
+  // panel method (issue #6): one group, a subcommand each
+  CLI::App* panel = app.add_subcommand(
+      "panel", "Panel method (issue #6): meshes and hydrostatics, radiation added mass and damping, convergence");
+  panel->require_subcommand(1);
+  const auto panel_mesh = shipsim::tools::AddPanelMeshCommand(panel);
+  const auto panel_radiation = shipsim::tools::AddPanelRadiationCommand(panel);
+  const auto panel_convergence = shipsim::tools::AddPanelConvergenceCommand(panel);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -154,6 +164,9 @@ int main(int argc, char** argv) {
   if (*instr_cmd) return shipsim::tools::InstructorMain(instr);
   if (*console_cmd) return shipsim::tools::ConsoleMain(console);
   if (*check) return shipsim::tools::CheckConfigMain(files);
+  if (panel->got_subcommand("mesh")) return panel_mesh();
+  if (panel->got_subcommand("radiation")) return panel_radiation();
+  if (panel->got_subcommand("convergence")) return panel_convergence();
   if (*helm_cmd) {
     if (*helm_rudder_opt) helm.rudder_deg = helm_rudder;
     if (*helm_rpm_opt) helm.telegraph_rpm = helm_rpm;

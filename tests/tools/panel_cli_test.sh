@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# `shipsim panel mesh` end to end (issue #6): --json prints one object and nothing else on stdout while progress goes
+# to stderr; the hemisphere's and the cylinder's volumes against the exact ones; the S-175 from its ship file's
+# hull_geometry writes its VTK, PNG and JSON files with the volume within 0.5 % of 24 009 m^3; bad input exits 2 with
+# a message naming what is wrong.
+set -euo pipefail
+bin=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$bin" panel --help | grep -q "mesh" || fail "panel --help lists mesh"
+"$bin" panel mesh --help | grep -q -- "--draft-over-radius" || fail "panel mesh --help"
+set +e; "$bin" panel >/dev/null 2>&1; rc=$?; set -e
+[[ $rc -eq 2 ]] || fail "panel without a subcommand exit $rc"
+
+# hemisphere: stdout is exactly one JSON object, progress on stderr
+"$bin" panel mesh hemisphere --radius 2 --json --out "$tmp/h" > "$tmp/h.json" 2> "$tmp/h.err"
+[[ $(wc -l < "$tmp/h.json") -eq 1 ]] || fail "hemisphere --json: more than one line on stdout"
+grep -q "shipsim panel mesh: " "$tmp/h.err" || fail "no progress on stderr"
+python3 - "$tmp/h.json" <<'PY'
+import json, math, os, sys
+j = json.load(open(sys.argv[1]))
+h = j["hydrostatics"]
+exact = 2 / 3 * math.pi * 2.0**3
+assert abs(h["volume_m3"] / exact - 1) < 0.02, (h["volume_m3"], exact)
+for k in ["volume_m3", "waterplane_area_m2", "lcf_m", "bm_t_m", "bm_l_m", "gm_t_m", "gm_l_m", "c33_n_per_m",
+          "c35_n", "c44_n_m_per_rad", "c55_n_m_per_rad"]:
+    assert isinstance(h[k], float), k
+assert len(h["centre_of_buoyancy_m"]) == 3 and h["centre_of_buoyancy_m"][2] < 0
+assert abs(h["centre_of_buoyancy_m"][2] / (-3 / 8 * 2.0) - 1) < 0.03
+assert abs(h["c33_n_per_m"] / (1025 * 9.81 * math.pi * 4.0) - 1) < 0.02
+assert j["panels"]["body"] > 0 and j["panels"]["free_surface"] > 0
+assert j["quality"]["closed_waterline"] and j["quality"]["inward_normals"] == 0
+for f in j["files"].values():
+    assert os.path.getsize(f) > 0, f
+PY
+
+# cylinder: draft / radius 1.5
+"$bin" panel mesh cylinder --draft-over-radius 1.5 --json --no-free-surface --out "$tmp/c" > "$tmp/c.json" 2>/dev/null
+python3 - "$tmp/c.json" <<'PY'
+import json, math, sys
+j = json.load(open(sys.argv[1]))
+assert j["parameters"]["draft_m"] == 1.5
+v = j["hydrostatics"]["volume_m3"]
+assert abs(v / (math.pi * 1.5) - 1) < 0.02, v
+assert j["panels"]["free_surface"] == 0 and j["files"]["free_surface_vtk"] is None
+PY
+
+# S-175 from its ship file: the files, and the volume against the ShipX displacement
+"$bin" panel mesh "$root/config/ships/s175.yaml" --json --out "$tmp/s" > "$tmp/s.json" 2> "$tmp/s.err" \
+  || { cat "$tmp/s.err"; fail "s175"; }
+for f in s175_body.vtp s175_fs.vtp s175_mesh.png s175_hydrostatics.json; do
+  [[ -s "$tmp/s/$f" ]] || fail "missing $f"
+done
+head -c 8 "$tmp/s/s175_mesh.png" | od -An -tx1 | tr -d ' \n' | grep -q '^89504e470d0a1a0a$' || fail "png signature"
+grep -q '<VTKFile type="PolyData"' "$tmp/s/s175_body.vtp" || fail "vtp header"
+python3 - "$tmp/s.json" "$tmp/s/s175_hydrostatics.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert json.load(open(sys.argv[2])) == j, "the JSON file holds what --json printed"
+v = j["hydrostatics"]["volume_m3"]
+assert abs(v / 24009.4 - 1) < 0.005, v
+assert j["kind"] == "ship" and j["rho_kg_m3"] == 1025.0
+assert abs(j["kg_m"] - 9.55) < 1e-9
+assert abs(j["hydrostatics"]["gm_t_m"] - 0.996) < 0.3, j["hydrostatics"]["gm_t_m"]
+PY
+
+# legacy VTK on request
+"$bin" panel mesh box --vtk-format legacy --out "$tmp/b" > "$tmp/b.txt" 2>/dev/null
+head -1 "$tmp/b/box_body.vtk" | grep -q '^# vtk DataFile Version 3.0$' || fail "legacy vtk"
+grep -q "volume" "$tmp/b.txt" || fail "text report"
+
+# bad input: exit 2, one message on stderr naming what and where, nothing on stdout
+expect_bad() {  # pattern, arguments...
+  local pattern=$1 rc
+  shift
+  set +e; "$bin" panel mesh "$@" --json --out "$tmp/bad" > "$tmp/bad.out" 2> "$tmp/bad.err"; rc=$?; set -e
+  [[ $rc -eq 2 ]] || fail "panel mesh $* exit $rc"
+  [[ ! -s "$tmp/bad.out" ]] || fail "panel mesh $*: stdout not empty"
+  grep -q -- "$pattern" "$tmp/bad.err" || { cat "$tmp/bad.err"; fail "panel mesh $*: message"; }
+}
+expect_bad "unknown body 'sphere'" sphere
+expect_bad "$tmp/none.yaml: no such ship file" "$tmp/none.yaml"
+expect_bad "kvlcc2.yaml: the ship file has no \`hull_geometry:\`" "$root/config/ships/kvlcc2.yaml"
+expect_bad "--radius" hemisphere --radius -1
+expect_bad "--radius" hemisphere --radius nan
+expect_bad "--n-polar does not apply to box" box --n-polar 4
+expect_bad "--wigley-c" wigley --wigley-c 1,2
+expect_bad "--beach-width" hemisphere --fs-distance 1 --beach-width 3
+sed 's/^  draft: 9.5 m$/  draft: -9.5 m/' "$root/config/ships/s175.yaml" > "$tmp/bad_ship.yaml"
+expect_bad "^$tmp/bad_ship.yaml:[0-9]*: particulars.draft: " "$tmp/bad_ship.yaml"
+
+# panel radiation: the contract's JSON array (keys ka, added_mass_nd, damping_nd), progress on stderr, files with
+# --out. A coarse and short run (the accuracy is tested in rt_core_panel_hulme_test): the heave of the hemisphere at
+# ka 0.5 and 1 must still land within 15 % of Hulme (1982), which a sign or scale error could not.
+"$bin" panel radiation hemisphere --mode heave --ka 0.5,1 --panels 16 --panels-per-wavelength 10 \
+  --steps-per-period 20 --json --out "$tmp/r" \
+  --reference "$root/tests/testdata/benchmarks/hulme1982_hemisphere_heave.csv" > "$tmp/r.json" 2> "$tmp/r.err"
+grep -q "shipsim panel radiation: ka 1 (2/2): time stepping" "$tmp/r.err" || fail "radiation: no progress on stderr"
+python3 - "$tmp/r.json" <<'PY'
+import json, sys
+rows = json.load(open(sys.argv[1]))
+assert isinstance(rows, list) and [r["ka"] for r in rows] == [0.5, 1.0], rows
+hulme = {0.5: (0.5861, 0.3391), 1.0: (0.4284, 0.2484)}
+for r in rows:
+    a, b = hulme[r["ka"]]
+    assert abs(r["added_mass_nd"] / a - 1) < 0.15, r
+    assert abs(r["damping_nd"] / b - 1) < 0.15, r
+    assert abs(r["reference_added_mass_nd"] - a) < 1e-9, r
+PY
+for f in hemisphere_heave_radiation.csv hemisphere_heave_radiation.svg hemisphere_heave_force.csv; do
+  [[ -s "$tmp/r/$f" ]] || fail "radiation --out: $f missing"
+done
+expect_bad_radiation() {
+  local pattern=$1; shift
+  set +e; "$bin" panel radiation "$@" > "$tmp/bad.out" 2> "$tmp/bad.err"; local rc=$?; set -e
+  [[ $rc -eq 2 ]] || fail "panel radiation $* exit $rc"
+  grep -q -- "$pattern" "$tmp/bad.err" || { cat "$tmp/bad.err"; fail "panel radiation $*: message"; }
+}
+expect_bad_radiation "--mode sideways" hemisphere --mode sideways --ka 1
+expect_bad_radiation "--ka 0: expected" hemisphere --ka 0,1
+expect_bad_radiation "--ka" hemisphere
+expect_bad_radiation "unknown body" sphere --ka 1
+expect_bad_radiation "--periods must cover" hemisphere --ka 1 --periods 4
+echo "panel cli tests passed"
