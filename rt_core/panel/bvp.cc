@@ -93,7 +93,7 @@ std::expected<BoundarySystem, std::string> BoundarySystem::Build(const Mesh& bod
   if (progress) progress("LU factorisation", 1.0);
   s.mode_ = SolveMode::kLu;
   if (options.mode == SolveMode::kOperator) s.FormOperator(progress);
-  s.work_.resize(s.size(), options.max_rhs);
+  s.work_.resize(s.size(), std::max(options.max_rhs, 4));
   return s;
 }
 
@@ -110,6 +110,25 @@ void BoundarySystem::FormOperator(const ProgressFn& progress) {
 
 std::size_t BoundarySystem::memory_bytes() const {
   return sizeof(double) * static_cast<std::size_t>(r_.size() + lu_.matrixLU().size() + op_.size() + work_.size());
+}
+
+void BoundarySystem::SolveStep(const Eigen::Ref<const Eigen::VectorXd>& k1, const Eigen::Ref<const Eigen::VectorXd>& k2,
+                               Eigen::Ref<Eigen::VectorXd> x1, Eigen::Ref<Eigen::VectorXd> x2_body) {
+  if (mode_ == SolveMode::kOperator) {
+    x1.noalias() = op_ * k1;
+    x2_body.noalias() = op_.topRows(n_body_) * k2;
+    return;
+  }
+  auto k = work_.leftCols(2);
+  k.col(0) = k1;
+  k.col(1) = k2;
+  auto w = work_.rightCols(2);  // max_rhs >= 4 in this mode: see Build
+  w.noalias() = r_ * k;
+  k = lu_.permutationP() * w;
+  lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(k);
+  lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(k);
+  x1 = k.col(0);
+  x2_body = k.col(1).head(n_body_);
 }
 
 void BoundarySystem::Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen::Ref<Eigen::MatrixXd> unknown) {

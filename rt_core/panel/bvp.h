@@ -59,6 +59,13 @@ class BoundarySystem {
   // No allocation: the products go to BLAS on preallocated storage.
   void Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen::Ref<Eigen::MatrixXd> unknown);
 
+  // The time step's pair: x1 = A^-1 R k1 in full, and of x2 = A^-1 R k2 only the body rows (the pressure needs
+  // phi_t on the body, not its normal derivative on the free surface). In kOperator mode that is one matrix-vector
+  // product with the operator and one with its body rows: N^2 (1 + n_body / N) doubles streamed, each through
+  // BLAS gemv (on this machine gemv streams at about twice the rate of a two-column gemm, bench/bench_panel).
+  void SolveStep(const Eigen::Ref<const Eigen::VectorXd>& k1, const Eigen::Ref<const Eigen::VectorXd>& k2,
+                 Eigen::Ref<Eigen::VectorXd> x1, Eigen::Ref<Eigen::VectorXd> x2_body);
+
   // kLu -> kOperator: forms A^-1 R from the factors and drops R (Build does this for kOperator).
   void FormOperator(const ProgressFn& progress = {});
 

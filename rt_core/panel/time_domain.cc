@@ -239,21 +239,22 @@ void RankineTimeDomain::IncidentOnBody(double t) {
 
 void RankineTimeDomain::SolveAndForces() {
   IncidentOnBody(t_);
-  // column 0: phi; column 1: phi_t (free motion: without the A_inf part)
-  known_.col(0).head(nb_).noalias() = normals_.transpose() * xi_dot_;
-  known_.col(0).head(nb_) -= dphiI_dn_;
-  known_.col(0).tail(nf_) = phi_fs_;
+  // k1: phi (body Neumann, free-surface Dirichlet); k2: phi_t (free motion: without the A_inf part)
+  auto k1 = known_.col(0), k2 = known_.col(1);
+  k1.head(nb_).noalias() = normals_.transpose() * xi_dot_;
+  k1.head(nb_) -= dphiI_dn_;
+  k1.tail(nf_) = phi_fs_;
   if (kind_ == MotionKind::kPrescribed) {
-    known_.col(1).head(nb_).noalias() = normals_.transpose() * xi_ddot_;
-    known_.col(1).head(nb_) -= dphiIt_dn_;
+    k2.head(nb_).noalias() = normals_.transpose() * xi_ddot_;
+    k2.head(nb_) -= dphiIt_dn_;
   } else {
-    known_.col(1).head(nb_) = -dphiIt_dn_;
+    k2.head(nb_) = -dphiIt_dn_;
   }
-  known_.col(1).tail(nf_) = -o_.g_m_s2 * zeta_now_;
-  system_.Solve(known_, unknown_);
-  phi_body_ = unknown_.col(0).head(nb_);
-  phiz_fs_ = unknown_.col(0).tail(nf_);
-  phit_body_ = unknown_.col(1).head(nb_);
+  k2.tail(nf_) = -o_.g_m_s2 * zeta_now_;
+  auto x1 = unknown_.col(0);
+  system_.SolveStep(k1, k2, x1, phit_body_);
+  phi_body_ = x1.head(nb_);
+  phiz_fs_ = x1.tail(nf_);
   f_dist_.noalias() = o_.rho_kg_m3 * normals_area_ * phit_body_;
   f_fk_.noalias() = o_.rho_kg_m3 * normals_area_ * phiIt_body_;
   if (kind_ == MotionKind::kFree) {
