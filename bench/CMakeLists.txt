@@ -13,3 +13,8 @@ target_compile_definitions(bench_loop PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOUR
 # tick cost"). Not a test.
 add_executable(dds_latency_probe dds_latency_probe.cc)
 target_link_libraries(dds_latency_probe PRIVATE shipsim_bridge)
+
+# The Rankine panel solver (issue #6): assembly, LU, one time step against the LU and memory-streaming floors
+# measured in the same run (docs/seakeeping.md, "Benchmark"). Not a test.
+add_executable(bench_panel bench_panel.cc)
+target_link_libraries(bench_panel PRIVATE shipsim_rt_core)
