@@ -9,7 +9,7 @@
 // knots 1 and 2 are equal (fourth difference c_0 - 4 c_1 + 6 c_2 - 4 c_3 + c_4 = 0), the same at knots n - 2 and
 // n - 1; scaled by 1/8 like the collocation rows. (Not-a-knot would set the first jump to zero; for a smooth field
 // the jumps are ~ h^3 f''' and vary smoothly, so equal neighbouring jumps are the more accurate closure: 2-5x
-// smaller max errors at 20 panels per wavelength, docs/seakeeping_derivatives.md.)
+// smaller max errors at 20 panels per wavelength, docs/seakeeping.md ("Spatial derivatives").)
 // Periodic: n coefficients taken mod n, n collocation rows. The 2-D operator is the Kronecker product of the two
 // 1-D ones (9 entries in a collocation row, 15 in an end row, 25 in a corner row); its right-hand side is f in the
 // collocation rows and 0 in the end rows. It is unsymmetric, hence UMFPACK rather than CHOLMOD.

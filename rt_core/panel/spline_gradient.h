@@ -11,7 +11,7 @@
 // accurate at the boundary). Every bi-quadratic polynomial in (s, t) is reproduced exactly; fields linear in (x, y)
 // have exact gradients on any mesh (their spline is the geometry's). The z coordinate is ignored: the gradient is the
 // one in the x-y plane, meant for the z = 0 free surface. Details and measured accuracy:
-// docs/seakeeping_derivatives.md.
+// docs/seakeeping.md ("Spatial derivatives").
 //
 // Build() allocates and factorises (off the real-time path). Apply(), ApplyParametric() and Fit() allocate nothing,
 // take no locks, throw nothing: every workspace, including UMFPACK's (umfpack_di_wsolve), is allocated at build.
