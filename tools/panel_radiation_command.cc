@@ -12,6 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "rt_core/panel/radiation.h"
+#include "rt_core/panel/spline_gradient.h"
+#include "tools/png_render.h"
+#include "tools/vtk_writer.h"
 #include "tools/svg_plot.h"
 
 namespace shipsim::tools {
@@ -138,6 +141,47 @@ std::expected<panel::RadiationResult, std::string> RunOne(const panel::Mesh& bod
   return r;
 }
 
+std::vector<double> ToStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+// The last state of one ka as VTK (body and free surface in one file) and a PNG of the wave elevation.
+void WriteFields(const std::string& stem, const PanelMeshResult& body, const panel::RadiationResult& r) {
+  const panel::Mesh& fs = r.free_surface;
+  std::vector<VtkField> bf = GeometryFields(body.body), ff = GeometryFields(fs);
+  bf.push_back({"potential_m2_s", ToStd(r.body_phi), 1});
+  bf.push_back({"phi_t_m2_s2", ToStd(r.body_phi_t), 1});
+  bf.push_back({"pressure_pa", ToStd(-body.rho_kg_m3 * r.body_phi_t), 1});
+  ff.push_back({"elevation_m", ToStd(r.fs_elevation), 1});
+  ff.push_back({"potential_m2_s", ToStd(r.fs_phi), 1});
+  // fluid velocity on z = 0: the horizontal components from the B-spline gradient of phi, phi_z from the solve
+  if (auto grad = panel::SplineGradient::Build(fs)) {
+    Eigen::VectorXd dx(fs.size()), dy(fs.size());
+    if (grad->Apply(r.fs_phi, dx, dy)) {
+      std::vector<double> v;
+      for (int i = 0; i < fs.size(); ++i) v.insert(v.end(), {dx(i), dy(i), r.fs_phi_z(i)});
+      ff.push_back({"velocity_m_s", v, 3});
+    }
+  } else {
+    Progress("warning: no velocity field: " + grad.error());
+  }
+  std::vector<VtkPart> parts = {{&body.body, bf}, {&fs, ff}};
+  if (auto w = WriteVtk(stem + "_fields.vtp", parts, VtkFormat::kXml,
+                        fmt::format("shipsim panel radiation, ka {}, t = {:.3f} s", r.ka, r.time_s.back()));
+      !w) {
+    Progress("warning: " + w.error());
+  }
+  RenderLayer lb, lf;
+  lb.mesh = &body.body;
+  lf.mesh = &fs;
+  lf.edges = false;
+  lf.scalar = ToStd(r.fs_elevation);
+  RenderOptions ro;
+  ro.title = fmt::format("{}: wave elevation of the radiated waves, ka {}", body.name, r.ka);
+  ro.subtitle = fmt::format("t = {:.2f} s, {} + {} panels", r.time_s.back(), r.n_body, r.n_fs);
+  ro.scalar_label = "elevation [m]";
+  ro.elevation_deg = 35;
+  if (auto w = RenderPng(stem + "_elevation.png", {lf, lb}, ro); !w) Progress("warning: " + w.error());
+}
+
 }  // namespace
 
 int PanelRadiationMain(const PanelRadiationOptions& opt) {
@@ -230,7 +274,9 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
       pb.series.push_back(rb);
     }
     std::ofstream(stem + "_radiation.svg") << RenderSvg({pa, pb});
-    Progress("wrote " + stem + "_radiation.{csv,svg} and " + stem + "_force.csv");
+    for (const auto& r : results) WriteFields(fmt::format("{}_ka{}", stem, r.ka), body, r);
+    Progress("wrote " + stem + "_radiation.{csv,svg}, " + stem + "_force.csv and per ka " + stem +
+             "_ka<ka>_fields.vtp (ParaView), _elevation.png");
   }
 
   if (opt.json) {

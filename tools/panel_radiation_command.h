@@ -3,7 +3,10 @@
 // (1982): A' = A / (rho V), B' = B / (rho V omega), ka = omega^2 a / g with a the body's characteristic length
 // (radius of the hemisphere and the cylinder, half-beam of the box, the Wigley hull and ships). With --json stdout
 // is a JSON array of objects with (at least) the keys `ka`, `added_mass_nd`, `damping_nd`; progress goes to stderr.
-// --out DIR writes <name>_<mode>_radiation.csv, the force histories (<name>_<mode>_force.csv) and an SVG plot.
+// --out DIR writes <name>_<mode>_radiation.csv, the force histories (<name>_<mode>_force.csv), an SVG plot and,
+// per ka, the last state as VTK (<name>_<mode>_ka<ka>_fields.vtp: potential, phi_t, pressure on the body;
+// elevation, potential, velocity on the free surface, the horizontal velocity from the B-spline gradient) and a
+// PNG of the wave elevation.
 #pragma once
 
 #include <functional>

@@ -84,6 +84,12 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   fsn *= 2.0 / nsamp;
   res.added_mass = fsn / (s.amplitude * w * w);
   res.damping = -fc / (s.amplitude * w);
+  res.body_phi = td->body_potential();
+  res.body_phi_t = td->body_phi_t();
+  res.fs_elevation = td->fs_elevation();
+  res.fs_phi = td->fs_potential();
+  res.fs_phi_z = td->fs_phi_z();
+  res.free_surface = fs;
   res.added_mass_nd = res.added_mass / scale;
   res.damping_nd = res.damping / (scale * w);
   return res;

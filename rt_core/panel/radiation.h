@@ -49,6 +49,10 @@ struct RadiationResult {
   double stepping_s = 0;
   // the force history of the last run (time, force of the mode), for plots
   std::vector<double> time_s, force;
+  // the state at the end of the run, for field output: the free surface used, the disturbance potential and its
+  // time derivative on the body, elevation, potential and phi_z on the free surface
+  Mesh free_surface;
+  Eigen::VectorXd body_phi, body_phi_t, fs_elevation, fs_phi, fs_phi_z;
 };
 
 std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const RadiationSettings& s,

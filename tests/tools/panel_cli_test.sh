@@ -110,8 +110,12 @@ for r in rows:
     assert abs(r["damping_nd"] / b - 1) < 0.15, r
     assert abs(r["reference_added_mass_nd"] - a) < 1e-9, r
 PY
-for f in hemisphere_heave_radiation.csv hemisphere_heave_radiation.svg hemisphere_heave_force.csv; do
+for f in hemisphere_heave_radiation.csv hemisphere_heave_radiation.svg hemisphere_heave_force.csv \
+         hemisphere_heave_ka1_fields.vtp hemisphere_heave_ka1_elevation.png; do
   [[ -s "$tmp/r/$f" ]] || fail "radiation --out: $f missing"
+done
+for field in elevation_m potential_m2_s velocity_m_s pressure_pa; do
+  grep -q "Name=\"$field\"" "$tmp/r/hemisphere_heave_ka1_fields.vtp" || fail "radiation fields: no $field"
 done
 expect_bad_radiation() {
   local pattern=$1; shift
