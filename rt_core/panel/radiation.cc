@@ -95,4 +95,54 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   return res;
 }
 
+std::expected<ExcitationResult, std::string> RunExcitation(const Mesh& body, const RadiationSettings& s,
+                                                           double direction_rad, const ProgressFn& progress) {
+  if (!(s.ka > 0)) return std::unexpected("ka must be positive");
+  if (s.analysis_periods < 1 || s.analysis_periods + s.ramp_periods > s.periods)
+    return std::unexpected("periods must cover the ramp and the analysis window");
+  ExcitationResult res;
+  res.ka = s.ka;
+  res.omega_rad_s = std::sqrt(s.ka * s.g_m_s2 / s.length_m);
+  const double w = res.omega_rad_s, period = 2.0 * kPi / w;
+  const Mesh fs = MakeFreeSurface(body, RadiationFreeSurface(body, s));
+  res.n_body = body.size();
+  res.n_fs = fs.size();
+  TimeDomainOptions o;
+  o.dt_s = period / s.steps_per_period;
+  o.rho_kg_m3 = s.rho_kg_m3;
+  o.g_m_s2 = s.g_m_s2;
+  o.beach_nu_max_1_s = s.beach_strength * w;
+  auto system = BoundarySystem::Build(body, fs, s.system, progress);
+  if (!system) return std::unexpected(system.error());
+  auto td = RankineTimeDomain::Create(body, fs, std::move(*system), o);
+  if (!td) return std::unexpected(td.error());
+  AiryWave wave;
+  wave.amplitude_m = s.amplitude;
+  wave.omega_rad_s = w;
+  wave.direction_rad = direction_rad;
+  wave.ramp_s = s.ramp_periods * period;
+  td->SetIncidentWave(wave);
+  const long total = static_cast<long>(s.periods) * s.steps_per_period;
+  const long first = total - static_cast<long>(s.analysis_periods) * s.steps_per_period;
+  Vector6d fc = Vector6d::Zero(), fsn = Vector6d::Zero(), kc = Vector6d::Zero(), ks = Vector6d::Zero();
+  for (long k = 0; k < total; ++k) {
+    td->Step();
+    if (k >= first) {
+      const double c = std::cos(w * td->time_s()), sn = std::sin(w * td->time_s());
+      const Vector6d f = td->disturbance_force() + td->froude_krylov_force();
+      fc += c * f, fsn += sn * f;
+      kc += c * td->froude_krylov_force(), ks += sn * td->froude_krylov_force();
+    }
+    if (progress && (k % s.steps_per_period == 0 || k + 1 == total))
+      progress("time stepping", static_cast<double>(k + 1) / static_cast<double>(total));
+  }
+  // F = Re(X e^{-i w t}) = Re X cos + Im X sin
+  const double scale = 2.0 / static_cast<double>(total - first) / s.amplitude;
+  for (int j = 0; j < 6; ++j) {
+    res.force(j) = std::complex<double>(fc(j), fsn(j)) * scale;
+    res.froude_krylov(j) = std::complex<double>(kc(j), ks(j)) * scale;
+  }
+  return res;
+}
+
 }  // namespace shipsim::panel

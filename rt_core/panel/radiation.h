@@ -8,6 +8,7 @@
 // rho V a^2).
 #pragma once
 
+#include <complex>
 #include <expected>
 #include <string>
 
@@ -57,6 +58,18 @@ struct RadiationResult {
 
 std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const RadiationSettings& s,
                                                          const ProgressFn& progress = {});
+
+// Wave excitation on the body held fixed in a regular incident wave of unit amplitude travelling along
+// `direction_rad` (0: towards +x): Froude-Krylov + diffraction force per mode as complex amplitudes
+// F(t) = Re(X e^{-i omega t}), from the same free-surface sizing and time windows as RunRadiation (settings.mode is
+// not used; settings.amplitude is the wave amplitude).
+struct ExcitationResult {
+  double ka = 0, omega_rad_s = 0;
+  Eigen::Matrix<std::complex<double>, 6, 1> force, froude_krylov;  // per metre of wave amplitude
+  int n_body = 0, n_fs = 0;
+};
+std::expected<ExcitationResult, std::string> RunExcitation(const Mesh& body, const RadiationSettings& s,
+                                                           double direction_rad, const ProgressFn& progress = {});
 
 // The free-surface spec RunRadiation uses for these settings (exposed for the CLI's --out mesh files and tests).
 FreeSurfaceSpec RadiationFreeSurface(const Mesh& body, const RadiationSettings& s);

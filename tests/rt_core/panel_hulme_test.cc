@@ -59,3 +59,48 @@ INSTANTIATE_TEST_SUITE_P(Hemisphere, HulmeTest, ::testing::ValuesIn(kCases), [](
 
 }  // namespace
 }  // namespace shipsim::panel
+
+namespace shipsim::panel {
+namespace {
+
+// The incident-wave path (Airy wave, Froude-Krylov, diffraction) against the Haskind relation: in deep water the
+// damping of a body follows from its exciting force, B_jj = omega^3 / (4 pi rho g^3) int |X_j(beta)|^2 dbeta (Newman
+// 1977, Marine Hydrodynamics, 6.18), so for the axisymmetric hemisphere |X_3| = sqrt(2 rho g^3 B_33 / omega^3) and
+// |X_1| = sqrt(4 rho g^3 B_11 / omega^3), B from Hulme (1982). The fixed hemisphere in a regular wave must carry that
+// force, within the same 5 %.
+class HaskindTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HaskindTest, ExcitingForceMatchesHulmeDamping) {
+  const Case& c = GetParam();
+  const Mesh body = MakeHemisphere(1.0, 32, 12);
+  RadiationSettings s;
+  s.ka = c.ka;
+  s.amplitude = 0.01;
+  auto r = RunExcitation(body, s, 0.0);
+  ASSERT_TRUE(r.has_value()) << r.error();
+  const double rho = s.rho_kg_m3, g = s.g_m_s2, w = r->omega_rad_s;
+  const double b = c.b_nd * rho * (2.0 / 3.0 * std::numbers::pi) * w;
+  const double expected = std::sqrt((c.mode == 2 ? 2.0 : 4.0) * rho * g * g * g * b / (w * w * w));
+  const double got = std::abs(r->force(c.mode));
+  std::printf("%s ka %.2f: |X| %.1f N/m (Haskind from Hulme's B: %.1f N/m, %+.1f %%), Froude-Krylov alone %.1f N/m\n",
+              c.mode == 2 ? "heave" : "surge", c.ka, got, expected, 100 * (got / expected - 1),
+              std::abs(r->froude_krylov(c.mode)));
+  EXPECT_NEAR(got, expected, 0.05 * expected);
+  // head-on along x: no sway, roll or yaw excitation beyond rounding
+  EXPECT_LT(std::abs(r->force(1)), 1e-6 * got);
+}
+
+constexpr Case kHaskindCases[] = {
+    {2, 0.5, 0, 0.3391, "Hulme"}, {2, 1.0, 0, 0.2484, "Hulme"}, {2, 2.0, 0, 0.1031, "Hulme"},
+    {0, 0.5, 0, 0.0987, "Hulme"}, {0, 1.0, 0, 0.3535, "Hulme"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Hemisphere, HaskindTest, ::testing::ValuesIn(kHaskindCases), [](const auto& info) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_ka%03d", info.param.mode == 2 ? "heave" : "surge",
+                static_cast<int>(std::lround(info.param.ka * 100)));
+  return std::string(name);
+});
+
+}  // namespace
+}  // namespace shipsim::panel
