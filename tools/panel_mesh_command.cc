@@ -172,6 +172,14 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
                                 {"--fs-distance", opt.fs_distance_m}, {"--fs-panel", opt.fs_panel_m}}) {
     if (auto e = CheckLength(flag, v)) return Bad(*e);
   }
+  if (opt.shortest_wavelength_m) {
+    if (!(std::isfinite(*opt.shortest_wavelength_m) && *opt.shortest_wavelength_m > 0))
+      return Bad(fmt::format("--shortest-wavelength: expected a positive length [m], got {}",
+                             *opt.shortest_wavelength_m));
+    if (opt.fs_panel_m) return Bad("--shortest-wavelength and --fs-panel both set the free-surface panel size: give one");
+    if (!(opt.panels_per_wavelength >= 4))
+      return Bad(fmt::format("--panels-per-wavelength: expected at least 4, got {}", opt.panels_per_wavelength));
+  }
   if (opt.beach_width_m && !(std::isfinite(*opt.beach_width_m) && *opt.beach_width_m >= 0)) {
     return Bad(fmt::format("--beach-width: expected a length >= 0 [m], got {}", *opt.beach_width_m));
   }
@@ -336,6 +344,7 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
     r.fs_spec.outer_distance_m = opt.fs_distance_m.value_or(1.5 * lc);
     r.fs_spec.beach_width_m = opt.beach_width_m.value_or(r.fs_spec.outer_distance_m / 3);
     r.fs_spec.max_panel_m = opt.fs_panel_m.value_or(lc / 8);
+    if (opt.shortest_wavelength_m) r.fs_spec.max_panel_m = *opt.shortest_wavelength_m / opt.panels_per_wavelength;
     r.fs_spec.growth = opt.fs_growth;
     if (r.fs_spec.beach_width_m >= r.fs_spec.outer_distance_m) {
       return Bad(fmt::format("--beach-width {} m: must be less than the free surface's extent (--fs-distance) {} m",
@@ -616,6 +625,13 @@ std::function<int()> AddPanelMeshCommand(CLI::App* panel) {
   c->add_option("--fs-distance", opt->fs_distance_m, "extent from the waterline to the outer edge [m] (1.5 L)")
       ->group(f);
   c->add_option("--fs-panel", opt->fs_panel_m, "panel size far from the body [m] (L/8)")->group(f);
+  c->add_option("--shortest-wavelength", opt->shortest_wavelength_m,
+                "size the free-surface panels from the shortest wavelength to resolve [m]: its length / "
+                "--panels-per-wavelength (instead of --fs-panel)")
+      ->group(f);
+  c->add_option("--panels-per-wavelength", opt->panels_per_wavelength, "with --shortest-wavelength")
+      ->capture_default_str()
+      ->group(f);
   c->add_option("--beach-width", opt->beach_width_m,
                 "outer ring that is the numerical beach [m] (a third of the extent)")
       ->group(f);

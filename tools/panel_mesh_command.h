@@ -35,6 +35,9 @@ struct PanelMeshOptions {
   std::optional<double> kg_m, rho_kg_m3, g_m_s2;
   // free surface [m]; defaults from the characteristic length (1.5 and 0.5 of it, panels an eighth)
   std::optional<double> fs_distance_m, fs_panel_m, beach_width_m;
+  // or the panel size from the shortest wavelength to resolve: lambda / panels_per_wavelength
+  std::optional<double> shortest_wavelength_m;
+  double panels_per_wavelength = 20;
   double fs_growth = 1.15;
   bool no_free_surface = false;
   // PNG: colour by none | area | diameter (body panels) | beach_weight (free surface); view azimuth, elevation

@@ -89,6 +89,11 @@ expect_bad "--radius" hemisphere --radius nan
 expect_bad "--n-polar does not apply to box" box --n-polar 4
 expect_bad "--wigley-c" wigley --wigley-c 1,2
 expect_bad "--beach-width" hemisphere --fs-distance 1 --beach-width 3
+expect_bad "give one" hemisphere --shortest-wavelength 3 --fs-panel 1
+"$bin" panel mesh hemisphere --shortest-wavelength 3.0 --panels-per-wavelength 15 --json --out "$tmp/w" 2>/dev/null |
+  python3 -c "import json,sys; f=json.load(sys.stdin)['free_surface']; assert abs(f['max_panel_m'] - 0.2) < 1e-12, f" ||
+  fail "--shortest-wavelength: panel size"
+
 sed 's/^  draft: 9.5 m$/  draft: -9.5 m/' "$root/config/ships/s175.yaml" > "$tmp/bad_ship.yaml"
 expect_bad "^$tmp/bad_ship.yaml:[0-9]*: particulars.draft: " "$tmp/bad_ship.yaml"
 
