@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <ostream>
 
 #include "rt_core/panel/mesh.h"
 #include "rt_core/panel/radiation.h"
@@ -21,6 +22,11 @@ struct Case {
   double ka, a_nd, b_nd;
   const char* b_source;
 };
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << (c.mode == 2 ? "heave" : "surge") << " ka " << c.ka << " (A' " << c.a_nd << ", B' " << c.b_nd << " "
+      << c.b_source << ")";
+}
 
 // Hulme (1982) Table 1 (heave) and Table 2 (surge); one surge damping from HAMS where the table is cut.
 constexpr Case kCases[] = {
