@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s\n", td.error().c_str());
         std::exit(1);
       }
-      td->SetPrescribedMotion(motion);
+      if (!td->SetPrescribedMotion(motion)) std::exit(1);
       for (int k = 0; k < 3; ++k) td->Step();
       std::vector<double> ts;
       for (int k = 0; k < steps; ++k) {

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -27,6 +28,7 @@ void AssembleBoundaryMatrices(const Mesh& body, const Mesh& fs, double far_ratio
   // Column j is one source panel: fill it for every collocation row. Columns are independent: split them over the
   // threads; each thread writes its own columns (column-major storage: no false sharing to speak of).
   std::atomic<int> next{0}, done{0};
+  const std::thread::id caller = std::this_thread::get_id();
   auto worker = [&] {
     for (;;) {
       const int j = next.fetch_add(1);
@@ -55,15 +57,17 @@ void AssembleBoundaryMatrices(const Mesh& body, const Mesh& fs, double far_ratio
         }
       }
       const int d = done.fetch_add(1) + 1;
-      if (progress && (d % 256 == 0 || d == n)) progress("influence", static_cast<double>(d) / n);
+      // progress only from the calling thread: callbacks need not be thread-safe
+      if (progress && std::this_thread::get_id() == caller && (d % 256 == 0 || d == n))
+        progress("influence", static_cast<double>(d) / n);
     }
   };
-  // progress is called from the workers; callers' callbacks must tolerate that (the CLI's only prints).
   std::vector<std::thread> pool;
   const int nt = std::max(1, threads);
   for (int t = 1; t < nt; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (progress) progress("influence", 1.0);
 }
 
 std::expected<BoundarySystem, std::string> BoundarySystem::Build(const Mesh& body, const Mesh& fs,
@@ -71,6 +75,7 @@ std::expected<BoundarySystem, std::string> BoundarySystem::Build(const Mesh& bod
                                                                  const ProgressFn& progress) {
   if (body.size() == 0) return std::unexpected("the body mesh has no panels");
   if (options.max_rhs < 1) return std::unexpected("max_rhs must be at least 1");
+  if (!(options.far_ratio >= 1.0)) return std::unexpected("far_ratio must be at least 1 (exact within that many diameters)");
   BoundarySystem s;
   s.n_body_ = body.size();
   s.n_fs_ = fs.size();
@@ -93,7 +98,7 @@ std::expected<BoundarySystem, std::string> BoundarySystem::Build(const Mesh& bod
   if (progress) progress("LU factorisation", 1.0);
   s.mode_ = SolveMode::kLu;
   if (options.mode == SolveMode::kOperator) s.FormOperator(progress);
-  s.work_.resize(s.size(), std::max(options.max_rhs, 4));
+  s.work_.resize(s.size(), std::max(options.max_rhs, 6));
   return s;
 }
 
@@ -133,6 +138,10 @@ void BoundarySystem::SolveStep(const Eigen::Ref<const Eigen::VectorXd>& k1, cons
 
 void BoundarySystem::Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen::Ref<Eigen::MatrixXd> unknown) {
   const Eigen::Index m = known.cols();
+  // contract (bvp.h): m <= the workspace, no aliasing; violations would corrupt memory, so they stop here
+  if (m > work_.cols() || known.rows() != size() || unknown.rows() != size() || unknown.cols() != m ||
+      known.data() == unknown.data())
+    std::abort();
   if (mode_ == SolveMode::kOperator) {
     unknown.noalias() = op_ * known;
     return;

@@ -34,7 +34,7 @@ struct BoundarySystemOptions {
   int max_rhs = 8;               // columns of the preallocated workspace (Solve accepts up to this many)
 };
 
-// Progress of a long build: (stage, fraction 0..1).
+// Progress of a long build: (stage, fraction 0..1), called on the thread that called Build.
 using ProgressFn = std::function<void(const char* stage, double fraction)>;
 
 class BoundarySystem {
@@ -55,8 +55,9 @@ class BoundarySystem {
   const Timings& timings() const { return timings_; }
   std::size_t memory_bytes() const;
 
-  // known: size() x m (m <= max_rhs) = [phin_body; phi_fs]; unknown (same shape) receives [phi_body; phi_z_fs].
-  // No allocation: the products go to BLAS on preallocated storage.
+  // known: size() x m (m <= max(max_rhs, 6)) = [phin_body; phi_fs]; unknown (same shape, not the same storage)
+  // receives [phi_body; phi_z_fs]. No allocation: the products go to BLAS on preallocated storage. A shape or
+  // aliasing violation aborts (it would corrupt memory otherwise; it is a programming error, not input).
   void Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen::Ref<Eigen::MatrixXd> unknown);
 
   // The time step's pair: x1 = A^-1 R k1 in full, and of x2 = A^-1 R k2 only the body rows (the pressure needs

@@ -59,6 +59,7 @@ std::expected<DecayAnalysis, std::string> AnalyseDecay(const std::vector<double>
   // damped period from the first two full cycles where available (later ones are small and noisier)
   const std::size_t last = std::min<std::size_t>(te.size() - 1, 4);
   a.damped_period_s = 2.0 * (te[last] - te[0]) / static_cast<double>(last);
+  if (xe[2] == 0) return std::unexpected("the second peak is zero: no decay to measure");
   const double ratio = std::abs(xe[0] / xe[2]);
   const double delta = std::log(ratio);
   a.damping_ratio = delta / std::sqrt(4 * std::numbers::pi * std::numbers::pi + delta * delta);
@@ -90,7 +91,7 @@ std::expected<FreeDecayResult, std::string> RunFreeDecay(const Mesh& body, const
   m.restoring = restoring;
   m.free = s.free;
   m.initial_position(s.mode) = s.initial_offset;
-  td->SetFreeMotion(m);
+  if (auto st = td->SetFreeMotion(m); !st) return std::unexpected(st.error());
   const long steps = std::lround(s.duration_s / s.dt_s);
   r.time_s.push_back(td->time_s());
   r.position.push_back(td->position());

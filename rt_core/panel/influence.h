@@ -21,10 +21,11 @@ struct Influence {
   double dipole = 0;  // D
 };
 
-// Exact flat-panel integrals at x. `self` = x is the panel's own collocation point (D = 0 exactly).
+// Exact flat-panel integrals at x. At the panel's own centroid (or anywhere on its plane) D is 0: the principal value.
 Influence PanelInfluenceExact(const Mesh& mesh, const Panel& panel, const Eigen::Vector3d& x);
 
-// Monopole + second-moment expansion about the centroid (accurate to O((d/R)^4) relative when R >> d).
+// Monopole + second-moment expansion about the centroid: relative error O((d/R)^3) (O((d/R)^4) for centrally
+// symmetric panels, whose third moments vanish).
 Influence PanelInfluenceMultipole(const Panel& panel, const Eigen::Vector3d& x);
 
 // Exact when |x - centroid| < far_ratio * diameter, multipole beyond.

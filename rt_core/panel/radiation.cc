@@ -25,6 +25,8 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
                                                          const ProgressFn& progress) {
   if (!(s.ka > 0)) return std::unexpected("ka must be positive");
   if (s.mode < 0 || s.mode > 5) return std::unexpected("mode must be 0..5");
+  if (!(s.length_m > 0) || !(s.amplitude != 0) || !std::isfinite(s.amplitude))
+    return std::unexpected("the characteristic length must be positive and the amplitude finite and non-zero");
   if (s.analysis_periods < 1 || s.analysis_periods + s.ramp_periods > s.periods)
     return std::unexpected("periods must cover the ramp and the analysis window");
   RadiationResult res;
@@ -59,7 +61,7 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   m.amplitude = s.amplitude;
   m.omega_rad_s = w;
   m.ramp_s = s.ramp_periods * period;
-  td->SetPrescribedMotion(m);
+  if (auto st = td->SetPrescribedMotion(m); !st) return std::unexpected(st.error());
   const long total = static_cast<long>(s.periods) * s.steps_per_period;
   const long first = total - static_cast<long>(s.analysis_periods) * s.steps_per_period;
   double fc = 0, fsn = 0;
@@ -98,6 +100,8 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
 std::expected<ExcitationResult, std::string> RunExcitation(const Mesh& body, const RadiationSettings& s,
                                                            double direction_rad, const ProgressFn& progress) {
   if (!(s.ka > 0)) return std::unexpected("ka must be positive");
+  if (!(s.length_m > 0) || !(s.amplitude != 0) || !std::isfinite(s.amplitude))
+    return std::unexpected("the characteristic length must be positive and the wave amplitude finite and non-zero");
   if (s.analysis_periods < 1 || s.analysis_periods + s.ramp_periods > s.periods)
     return std::unexpected("periods must cover the ramp and the analysis window");
   ExcitationResult res;

@@ -66,8 +66,11 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
                                                                         BoundarySystem system,
                                                                         const TimeDomainOptions& o) {
   if (system.n_body() != body.size() || system.n_fs() != fs.size())
-    return std::unexpected("the boundary system was built for other meshes");
-  if (!(o.dt_s > 0)) return std::unexpected("time step must be positive");
+    return std::unexpected("the boundary system was built for " + std::to_string(system.n_body()) + " body + " +
+                           std::to_string(system.n_fs()) + " free-surface panels, the meshes have " +
+                           std::to_string(body.size()) + " + " + std::to_string(fs.size()));
+  if (!(o.dt_s > 0) || !std::isfinite(o.dt_s))
+    return std::unexpected("time step " + std::to_string(o.dt_s) + " s: must be positive");
   RankineTimeDomain s;
   s.o_ = o;
   s.system_ = std::move(system);
@@ -119,24 +122,30 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
     for (int i = 0; i < s.nf_; ++i) k(s.nb_ + i) = 1.0 + 0.5 * std::sin(12.9898 * i);  // deterministic start
     double lambda = 0;
     int it = 0;
-    for (; it < 200; ++it) {
+    bool converged = false;
+    for (; it < 400; ++it) {
       k.topRows(s.nb_).setZero();
       k /= k.norm();
       s.system_.Solve(k, out);
       out.topRows(s.nb_).setZero();
       const double next = k.col(0).dot(out.col(0));  // Rayleigh quotient of the normalised iterate
       k = out;
-      if (it > 20 && std::abs(next - lambda) <= 1e-4 * std::abs(next)) {
+      if (it > 30 && std::abs(next - lambda) <= 1e-6 * std::abs(next)) {
         lambda = next;
+        converged = true;
         break;
       }
       lambda = next;
     }
     StabilityReport& r = s.stability_;
-    r.iterations = it + 1;
+    r.iterations = converged ? it + 1 : it;
+    if (!converged)
+      return std::unexpected("the stability check did not converge (power iteration on the free-surface operator, " +
+                             std::to_string(it) + " iterations): check the meshes");
     r.k_max_1_m = lambda;
     r.omega_max_rad_s = std::sqrt(std::max(0.0, lambda) * o.g_m_s2);
-    r.dt_limit_s = r.omega_max_rad_s > 0 ? 2.0 / r.omega_max_rad_s : std::numeric_limits<double>::infinity();
+    // 5 % margin: the iteration converges from below, and eigenvalues next to the largest converge slowly
+    r.dt_limit_s = r.omega_max_rad_s > 0 ? 1.9 / r.omega_max_rad_s : std::numeric_limits<double>::infinity();
     const auto [dx_min, which] = SmallestEdge(fs);
     r.dt_estimate_s = 2.0 * std::sqrt(dx_min / (kPi * o.g_m_s2));
     char buf[600];
@@ -151,7 +160,7 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
       std::snprintf(buf, sizeof buf,
                     "time step %.4g s exceeds the free-surface stability limit %.4g s: the discrete free surface "
                     "carries waves up to omega_max = %.4g rad/s (k_max = %.4g 1/m) and the scheme needs "
-                    "omega_max dt <= 2; the smallest free-surface panel edge is %.4g m (panel %d; the panel-size "
+                    "omega_max dt <= 2 (checked with a 5 %% margin); the smallest free-surface panel edge is %.4g m (panel %d; the panel-size "
                     "estimate 2 sqrt(dx/(pi g)) is %.4g s); use a smaller time step or larger panels",
                     o.dt_s, r.dt_limit_s, r.omega_max_rad_s, lambda, dx_min, which, r.dt_estimate_s);
       return std::unexpected(std::string(buf));
@@ -167,23 +176,38 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
   return s;
 }
 
-void RankineTimeDomain::SetPrescribedMotion(const PrescribedMotion& m) {
+std::expected<void, std::string> RankineTimeDomain::SetPrescribedMotion(const PrescribedMotion& m) {
+  if (m.mode < 0 || m.mode > 5) return std::unexpected("prescribed motion: mode " + std::to_string(m.mode) + " not 0..5");
+  if (!std::isfinite(m.amplitude) || !std::isfinite(m.omega_rad_s) || !std::isfinite(m.ramp_s))
+    return std::unexpected("prescribed motion: amplitude, frequency and ramp must be finite");
   kind_ = MotionKind::kPrescribed;
   prescribed_ = m;
   Motion(t_, xi_, xi_dot_, xi_ddot_);
+  return {};
 }
 
-void RankineTimeDomain::SetFreeMotion(const FreeMotion& m) {
+std::expected<void, std::string> RankineTimeDomain::SetFreeMotion(const FreeMotion& m) {
+  Matrix6d mask = Matrix6d::Zero();
+  for (int j = 0; j < 6; ++j) mask(j, j) = m.free[static_cast<std::size_t>(j)] ? 1.0 : 0.0;
+  if (mask.trace() == 0) return std::unexpected("free motion: no mode is free");
+  // held modes: identity rows so their acceleration solves to 0
+  const Matrix6d lhs = mask * (m.mass + a_inf_) * mask + (Matrix6d::Identity() - mask);
+  Eigen::PartialPivLU<Matrix6d> lu(lhs);
+  const Eigen::Vector<double, 6> d = lu.matrixLU().diagonal().cwiseAbs();
+  static const char* kNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int j = 0; j < 6; ++j)
+    if (!(d(j) > 1e-12 * d.maxCoeff()))
+      return std::unexpected(std::string("free motion: M + A_inf is singular on the free modes (near ") + kNames[j] +
+                             "): give every free mode its mass or inertia");
   kind_ = MotionKind::kFree;
   free_ = m;
-  free_mask_.setZero();
-  for (int j = 0; j < 6; ++j) free_mask_(j, j) = m.free[static_cast<std::size_t>(j)] ? 1.0 : 0.0;
-  // held modes: identity rows so their acceleration solves to 0
-  Matrix6d lhs = free_mask_ * (m.mass + a_inf_) * free_mask_ + (Matrix6d::Identity() - free_mask_);
-  free_lu_.compute(lhs);
+  free_mask_ = mask;
+  free_lu_ = lu;
   xi_ = free_mask_ * m.initial_position;
   xi_dot_ = free_mask_ * m.initial_velocity;
+  half_step_started_ = false;
   SolveAndForces();
+  return {};
 }
 
 void RankineTimeDomain::Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6d& xi_ddot) const {
@@ -284,8 +308,9 @@ void RankineTimeDomain::Step() {
     // leapfrog: velocities at half steps, positions at whole steps; the body condition at t^{n+1} takes the
     // velocity extrapolated from the half step with the last acceleration (second-order; symplectic Euler's
     // half-step lag cost 1.2 % of the S-175 heave period at dt = 0.2 s)
-    if (steps_ == 1) xi_dot_half_ = xi_dot_ + (0.5 * dt) * xi_ddot_;
+    if (!half_step_started_) xi_dot_half_ = xi_dot_ + (0.5 * dt) * xi_ddot_;
     else xi_dot_half_ += dt * xi_ddot_;
+    half_step_started_ = true;
     xi_dot_half_ = free_mask_ * xi_dot_half_;
     xi_ += dt * xi_dot_half_;
     xi_dot_ = xi_dot_half_ + (0.5 * dt) * xi_ddot_;

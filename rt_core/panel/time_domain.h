@@ -4,8 +4,9 @@
 //   d zeta/dt = d phi/dz - 2 nu zeta + (nu^2 / g) phi,     d phi/dt = -g zeta      (source paper eqs. 5-6 at U = 0,
 // with the numerical beach of panel_method_reference.md 3.4: nu = nu_max * beach_weight, non-dispersive), marched
 // with the mixed explicit-implicit ("emplicit", symplectic) Euler scheme: zeta explicitly, then phi implicitly in
-// the new zeta, then the boundary-value problem (bvp.h) for the new phi_z. It is neutrally stable iff
-// omega_max dt <= 2 with omega_max = sqrt(g pi / dx_min) (CheckStability). Read as leapfrog (zeta at half steps,
+// the new zeta, then the boundary-value problem (bvp.h) for the new phi_z. For a real, positive spectrum of the
+// discrete free-surface operator it is neutrally stable iff omega_max dt <= 2 (Create checks it with a margin on
+// the operator's largest eigenvalue; CheckStability is the reference's panel-size estimate). Read as leapfrog (zeta at half steps,
 // phi at whole steps) the scheme is second-order; the pressure's phi_t = -g zeta at whole steps uses zeta
 // extrapolated from the last two half steps, which keeps the forces second-order in dt (first-order without it:
 // A' of the heaving hemisphere at ka = 1 moved 1.7 % between 60 and 120 steps per period).
@@ -19,7 +20,9 @@
 //   (M + A_inf) xi_ddot = F_memory + F_diffraction + F_Froude-Krylov - C xi - B_extra xi_dot
 // is explicit. Linear pressure p = -rho phi_t - rho g z; forces F_j = rho int phi_t n_j dS.
 //
-// Step() allocates nothing, takes no locks and throws nothing: it can run on the seakeeping worker.
+// Step() allocates nothing (through operator new; tested in both solve modes), throws nothing and takes no locks of
+// its own; the products run in OpenBLAS, whose threaded kernels synchronise their own worker threads (set
+// OPENBLAS_NUM_THREADS=1 for a worker that must not). It can run on the seakeeping worker.
 #pragma once
 
 #include <Eigen/Core>
@@ -89,7 +92,7 @@ std::expected<void, std::string> CheckStability(const Mesh& free_surface, double
 struct StabilityReport {
   double k_max_1_m = 0;
   double omega_max_rad_s = 0;
-  double dt_limit_s = 0;          // 2 / omega_max
+  double dt_limit_s = 0;          // 1.9 / omega_max (5 % margin on the neutral limit 2 / omega_max)
   double dt_estimate_s = 0;       // CheckStability's panel-size estimate, for comparison
   int iterations = 0;
 };
@@ -100,8 +103,11 @@ class RankineTimeDomain {
                                                               BoundarySystem system, const TimeDomainOptions& o);
 
   void SetIncidentWave(const AiryWave& w) { wave_ = w; }
-  void SetPrescribedMotion(const PrescribedMotion& m);
-  void SetFreeMotion(const FreeMotion& m);  // starts from its initial state at the current time
+  // Errors: a mode outside 0..5, a non-finite amplitude or frequency.
+  std::expected<void, std::string> SetPrescribedMotion(const PrescribedMotion& m);
+  // Starts from its initial state at the current time. Errors: no free mode, or (M + A_inf) singular on the free
+  // modes (named).
+  std::expected<void, std::string> SetFreeMotion(const FreeMotion& m);
 
   void Step();
 
@@ -158,6 +164,7 @@ class RankineTimeDomain {
   long steps_ = 0;
   Vector6d xi_ = Vector6d::Zero(), xi_dot_ = Vector6d::Zero(), xi_ddot_ = Vector6d::Zero();
   Vector6d xi_dot_half_ = Vector6d::Zero();
+  bool half_step_started_ = false;
   Vector6d f_dist_ = Vector6d::Zero(), f_fk_ = Vector6d::Zero(), f_rest_ = Vector6d::Zero();
   Eigen::VectorXd zeta_, zeta_prev_, zeta_now_, phi_fs_, phiz_fs_, phi_body_, phit_body_;
   Eigen::VectorXd dphiI_dn_, dphiIt_dn_, phiIt_body_;

@@ -238,7 +238,7 @@ std::vector<double> HeaveForces(const Problem& s, int steps) {
   m.amplitude = 0.01;
   m.omega_rad_s = std::sqrt(9.81);
   m.ramp_s = 2 * kPi / m.omega_rad_s;
-  td->SetPrescribedMotion(m);
+  EXPECT_TRUE(td->SetPrescribedMotion(m).has_value());
   std::vector<double> f;
   for (int k = 0; k < steps; ++k) {
     td->Step();
@@ -273,20 +273,53 @@ GTEST_TEST(RankineTimeDomainTest, InfiniteFrequencyAddedMassOfTheHemisphere) {
 }
 
 GTEST_TEST(RankineTimeDomainTest, StepAllocatesNothing) {
+  for (SolveMode mode : {SolveMode::kOperator, SolveMode::kLu}) {
+    const Problem s = SmallHemisphere();
+    BoundarySystemOptions bo;
+    bo.mode = mode;
+    auto sys = BoundarySystem::Build(s.body, s.fs, bo);
+    auto td = RankineTimeDomain::Create(s.body, s.fs, std::move(*sys), s.o);
+    ASSERT_TRUE(td);
+    td->SetIncidentWave({0.1, std::sqrt(9.81), kPi, 0.0, 3.0});
+    FreeMotion fm;
+    fm.mass.diagonal() << 2100, 2100, 2100, 500, 500, 500;
+    fm.restoring(2, 2) = 1025 * 9.81 * kPi;
+    ASSERT_TRUE(td->SetFreeMotion(fm).has_value());
+    td->Step();  // warm-up (BLAS buffers)
+    testing::AllocationCounter counter;
+    for (int k = 0; k < 50; ++k) td->Step();
+    EXPECT_EQ(counter.count(), 0);
+    EXPECT_GT(std::abs(td->position()(2)), 0.0);  // the wave moved the body: the loop did work
+  }
+}
+
+GTEST_TEST(RankineTimeDomainTest, MotionSettersRejectBadInputAndRestartCleanly) {
   const Problem s = SmallHemisphere();
   auto sys = BoundarySystem::Build(s.body, s.fs);
   auto td = RankineTimeDomain::Create(s.body, s.fs, std::move(*sys), s.o);
   ASSERT_TRUE(td);
-  td->SetIncidentWave({0.1, std::sqrt(9.81), kPi, 0.0, 3.0});
-  FreeMotion fm;
-  fm.mass.diagonal() << 2100, 2100, 2100, 500, 500, 500;
-  fm.restoring(2, 2) = 1025 * 9.81 * kPi;
-  td->SetFreeMotion(fm);
-  td->Step();  // warm-up (BLAS buffers)
-  testing::AllocationCounter counter;
-  for (int k = 0; k < 50; ++k) td->Step();
-  EXPECT_EQ(counter.count(), 0);
-  EXPECT_GT(std::abs(td->position()(2)), 0.0);  // the wave moved the body: the loop did work
+  PrescribedMotion bad;
+  bad.mode = 6;
+  EXPECT_FALSE(td->SetPrescribedMotion(bad).has_value());
+  FreeMotion none;
+  none.free = {false, false, false, false, false, false};
+  EXPECT_FALSE(td->SetFreeMotion(none).has_value());
+  FreeMotion yaw;  // a free yaw without inertia: M + A_inf singular there (A_inf_66 of a hemisphere is ~0)
+  yaw.free = {false, false, false, false, false, true};
+  auto e = td->SetFreeMotion(yaw);
+  ASSERT_FALSE(e.has_value());
+  EXPECT_NE(e.error().find("yaw"), std::string::npos) << e.error();
+  // a free heave set after some steps starts from its own initial velocity, as one set at t = 0 does
+  FreeMotion heave;
+  heave.mass.diagonal() << 2100, 2100, 2100, 500, 500, 500;
+  heave.restoring(2, 2) = 1025 * 9.81 * kPi;
+  heave.free = {false, false, true, false, false, false};
+  heave.initial_velocity(2) = 0.1;
+  for (int k = 0; k < 5; ++k) td->Step();
+  ASSERT_TRUE(td->SetFreeMotion(heave).has_value());
+  const double z0 = td->position()(2);
+  td->Step();
+  EXPECT_NEAR(td->position()(2) - z0, 0.1 * s.o.dt_s, 0.2 * 0.1 * s.o.dt_s);
 }
 
 }  // namespace
