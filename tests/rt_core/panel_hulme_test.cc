@@ -71,7 +71,7 @@ namespace {
 
 // The incident-wave path (Airy wave, Froude-Krylov, diffraction) against the Haskind relation: in deep water the
 // damping of a body follows from its exciting force, B_jj = omega^3 / (4 pi rho g^3) int |X_j(beta)|^2 dbeta (Newman
-// 1977, Marine Hydrodynamics, 6.18), so for the axisymmetric hemisphere |X_3| = sqrt(2 rho g^3 B_33 / omega^3) and
+// 1977, Marine Hydrodynamics, ch. 6), so for the axisymmetric hemisphere |X_3| = sqrt(2 rho g^3 B_33 / omega^3) and
 // |X_1| = sqrt(4 rho g^3 B_11 / omega^3), B from Hulme (1982). The fixed hemisphere in a regular wave must carry that
 // force, within the same 5 %.
 class HaskindTest : public ::testing::TestWithParam<Case> {};
