@@ -120,28 +120,32 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
     Eigen::MatrixXd k(n, 1), out(n, 1);
     k.setZero();
     for (int i = 0; i < s.nf_; ++i) k(s.nb_ + i) = 1.0 + 0.5 * std::sin(12.9898 * i);  // deterministic start
+    // Converged when the Rayleigh quotient moved by <= 0.1 % over the last 10 iterations. Clustered top
+    // eigenvalues (a fine O-grid has many nearly equal short waves) converge slowly in the vector but fast in the
+    // value; after 400 iterations the estimate is taken with a further 5 % margin and reported as unconverged.
+    constexpr int kMaxIterations = 400, kWindow = 10;
+    double history[kWindow] = {};
     double lambda = 0;
     int it = 0;
     bool converged = false;
-    for (; it < 400; ++it) {
+    for (; it < kMaxIterations; ++it) {
       k.topRows(s.nb_).setZero();
       k /= k.norm();
       s.system_.Solve(k, out);
       out.topRows(s.nb_).setZero();
-      const double next = k.col(0).dot(out.col(0));  // Rayleigh quotient of the normalised iterate
+      lambda = k.col(0).dot(out.col(0));  // Rayleigh quotient of the normalised iterate
       k = out;
-      if (it > 30 && std::abs(next - lambda) <= 1e-6 * std::abs(next)) {
-        lambda = next;
+      const double old = history[it % kWindow];
+      history[it % kWindow] = lambda;
+      if (it >= 3 * kWindow && std::abs(lambda - old) <= 1e-3 * std::abs(lambda)) {
         converged = true;
         break;
       }
-      lambda = next;
     }
     StabilityReport& r = s.stability_;
     r.iterations = converged ? it + 1 : it;
-    if (!converged)
-      return std::unexpected("the stability check did not converge (power iteration on the free-surface operator, " +
-                             std::to_string(it) + " iterations): check the meshes");
+    r.converged = converged;
+    if (!converged) lambda *= 1.05;
     r.k_max_1_m = lambda;
     r.omega_max_rad_s = std::sqrt(std::max(0.0, lambda) * o.g_m_s2);
     // 5 % margin: the iteration converges from below, and eigenvalues next to the largest converge slowly

@@ -95,6 +95,7 @@ struct StabilityReport {
   double dt_limit_s = 0;          // 1.9 / omega_max (5 % margin on the neutral limit 2 / omega_max)
   double dt_estimate_s = 0;       // CheckStability's panel-size estimate, for comparison
   int iterations = 0;
+  bool converged = true;          // false: k_max after the iteration limit, times 1.05
 };
 
 class RankineTimeDomain {
