@@ -44,6 +44,7 @@ echo @@HELM; tail -c 300 /tmp/helm.txt; echo
 echo @@CANDUMP; cat /tmp/candump.log
 echo @@CANLOG; cat /tmp/can.log
 echo @@TRACE; cat /tmp/trace.csv
+echo @@TRACESUM; sha256sum /tmp/trace.csv
 echo @@DONE
 GUEST
 
@@ -61,7 +62,10 @@ assert "shipsim rc=0" in text, "shipsim did not exit 0:\n" + text[-3000:]
 err = section("ERR", "TEL")
 tel = json.loads(section("TEL", "HELM"))
 open(f"{work}/can.log", "w").write(section("CANLOG", "TRACE"))
-open(f"{work}/trace_vm.csv", "w").write(section("TRACE", "DONE"))
+open(f"{work}/trace_vm.csv", "w").write(section("TRACE", "TRACESUM"))
+# the guest's own checksum of its trace: the copy that crossed the serial console can pick up kernel messages
+# (timekeeping and RCU-stall warnings of a TCG guest on a loaded host), a checksum line rarely does
+open(f"{work}/trace_vm.sha256", "w").write(section("TRACESUM", "DONE").split()[0] if section("TRACESUM", "DONE").split() else "")
 frames = re.findall(r"^\((\d+\.\d+)\) vcan0 ([0-9A-F]{8})#([0-9A-F]*)$", section("CANDUMP", "CANLOG"), re.M)
 assert frames, "no frames on the bus"
 def s16(b, i): v = b[i] | b[i + 1] << 8; return v - 65536 if v >= 32768 else v
@@ -108,12 +112,17 @@ PY
 "$build/bin/shipsim" run "$repo/tests/testdata/scenarios/s175_can.yaml" --deterministic --speed max --no-dds --no-status \
   --duration "$duration" --can-replay "$work/can.log" --trace "$work/trace_replay.csv" >/dev/null
 late=$(cat "$work/late")
+replay_sum=$(sha256sum "$work/trace_replay.csv" | cut -d' ' -f1)
 if cmp -s "$work/trace_vm.csv" "$work/trace_replay.csv"; then
   echo "vcan_can: replay of the recorded session is byte-identical ($(wc -l <"$work/trace_vm.csv") trace rows)"
+elif [[ $replay_sum == "$(cat "$work/trace_vm.sha256")" ]]; then
+  echo "vcan_can: replay of the recorded session is byte-identical (by the guest's sha256; the console copy was garbled:"
+  diff "$work/trace_vm.csv" "$work/trace_replay.csv" | head -6 || true
+  echo ")"
 elif [[ $late -gt 0 ]]; then
   echo "vcan_can: $late order(s) reached the VM's loop after their tick, so the replay differs there (reported, not a failure)"
 else
-  diff <(head -c 2000 "$work/trace_vm.csv") <(head -c 2000 "$work/trace_replay.csv") | head || true
+  diff "$work/trace_vm.csv" "$work/trace_replay.csv" | head -20 || true
   echo "vcan_can: FAIL: the replay's trace differs from the recorded session" >&2
   exit 1
 fi
