@@ -59,13 +59,7 @@ std::optional<std::string> CheckLength(const char* flag, const std::optional<dou
   return std::nullopt;
 }
 
-// Modified Wigley half-breadth (rt_core/panel/mesh.h), xi = 2x/L in [-1, 1], zeta = z/T in [-1, 0].
-double WigleyHalfBreadth(const panel::WigleyForm& f, double xi, double zeta) {
-  const double a = 1 - xi * xi, z2 = zeta * zeta;
-  return 0.5 * f.beam_m *
-         ((1 - z2) * a * (1 + f.c1 * xi * xi + f.c2 * xi * xi * xi * xi) +
-          f.c3 * z2 * (1 - std::pow(z2, 4)) * a * a * a * a);
-}
+using panel::WigleyHalfBreadth;
 
 // Volume, waterplane area and centre of buoyancy of the Wigley form by the midpoint rule (400 x 400).
 nlohmann::json WigleyExact(const panel::WigleyForm& f) {

@@ -117,6 +117,13 @@ std::size_t BoundarySystem::memory_bytes() const {
   return sizeof(double) * static_cast<std::size_t>(r_.size() + lu_.matrixLU().size() + op_.size() + work_.size());
 }
 
+void BoundarySystem::Substitute(const Eigen::Ref<const Eigen::MatrixXd>& w, Eigen::Ref<Eigen::MatrixXd> x) const {
+  // x = U^-1 L^-1 P w, in place in x (no temporaries: solveInPlace on the preallocated block)
+  x = lu_.permutationP() * w;
+  lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(x);
+  lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(x);
+}
+
 void BoundarySystem::SolveStep(const Eigen::Ref<const Eigen::VectorXd>& k1, const Eigen::Ref<const Eigen::VectorXd>& k2,
                                Eigen::Ref<Eigen::VectorXd> x1, Eigen::Ref<Eigen::VectorXd> x2_body) {
   if (mode_ == SolveMode::kOperator) {
@@ -129,9 +136,7 @@ void BoundarySystem::SolveStep(const Eigen::Ref<const Eigen::VectorXd>& k1, cons
   k.col(1) = k2;
   auto w = work_.rightCols(2);  // max_rhs >= 4 in this mode: see Build
   w.noalias() = r_ * k;
-  k = lu_.permutationP() * w;
-  lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(k);
-  lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(k);
+  Substitute(w, k);
   x1 = k.col(0);
   x2_body = k.col(1).head(n_body_);
 }
@@ -148,10 +153,7 @@ void BoundarySystem::Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen
   }
   auto w = work_.leftCols(m);
   w.noalias() = r_ * known;
-  // x = U^-1 L^-1 P w, in place in `unknown`
-  unknown = lu_.permutationP() * w;
-  lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(unknown);
-  lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(unknown);
+  Substitute(w, unknown);
 }
 
 }  // namespace shipsim::panel

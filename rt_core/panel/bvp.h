@@ -75,6 +75,8 @@ class BoundarySystem {
   const Eigen::PartialPivLU<Eigen::MatrixXd>& lu() const { return lu_; }
 
  private:
+  void Substitute(const Eigen::Ref<const Eigen::MatrixXd>& w, Eigen::Ref<Eigen::MatrixXd> x) const;  // kLu
+
   int n_body_ = 0, n_fs_ = 0;
   SolveMode mode_ = SolveMode::kOperator;
   Eigen::MatrixXd r_;          // R (kLu) ; emptied in kOperator mode after forming op_

@@ -591,6 +591,13 @@ Mesh MakeVerticalCylinder(double radius_m, double draft_m, int n_azimuth, int n_
   return b.Finish(n_vertical, n_azimuth, true, grid_complete);
 }
 
+double WigleyHalfBreadth(const WigleyForm& f, double xi, double zeta) {
+  const double xi2 = xi * xi, ze2 = zeta * zeta;
+  return 0.5 * f.beam_m *
+         ((1 - ze2) * (1 - xi2) * (1 + f.c1 * xi2 + f.c2 * xi2 * xi2) +
+          f.c3 * ze2 * (1 - std::pow(ze2, 4)) * std::pow(1 - xi2, 4));
+}
+
 Mesh MakeWigley(const WigleyForm& f, int n_length, int n_depth) {
   if (!(f.length_m > 0) || !(f.beam_m > 0) || !(f.draft_m > 0) || n_length < 2 || n_depth < 1) {
     throw std::invalid_argument("MakeWigley: needs positive dimensions, n_length >= 2, n_depth >= 1");
@@ -599,15 +606,12 @@ Mesh MakeWigley(const WigleyForm& f, int n_length, int n_depth) {
   std::vector<std::vector<Vector2d>> sec;
   for (int k = 0; k <= n_length; ++k) {
     const double x = -0.5 * f.length_m + f.length_m * k / n_length;
-    const double xi = 2 * x / f.length_m, xi2 = xi * xi;
+    const double xi = 2 * x / f.length_m;
     xs.push_back(x);
     std::vector<Vector2d> s;
     for (int i = 0; i <= n_depth; ++i) {
       const double z = i == 0 ? 0.0 : -f.draft_m * i / n_depth;
-      const double ze = z / f.draft_m, ze2 = ze * ze;
-      double y = 0.5 * f.beam_m *
-                 ((1 - ze2) * (1 - xi2) * (1 + f.c1 * xi2 + f.c2 * xi2 * xi2) +
-                  f.c3 * ze2 * (1 - std::pow(ze2, 4)) * std::pow(1 - xi2, 4));
+      double y = WigleyHalfBreadth(f, xi, z / f.draft_m);
       if (k == 0 || k == n_length || i == n_depth) y = 0;  // exactly on the centreline: both sides share the seam
       s.emplace_back(std::max(y, 0.0), z);
     }

@@ -69,6 +69,9 @@ struct WigleyForm {
   double c1 = 0.2, c2 = 0.0, c3 = 1.0;
 };
 Mesh MakeWigley(const WigleyForm& form, int n_length, int n_depth);
+// The half-breadth y [m] of that form at xi = 2x/L in [-1, 1], zeta = z/T in [-1, 0] (negative where a form's
+// coefficients make it so; MakeWigley clips to 0).
+double WigleyHalfBreadth(const WigleyForm& form, double xi, double zeta);
 
 // Hull offsets: sections across the ship, as in a ShipX .mgf or a table of offsets.
 struct HullOffsets {

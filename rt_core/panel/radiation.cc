@@ -21,36 +21,64 @@ FreeSurfaceSpec RadiationFreeSurface(const Mesh& /*body*/, const RadiationSettin
   return fs;
 }
 
+namespace {
+
+// Checks common to RunRadiation and RunExcitation; empty when fine.
+std::string CheckSettings(const RadiationSettings& s) {
+  if (!(s.ka > 0)) return "ka must be positive";
+  if (!(s.length_m > 0) || !(s.amplitude != 0) || !std::isfinite(s.amplitude))
+    return "the characteristic length must be positive and the amplitude finite and non-zero";
+  if (s.analysis_periods < 1 || s.analysis_periods + s.ramp_periods > s.periods)
+    return "periods must cover the ramp and the analysis window";
+  return {};
+}
+
+// One frequency's free surface and solver: the mesh sized to the wavelength, dt a fraction of the period, the
+// beach's strength proportional to omega.
+struct FrequencyRun {
+  double omega_rad_s = 0, period_s = 0;
+  FreeSurfaceSpec spec;
+  Mesh fs;
+  TimeDomainOptions options;
+  BoundarySystem::Timings timings;
+};
+
+std::expected<RankineTimeDomain, std::string> SetUp(const Mesh& body, const RadiationSettings& s,
+                                                    const ProgressFn& progress, FrequencyRun& run) {
+  run.omega_rad_s = std::sqrt(s.ka * s.g_m_s2 / s.length_m);
+  run.period_s = 2.0 * kPi / run.omega_rad_s;
+  run.spec = RadiationFreeSurface(body, s);
+  run.fs = MakeFreeSurface(body, run.spec);
+  run.options.dt_s = run.period_s / s.steps_per_period;
+  run.options.rho_kg_m3 = s.rho_kg_m3;
+  run.options.g_m_s2 = s.g_m_s2;
+  run.options.beach_nu_max_1_s = s.beach_strength * run.omega_rad_s;
+  auto system = BoundarySystem::Build(body, run.fs, s.system, progress);
+  if (!system) return std::unexpected(system.error());
+  run.timings = system->timings();
+  return RankineTimeDomain::Create(body, run.fs, std::move(*system), run.options);
+}
+
+}  // namespace
+
 std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const RadiationSettings& s,
                                                          const ProgressFn& progress) {
-  if (!(s.ka > 0)) return std::unexpected("ka must be positive");
   if (s.mode < 0 || s.mode > 5) return std::unexpected("mode must be 0..5");
-  if (!(s.length_m > 0) || !(s.amplitude != 0) || !std::isfinite(s.amplitude))
-    return std::unexpected("the characteristic length must be positive and the amplitude finite and non-zero");
-  if (s.analysis_periods < 1 || s.analysis_periods + s.ramp_periods > s.periods)
-    return std::unexpected("periods must cover the ramp and the analysis window");
+  if (auto bad = CheckSettings(s); !bad.empty()) return std::unexpected(bad);
+  FrequencyRun run;
+  auto td = SetUp(body, s, progress, run);
+  if (!td) return std::unexpected(td.error());
   RadiationResult res;
   res.ka = s.ka;
-  res.omega_rad_s = std::sqrt(s.ka * s.g_m_s2 / s.length_m);
+  res.omega_rad_s = run.omega_rad_s;
   res.wavelength_m = 2.0 * kPi * s.length_m / s.ka;
-  const double w = res.omega_rad_s, period = 2.0 * kPi / w;
-  const FreeSurfaceSpec spec = RadiationFreeSurface(body, s);
-  res.fs_outer_m = spec.outer_distance_m;
-  res.fs_panel_m = spec.max_panel_m;
-  const Mesh fs = MakeFreeSurface(body, spec);
+  res.fs_outer_m = run.spec.outer_distance_m;
+  res.fs_panel_m = run.spec.max_panel_m;
   res.n_body = body.size();
-  res.n_fs = fs.size();
-  TimeDomainOptions o;
-  o.dt_s = period / s.steps_per_period;
-  o.rho_kg_m3 = s.rho_kg_m3;
-  o.g_m_s2 = s.g_m_s2;
-  o.beach_nu_max_1_s = s.beach_strength * w;
-  res.dt_s = o.dt_s;
-  auto system = BoundarySystem::Build(body, fs, s.system, progress);
-  if (!system) return std::unexpected(system.error());
-  res.timings = system->timings();
-  auto td = RankineTimeDomain::Create(body, fs, std::move(*system), o);
-  if (!td) return std::unexpected(td.error());
+  res.n_fs = run.fs.size();
+  res.dt_s = run.options.dt_s;
+  res.timings = run.timings;
+  const double w = run.omega_rad_s, period = run.period_s;
   double volume = s.volume_m3;
   if (!(volume > 0)) volume = ComputeHydrostatics(body, s.rho_kg_m3, s.g_m_s2, 0.0).volume_m3;
   const double scale = s.rho_kg_m3 * volume * (s.mode >= 3 ? s.length_m * s.length_m : 1.0);
@@ -91,7 +119,7 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   res.fs_elevation = td->fs_elevation();
   res.fs_phi = td->fs_potential();
   res.fs_phi_z = td->fs_phi_z();
-  res.free_surface = fs;
+  res.free_surface = std::move(run.fs);
   res.added_mass_nd = res.added_mass / scale;
   res.damping_nd = res.damping / (scale * w);
   return res;
@@ -99,27 +127,16 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
 
 std::expected<ExcitationResult, std::string> RunExcitation(const Mesh& body, const RadiationSettings& s,
                                                            double direction_rad, const ProgressFn& progress) {
-  if (!(s.ka > 0)) return std::unexpected("ka must be positive");
-  if (!(s.length_m > 0) || !(s.amplitude != 0) || !std::isfinite(s.amplitude))
-    return std::unexpected("the characteristic length must be positive and the wave amplitude finite and non-zero");
-  if (s.analysis_periods < 1 || s.analysis_periods + s.ramp_periods > s.periods)
-    return std::unexpected("periods must cover the ramp and the analysis window");
+  if (auto bad = CheckSettings(s); !bad.empty()) return std::unexpected(bad);
+  FrequencyRun run;
+  auto td = SetUp(body, s, progress, run);
+  if (!td) return std::unexpected(td.error());
   ExcitationResult res;
   res.ka = s.ka;
-  res.omega_rad_s = std::sqrt(s.ka * s.g_m_s2 / s.length_m);
-  const double w = res.omega_rad_s, period = 2.0 * kPi / w;
-  const Mesh fs = MakeFreeSurface(body, RadiationFreeSurface(body, s));
+  res.omega_rad_s = run.omega_rad_s;
   res.n_body = body.size();
-  res.n_fs = fs.size();
-  TimeDomainOptions o;
-  o.dt_s = period / s.steps_per_period;
-  o.rho_kg_m3 = s.rho_kg_m3;
-  o.g_m_s2 = s.g_m_s2;
-  o.beach_nu_max_1_s = s.beach_strength * w;
-  auto system = BoundarySystem::Build(body, fs, s.system, progress);
-  if (!system) return std::unexpected(system.error());
-  auto td = RankineTimeDomain::Create(body, fs, std::move(*system), o);
-  if (!td) return std::unexpected(td.error());
+  res.n_fs = run.fs.size();
+  const double w = run.omega_rad_s, period = run.period_s;
   AiryWave wave;
   wave.amplitude_m = s.amplitude;
   wave.omega_rad_s = w;

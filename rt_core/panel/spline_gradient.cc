@@ -295,26 +295,15 @@ bool SplineGradient::ApplyParametric(const double* f, double* dfds, double* dfdt
 }
 
 bool SplineGradient::Apply(const double* f, double* dfdx, double* dfdy) noexcept {
-  if (!Solve(f, coefficients_.data())) return false;
-  constexpr double a = 1.0 / 8, b = 3.0 / 4;
-  const double* c = coefficients_.data();
+  // parametric derivatives into the outputs, then (d/dx, d/dy) = J^-T (d/ds, d/dt) in place
+  if (!ApplyParametric(f, dfdx, dfdy)) return false;
   const double* jinv = inverse_jacobian_.data();
-  for (int i = 0; i < rows_; ++i) {
-    const double* c0 = c + static_cast<size_t>(i) * n_t_;
-    const double* c1 = c0 + n_t_;
-    const double* c2 = c1 + n_t_;
-    for (int j = 0; j < cols_; ++j) {
-      const int j0 = j, j1 = TIndex(j + 1), j2 = TIndex(j + 2);
-      const double v0 = a * c0[j0] + b * c0[j1] + a * c0[j2];
-      const double v2 = a * c2[j0] + b * c2[j1] + a * c2[j2];
-      const double d0 = c0[j2] - c0[j0], d1 = c1[j2] - c1[j0], d2 = c2[j2] - c2[j0];
-      const double fs = 0.5 * (v2 - v0);
-      const double ft = 0.5 * (a * d0 + b * d1 + a * d2);
-      const size_t p = static_cast<size_t>(i) * cols_ + j;
-      const double* m = jinv + 4 * p;
-      dfdx[p] = m[0] * fs + m[2] * ft;
-      dfdy[p] = m[1] * fs + m[3] * ft;
-    }
+  const size_t n = static_cast<size_t>(rows_) * cols_;
+  for (size_t p = 0; p < n; ++p) {
+    const double fs = dfdx[p], ft = dfdy[p];
+    const double* m = jinv + 4 * p;
+    dfdx[p] = m[0] * fs + m[2] * ft;
+    dfdy[p] = m[1] * fs + m[3] * ft;
   }
   return true;
 }

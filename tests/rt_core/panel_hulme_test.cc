@@ -28,6 +28,13 @@ void PrintTo(const Case& c, std::ostream* os) {
       << c.b_source << ")";
 }
 
+std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_ka%03d", info.param.mode == 2 ? "heave" : "surge",
+                static_cast<int>(std::lround(info.param.ka * 100)));
+  return std::string(name);
+}
+
 // Hulme (1982) Table 1 (heave) and Table 2 (surge); one surge damping from HAMS where the table is cut.
 constexpr Case kCases[] = {
     {2, 0.3, 0.7157, 0.3254, "Hulme"}, {2, 0.5, 0.5861, 0.3391, "Hulme"}, {2, 0.7, 0.4999, 0.3098, "Hulme"},
@@ -56,12 +63,7 @@ TEST_P(HulmeTest, WithinFivePercent) {
   EXPECT_NEAR(r->damping_nd, c.b_nd, 0.05 * c.b_nd);
 }
 
-INSTANTIATE_TEST_SUITE_P(Hemisphere, HulmeTest, ::testing::ValuesIn(kCases), [](const auto& info) {
-  char name[64];
-  std::snprintf(name, sizeof name, "%s_ka%03d", info.param.mode == 2 ? "heave" : "surge",
-                static_cast<int>(std::lround(info.param.ka * 100)));
-  return std::string(name);
-});
+INSTANTIATE_TEST_SUITE_P(Hemisphere, HulmeTest, ::testing::ValuesIn(kCases), CaseName);
 
 }  // namespace
 }  // namespace shipsim::panel
@@ -101,12 +103,7 @@ constexpr Case kHaskindCases[] = {
     {0, 0.5, 0, 0.0987, "Hulme"}, {0, 1.0, 0, 0.3535, "Hulme"},
 };
 
-INSTANTIATE_TEST_SUITE_P(Hemisphere, HaskindTest, ::testing::ValuesIn(kHaskindCases), [](const auto& info) {
-  char name[64];
-  std::snprintf(name, sizeof name, "%s_ka%03d", info.param.mode == 2 ? "heave" : "surge",
-                static_cast<int>(std::lround(info.param.ka * 100)));
-  return std::string(name);
-});
+INSTANTIATE_TEST_SUITE_P(Hemisphere, HaskindTest, ::testing::ValuesIn(kHaskindCases), CaseName);
 
 }  // namespace
 }  // namespace shipsim::panel
