@@ -1,0 +1,166 @@
+#include "rt_core/det_math.h"
+
+#include <cmath>
+#include <limits>
+
+// This file must be compiled with -ffp-contract=off (rt_core/CMakeLists.txt): a fused multiply-add changes the bits.
+
+namespace shipsim::dmath {
+namespace {
+
+// pi/2 in three parts, the first two with 33 significant bits so that k * part is exact for |k| < 2^20
+// (Cody & Waite 1980); the constants were split from 110 decimal digits of pi.
+constexpr double kPio2_1 = 0x1.921fb544p+0;
+constexpr double kPio2_2 = 0x1.0b4611a6p-34;
+constexpr double kPio2_3 = 0x1.3198a2e037073p-69;
+constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+constexpr double kTwoPi = 0x1.921fb54442d18p+2;
+constexpr double kReductionLimit = 0x1p19 * 1.5707963267948966;  // |k| <= 2^19 below this
+
+constexpr double kPio4Hi = 0x1.921fb54442d18p-1, kPio4Lo = 0x1.1a62633145c07p-55;
+constexpr double kPio2Hi = 0x1.921fb54442d18p+0, kPio2Lo = 0x1.1a62633145c07p-54;
+constexpr double kPiHi = 0x1.921fb54442d18p+1, kPiLo = 0x1.1a62633145c07p-53;
+// tan(pi/8) rounded to double, and atan of that double in two parts (not pi/8 itself: the double is not tan(pi/8))
+constexpr double kTanPi8 = 0x1.a827999fcef32p-2;
+constexpr double kAtanTanPi8Hi = 0x1.921fb54442d18p-2, kAtanTanPi8Lo = 0x1.c398861b78b55p-59;
+constexpr double kTanPi16 = 0.198912367379658, kTan3Pi16 = 0.6681786379192989;
+
+// ln 2 with 40 significant bits (k * kLn2Hi exact for |k| < 2^13) and the rest
+constexpr double kLn2Hi = 0x1.62e42fefa4p-1, kLn2Lo = -0x1.8432a1b0e2634p-43;
+constexpr double kInvLn2 = 0x1.71547652b82fep+0;
+constexpr double kExpOverflow = 709.782712893384;     // ln(DBL_MAX)
+constexpr double kExpUnderflow = -745.1332191019412;  // below: rounds to +0
+
+// Taylor coefficients, correctly rounded: (-1)^n / (2n+1)! for sin, (-1)^n / (2n)! for cos, 1/n! for exp,
+// (-1)^n / (2n+1) for atan. The truncation errors on the reduced ranges are below 1e-19 relative.
+constexpr double kS[] = {-0.16666666666666666,     0.008333333333333333,   -0.0001984126984126984,
+                         2.7557319223985893e-06,   -2.505210838544172e-08, 1.6059043836821613e-10,
+                         -7.647163731819816e-13,   2.8114572543455206e-15};
+constexpr double kC[] = {0.041666666666666664,   -0.001388888888888889,  2.48015873015873e-05,
+                         -2.755731922398589e-07, 2.08767569878681e-09,   -1.1470745597729725e-11,
+                         4.779477332387385e-14,  -1.5619206968586225e-16};
+constexpr double kE[] = {0.5,                    0.16666666666666666,  0.041666666666666664,  0.008333333333333333,
+                         0.001388888888888889,   0.0001984126984126984, 2.48015873015873e-05, 2.7557319223985893e-06,
+                         2.755731922398589e-07,  2.505210838544172e-08, 2.08767569878681e-09, 1.6059043836821613e-10};
+constexpr double kA[] = {-0.3333333333333333,  0.2,   -0.14285714285714285, 0.1111111111111111,
+                         -0.09090909090909091, 0.07692307692307693, -0.06666666666666667, 0.058823529411764705,
+                         -0.05263157894736842, 0.047619047619047616, -0.043478260869565216, 0.04};
+
+template <size_t N>
+double Horner(const double (&c)[N], double z) {
+  double p = c[N - 1];
+  for (size_t i = N - 1; i-- > 0;) p = c[i] + z * p;
+  return p;
+}
+
+// |r| <= pi/4 (a little more after rounding)
+double SinKernel(double r) {
+  const double z = r * r;
+  return r + r * z * Horner(kS, z);
+}
+double CosKernel(double r) {
+  const double z = r * r;
+  const double h = 0.5 * z, w = 1.0 - h;
+  // (1 - w) - h recovers the rounding error of w
+  return w + (((1.0 - w) - h) + z * z * Horner(kC, z));
+}
+
+// x = k pi/2 + r; returns k mod 4
+int Reduce(double x, double* r) {
+  if (std::fabs(x) >= kReductionLimit) x = std::fmod(x, kTwoPi);  // exact; loses only the phase error of kTwoPi
+  const double k = std::floor(x * kTwoOverPi + 0.5);
+  *r = ((x - k * kPio2_1) - k * kPio2_2) - k * kPio2_3;
+  const long n = static_cast<long>(k);
+  return static_cast<int>(n & 3);
+}
+
+// atan(t) for 0 <= t <= 1
+double Atan01(double t) {
+  auto series = [](double u) { return u + u * (u * u) * Horner(kA, u * u); };
+  if (t <= kTanPi16) return series(t);
+  if (t <= kTan3Pi16) return kAtanTanPi8Hi + (kAtanTanPi8Lo + series((t - kTanPi8) / (1.0 + t * kTanPi8)));
+  return kPio4Hi + (kPio4Lo + series((t - 1.0) / (t + 1.0)));
+}
+
+}  // namespace
+
+void SinCos(double x, double* sin_out, double* cos_out) noexcept {
+  if (!std::isfinite(x)) {
+    *sin_out = *cos_out = x - x;  // NaN
+    return;
+  }
+  if (std::fabs(x) < 0x1p-27) {  // sin x = x and cos x = 1 to within half an ulp
+    *sin_out = x;
+    *cos_out = 1.0;
+    return;
+  }
+  double r;
+  const int q = Reduce(x, &r);
+  const double s = SinKernel(r), c = CosKernel(r);
+  switch (q) {
+    case 0: *sin_out = s, *cos_out = c; break;
+    case 1: *sin_out = c, *cos_out = -s; break;
+    case 2: *sin_out = -s, *cos_out = -c; break;
+    default: *sin_out = -c, *cos_out = s; break;
+  }
+}
+
+double Sin(double x) noexcept {
+  if (!std::isfinite(x)) return x - x;
+  if (std::fabs(x) < 0x1p-27) return x;
+  double r;
+  switch (Reduce(x, &r)) {
+    case 0: return SinKernel(r);
+    case 1: return CosKernel(r);
+    case 2: return -SinKernel(r);
+    default: return -CosKernel(r);
+  }
+}
+
+double Cos(double x) noexcept {
+  if (!std::isfinite(x)) return x - x;
+  if (std::fabs(x) < 0x1p-27) return 1.0;
+  double r;
+  switch (Reduce(x, &r)) {
+    case 0: return CosKernel(r);
+    case 1: return -SinKernel(r);
+    case 2: return -CosKernel(r);
+    default: return SinKernel(r);
+  }
+}
+
+double Exp(double x) noexcept {
+  if (std::isnan(x)) return x + x;
+  if (x > kExpOverflow) return std::numeric_limits<double>::infinity();
+  if (x < kExpUnderflow) return 0.0;
+  if (std::fabs(x) < 0x1p-54) return 1.0 + x;
+  const double k = std::floor(x * kInvLn2 + 0.5);
+  const double r = (x - k * kLn2Hi) - k * kLn2Lo;  // |r| <= ln2/2 (a little more after rounding)
+  const double p = r + r * r * Horner(kE, r);       // exp(r) - 1
+  return std::ldexp(1.0 + p, static_cast<int>(k));
+}
+
+double Atan2(double y, double x) noexcept {
+  if (std::isnan(x) || std::isnan(y)) return x + y;
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  double a;
+  if (ay == 0.0) {
+    a = std::signbit(x) ? kPiHi : 0.0;  // atan2(±0, -0 or x < 0) = ±pi, atan2(±0, +0 or x > 0) = ±0
+  } else if (ax == 0.0) {
+    a = kPio2Hi;
+  } else if (std::isinf(ax) && std::isinf(ay)) {
+    a = std::signbit(x) ? 3.0 * kPio4Hi : kPio4Hi;
+  } else if (std::isinf(ax)) {
+    a = std::signbit(x) ? kPiHi : 0.0;
+  } else if (std::isinf(ay)) {
+    a = kPio2Hi;
+  } else {
+    const bool swap = ay > ax;
+    a = swap ? Atan01(ax / ay) : Atan01(ay / ax);
+    if (swap) a = (kPio2Hi - a) + kPio2Lo;
+    if (std::signbit(x)) a = (kPiHi - a) + kPiLo;
+  }
+  return std::copysign(a, y);
+}
+
+}  // namespace shipsim::dmath

@@ -1,0 +1,36 @@
+#pragma once
+// Elementary functions that return the same bits on every IEEE-754 machine.
+//
+// glibc picks its sin, cos, exp, pow and atan2 at load time by the CPU (FMA/AVX2 variants on newer x86-64, SSE2
+// on older ones and in a qemu TCG guest); the variants differ in the last bit for about 1 argument in 1,400
+// (measured on this machine with GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA). One such bit in the heading or the
+// drift angle is enough to make a trajectory recorded on one machine (a HIL rig, the qemu VM of tests/vcan) differ
+// from its replay on another. Everything whose result feeds the simulated state uses these instead of <cmath>.
+//
+// The functions are plain polynomial evaluations after Cody–Waite argument reduction, in this file's translation
+// unit compiled with -ffp-contract=off, so the operations and their order are fixed: only +, -, *, /, sqrt,
+// floor, fmod and ldexp, which IEEE 754 defines exactly. Accuracy against a long-double reference
+// (tests/rt_core/det_math_test.cc): sin and cos within 1.5 ulp for |x| <= 1,000 rad and 2.5 ulp to 800,000 rad,
+// exp within 1 ulp, atan2 within 2 ulp; special values (NaN, ±inf, ±0) as C's Annex F.
+//
+// Changing a coefficient or the evaluation order changes the bits of every trajectory: recorded sessions then no
+// longer replay bit-identical against the new build. The test pins a checksum of the outputs for that reason.
+namespace shipsim::dmath {
+
+double Sin(double x) noexcept;
+double Cos(double x) noexcept;
+void SinCos(double x, double* sin_out, double* cos_out) noexcept;
+double Exp(double x) noexcept;
+double Atan2(double y, double x) noexcept;
+
+// x^n by repeated squaring (n >= 0): exact operations in a fixed order
+constexpr double IntPow(double x, int n) noexcept {
+  double result = 1.0, base = x;
+  for (unsigned k = static_cast<unsigned>(n < 0 ? -n : n); k != 0; k >>= 1) {
+    if (k & 1u) result *= base;
+    base *= base;
+  }
+  return n < 0 ? 1.0 / result : result;
+}
+
+}  // namespace shipsim::dmath
