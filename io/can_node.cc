@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "io/candump_log.h"
+#include "rt_core/det_math.h"
 #include "rt_core/geodesy.h"
 #include "rt_core/kinematics.h"
 
@@ -68,7 +69,7 @@ SensorValues SensorValuesFromRecord(const TickRecord& r, const CanConfig& cfg) {
   v.rudder_order_valid = true;
   v.engine_rpm = std::abs(r.rps) * 60.0;
   v.heading_rad = WrapTwoPi(r.psi_rad);
-  v.rate_of_turn_radps = r.r_radps * std::cos(r.phi_rad);  // psi_dot
+  v.rate_of_turn_radps = r.r_radps * dmath::Cos(r.phi_rad);  // psi_dot
   v.yaw_rad = std::remainder(r.psi_rad, kTwoPi);
   v.pitch_rad = 0;  // 4-DOF maneuvering: no pitch yet
   v.roll_rad = r.phi_rad;

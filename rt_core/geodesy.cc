@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rt_core/det_math.h"
+
 namespace shipsim {
 namespace {
 constexpr double kE2 = kWgs84F * (2 - kWgs84F);  // first eccentricity squared
@@ -16,18 +18,18 @@ double WrapLon(double lon) noexcept {
   return r - 180.0;
 }
 double EastScale(double lat_deg) noexcept {  // metres per radian of longitude
-  return PrimeVerticalRadius(lat_deg) * std::max(std::cos(lat_deg * kDegToRad), kMinCosLat);
+  return PrimeVerticalRadius(lat_deg) * std::max(dmath::Cos(lat_deg * kDegToRad), kMinCosLat);
 }
 }  // namespace
 
 double MeridianRadius(double lat_deg) noexcept {
-  const double s = std::sin(lat_deg * kDegToRad);
+  const double s = dmath::Sin(lat_deg * kDegToRad);
   const double w = 1 - kE2 * s * s;
   return kWgs84A * (1 - kE2) / (w * std::sqrt(w));
 }
 
 double PrimeVerticalRadius(double lat_deg) noexcept {
-  const double s = std::sin(lat_deg * kDegToRad);
+  const double s = dmath::Sin(lat_deg * kDegToRad);
   return kWgs84A / std::sqrt(1 - kE2 * s * s);
 }
 

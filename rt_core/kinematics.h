@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rt_core/det_math.h"
+
 namespace shipsim {
 
 // An angle in [0, 2 pi).
@@ -23,9 +25,11 @@ struct GroundTrack {
 // of the heeled body axes (the same kinematics as Step(): x_dot = u cos psi - v sin psi cos phi, ...). Calm water,
 // no current.
 inline GroundTrack GroundTrackFrom(double u_mps, double v_mps, double psi_rad, double phi_rad) noexcept {
-  const double cpsi = std::cos(psi_rad), spsi = std::sin(psi_rad), cphi = std::cos(phi_rad);
+  double spsi, cpsi;
+  dmath::SinCos(psi_rad, &spsi, &cpsi);
+  const double cphi = dmath::Cos(phi_rad);
   const double xd = u_mps * cpsi - v_mps * spsi * cphi, yd = u_mps * spsi + v_mps * cpsi * cphi;
-  return {WrapTwoPi(std::atan2(yd, xd)), std::hypot(xd, yd)};
+  return {WrapTwoPi(dmath::Atan2(yd, xd)), std::hypot(xd, yd)};
 }
 
 }  // namespace shipsim

@@ -6,6 +6,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "rt_core/det_math.h"
+
 namespace shipsim {
 namespace {
 
@@ -48,7 +50,7 @@ Matrix4d SonNomotoMassMatrix(const ShipParams& p, const SonNomotoHull& h) {
   const int a[4] = {0, 0, 1, 1};
   Matrix4d M;
   for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) M(i, j) = Mp(i, j) * 0.5 * p.env.rho_kgpm3 * std::pow(L, 3 + a[i] + a[j]);
+    for (int j = 0; j < 4; ++j) M(i, j) = Mp(i, j) * 0.5 * p.env.rho_kgpm3 * dmath::IntPow(L, 3 + a[i] + a[j]);
   }
   return M;
 }
@@ -81,7 +83,7 @@ std::expected<ShipModel, std::string> BuildShipModel(const ShipParams& params) {
     model.mass_matrix = SonNomotoMassMatrix(params, sn);
     model.has_roll = true;
     // the model's prime mass must describe the same ship as the particulars
-    const double m_dim = sn.m * 0.5 * params.env.rho_kgpm3 * std::pow(pt.lpp_m, 3);
+    const double m_dim = sn.m * 0.5 * params.env.rho_kgpm3 * dmath::IntPow(pt.lpp_m, 3);
     const double rel = std::abs(m_dim - pt.mass_kg) / pt.mass_kg;
     if (rel > 0.01) {
       char buf[200];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rt_core/det_math.h"
 #include "rt_core/forces/mmg.h"
 #include "rt_core/forces/son_nomoto.h"
 
@@ -18,7 +19,9 @@ Vector8d Derivative(const ShipModel& model, const Vector8d& s, double rudder_rad
   const Vector4d tau = ComputeForces(model, k, rudder_rad, rps, wave, breakdown);
   Vector4d nu_dot = model.mass_matrix_inv * tau;
   if (!model.has_roll) nu_dot[kRoll] = 0;
-  const double cpsi = std::cos(s[6]), spsi = std::sin(s[6]), cphi = std::cos(s[7]);
+  double spsi, cpsi;
+  dmath::SinCos(s[6], &spsi, &cpsi);
+  const double cphi = dmath::Cos(s[7]);
   Vector8d ds;
   ds << nu_dot, s[0] * cpsi - s[1] * spsi * cphi, s[0] * spsi + s[1] * cpsi * cphi, s[3] * cphi, s[2];
   return ds;
@@ -63,7 +66,7 @@ double AdvanceShaft(const Engine& engine, double rps, double order_rps, double d
     tc = engine.inverse_rps_coefficient / std::abs(rps);
   }
   if (tc <= 0) return target;
-  return target + (rps - target) * std::exp(-dt_s / tc);
+  return target + (rps - target) * dmath::Exp(-dt_s / tc);
 }
 
 StepStatus Step(const ShipModel& model, const StepInput& in, double dt_s, ShipState* st) noexcept {

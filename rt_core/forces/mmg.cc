@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rt_core/det_math.h"
+
 namespace shipsim {
 
 void MmgForces(const ShipModel& model, const MmgHull& h, const Kinematics& k, double rudder_rad, double rps,
@@ -19,7 +21,7 @@ void MmgForces(const ShipModel& model, const MmgHull& h, const Kinematics& k, do
   const double U = std::max(std::sqrt(u * u + v * v), kMmgMinSpeedMps);
   const double vp = v / U;           // v'
   const double rp = r * L / U;       // r'
-  const double beta = std::atan2(-v, u);  // drift angle at midship, + when the ship drifts to port
+  const double beta = dmath::Atan2(-v, u);  // drift angle at midship, + when the ship drifts to port
   const double q = 0.5 * rho * L * d * U * U;  // force scale
 
   // hull (Yasukawa & Yoshimura 2015, eqs. 9-11)
@@ -36,7 +38,7 @@ void MmgForces(const ShipModel& model, const MmgHull& h, const Kinematics& k, do
   double w_p;
   if (h.wake_model == MmgHull::WakeModel::kYasukawa2015) {
     const double c2 = beta_p > 0 ? h.wake_c2_pos : h.wake_c2_neg;
-    w_p = 1.0 - (1.0 - h.w_p0) * (1.0 + (1.0 - std::exp(-h.wake_c1 * std::abs(beta_p))) * (c2 - 1.0));
+    w_p = 1.0 - (1.0 - h.w_p0) * (1.0 + (1.0 - dmath::Exp(-h.wake_c1 * std::abs(beta_p))) * (c2 - 1.0));
   } else {
     const double a = vp + h.x_p_nd * rp;
     w_p = h.w_p0 - h.wake_tau * a * a;
@@ -68,7 +70,8 @@ void MmgForces(const ShipModel& model, const MmgHull& h, const Kinematics& k, do
   const double gamma_r = beta_r < 0 ? h.gamma_r_neg : h.gamma_r_pos;
   const double v_r = U * gamma_r * beta_r;
   // alpha_R = delta - atan(v_R/u_R); U_R^2 sin(alpha_R) = U_R (u_R sin(delta) - v_R cos(delta)), no atan needed
-  const double cd = std::cos(rudder_rad), sd = std::sin(rudder_rad);
+  double sd, cd;
+  dmath::SinCos(rudder_rad, &sd, &cd);
   const double u_r2 = u_r * u_r + v_r * v_r;
   const double u_r_abs = std::sqrt(u_r2);
   const double f_n = 0.5 * rho * h.rudder_area_m2 * h.f_alpha * u_r_abs * (u_r * sd - v_r * cd);
@@ -79,7 +82,7 @@ void MmgForces(const ShipModel& model, const MmgHull& h, const Kinematics& k, do
   // roll extension: lateral forces act at their vertical levers; linear damping; restoring from GM
   double k_h = 0, k_r = 0;
   if (h.has_roll) {
-    k_h = -h.z_h_m * y_h - model.roll_damping_Nms * k.p_radps - model.weight_N * pt.gm_m * std::sin(k.phi_rad);
+    k_h = -h.z_h_m * y_h - model.roll_damping_Nms * k.p_radps - model.weight_N * pt.gm_m * dmath::Sin(k.phi_rad);
     k_r = -h.z_r_m * y_r;
   }
 
@@ -90,7 +93,7 @@ void MmgForces(const ShipModel& model, const MmgHull& h, const Kinematics& k, do
   out->advance_ratio = j;
   out->wake_fraction = w_p;
   out->rudder_inflow_mps = u_r_abs;
-  out->rudder_angle_of_attack_rad = details ? rudder_rad - std::atan2(v_r, u_r) : 0.0;
+  out->rudder_angle_of_attack_rad = details ? rudder_rad - dmath::Atan2(v_r, u_r) : 0.0;
   out->rudder_normal_force_N = f_n;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rt_core/det_math.h"
+
 namespace shipsim {
 namespace {
 
@@ -30,7 +32,7 @@ Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& h, const K
   const double n = rps;  // rev/s, dimensional in J and T as in container.m
 
   const double v_r = h.gamma * v + h.c_rr * r + h.c_rrrr * r * r * r + h.c_rrrv * r * r * v;
-  const double front = h.inflow_fix_2022 ? u : std::cos(v);
+  const double front = h.inflow_fix_2022 ? u : dmath::Cos(v);
   const double u_p = front * ((1.0 - h.w_p) + h.tau * ((v + h.x_p * r) * (v + h.x_p * r) + h.c_pv * v + h.c_pr * r));
   const double D = h.prop_diameter_m;
   double j = 0, k_t = 0, t_nd = 0;
@@ -45,7 +47,8 @@ Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& h, const K
     t_nd = 2.0 * rho * D * D * D * D / (U * U * L * L * rho) * k_t * n * std::abs(n);
   }
   // alpha_R = delta + atan(v_R/u_R); U_R^2 sin(alpha_R) = U_R (u_R sin(delta) + v_R cos(delta)), no atan needed
-  const double sd = std::sin(delta), cd = std::cos(delta);
+  double sd, cd;
+  dmath::SinCos(delta, &sd, &cd);
   const double u_r_abs = std::sqrt(u_r * u_r + v_r * v_r);
   const double lam = h.rudder_aspect_ratio;
   const double f_n = -((6.13 * lam) / (lam + 2.25)) * (h.rudder_area_m2 / (L * L)) * u_r_abs * (u_r * sd + v_r * cd);
@@ -76,7 +79,7 @@ Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& h, const K
   out->advance_ratio = j;
   out->wake_fraction = h.w_p;
   out->rudder_inflow_mps = u_r_abs * U;
-  out->rudder_angle_of_attack_rad = details ? delta + std::atan2(v_r, u_r) : 0.0;
+  out->rudder_angle_of_attack_rad = details ? delta + dmath::Atan2(v_r, u_r) : 0.0;
   out->rudder_normal_force_N = f_n * fq;
   return cor.cwiseProduct(scale);
 }

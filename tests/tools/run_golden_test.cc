@@ -1,8 +1,9 @@
 // The deterministic mode end to end, through RunSession (what `shipsim run --deterministic` calls): the trace of
 // a 600 s S-175 scenario with a rudder script and a seakeeping worker hashes to a fixed value; the same value over
 // 5 repeated runs and with the worker's results delayed by a random 0-20 ms (--worker-jitter-ms 20).
-// The golden value holds for this platform (x86-64, g++ 12, glibc 2.36 libm, -std=c++23 without FP contraction);
-// a different libm may round a transcendental differently and would need a new value, stated in the commit.
+// The state's transcendentals come from rt_core/det_math.h, not glibc, so the value is the same on every x86-64
+// whatever libm variant glibc dispatches to (checked by tools_det_math_dispatch); another compiler or FP contraction
+// switched on would need a new value, stated in the commit. (Changed with det_math: 0x9fbbb5f85a5e54ba before.)
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -18,7 +19,7 @@
 namespace shipsim {
 namespace {
 
-constexpr uint64_t kGoldenTraceHash = 0x9fbbb5f85a5e54baull;  // FNV-1a 64 of the trace file
+constexpr uint64_t kGoldenTraceHash = 0x8aa6245f965b423eull;  // FNV-1a 64 of the trace file
 
 uint64_t Fnv1a(const std::string& bytes) {
   uint64_t h = 0xcbf29ce484222325ull;

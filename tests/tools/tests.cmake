@@ -8,3 +8,6 @@ set_tests_properties(tools_dds_cli PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIM
 # issue #6: `shipsim panel mesh`, its VTK and PNG output
 shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS shipsim_tools_lib)
 add_test(NAME tools_panel_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+# trajectories independent of glibc's CPU dispatch (rt_core/det_math.h): every scenario with FMA/AVX2 variants off
+add_test(NAME tools_det_math_dispatch COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/det_math_dispatch_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_det_math_dispatch PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
