@@ -3,7 +3,8 @@
 # can-utils' cansend gives rudder orders as a helm at source 0x23 would (PGN 127245), `shipsim helm` gives a
 # telegraph order, candump records the bus. The host checks that the rudder feedback (127245 from 0x40), the heading
 # (127250) and the engine speed (127488) respond as commanded, that every order was accepted, and then replays the
-# VM's CAN log deterministically and compares the traces byte for byte (a recorded HIL session reproduces).
+# VM's CAN log deterministically and compares the traces byte for byte (a recorded HIL session reproduces on another
+# CPU: the guest's emulated CPU has no FMA, so glibc's libm would round differently there; rt_core/det_math.h).
 # Usage: tests/vcan/shipsim_can_vm_test.sh BUILD_DIR REPO_DIR
 set -euo pipefail
 (($# == 2)) || { echo "usage: $0 BUILD_DIR REPO_DIR" >&2; exit 2; }
@@ -122,7 +123,12 @@ elif [[ $replay_sum == "$(cat "$work/trace_vm.sha256")" ]]; then
 elif [[ $late -gt 0 ]]; then
   echo "vcan_can: $late order(s) reached the VM's loop after their tick, so the replay differs there (reported, not a failure)"
 else
-  diff "$work/trace_vm.csv" "$work/trace_replay.csv" | head -20 || true
+  # both sides of the first differences, and how many rows differ in all
+  diff "$work/trace_vm.csv" "$work/trace_replay.csv" >"$work/diff.txt" || true
+  echo "rows that differ: $(grep -c '^<' "$work/diff.txt") of $(wc -l <"$work/trace_vm.csv"), in $(grep -c '^[0-9]' "$work/diff.txt") hunk(s)"
+  grep '^[0-9]' "$work/diff.txt" | head -5
+  echo "VM:"; grep '^<' "$work/diff.txt" | head -4
+  echo "replay:"; grep '^>' "$work/diff.txt" | head -4
   echo "vcan_can: FAIL: the replay's trace differs from the recorded session" >&2
   exit 1
 fi
