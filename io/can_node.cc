@@ -79,7 +79,7 @@ SensorValues SensorValuesFromRecord(const TickRecord& r, const CanConfig& cfg) {
   const GroundTrack g = GroundTrackFrom(r.u_mps, r.v_mps, r.psi_rad, r.phi_rad);
   v.cog_rad = g.cog_rad;
   v.sog_mps = g.sog_mps;
-  v.stw_mps = std::hypot(r.u_mps, r.v_mps);  // calm water, no current: through the water = over ground
+  v.stw_mps = std::sqrt(r.u_mps * r.u_mps + r.v_mps * r.v_mps);  // calm water, no current: STW = SOG
   return v;
 }
 

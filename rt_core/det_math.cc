@@ -4,6 +4,9 @@
 #include <limits>
 
 // This file must be compiled with -ffp-contract=off (rt_core/CMakeLists.txt): a fused multiply-add changes the bits.
+#ifdef __FAST_MATH__
+#error "det_math.cc needs IEEE semantics: do not build it with -ffast-math"
+#endif
 
 namespace shipsim::dmath {
 namespace {
@@ -14,8 +17,13 @@ constexpr double kPio2_1 = 0x1.921fb544p+0;
 constexpr double kPio2_2 = 0x1.0b4611a6p-34;
 constexpr double kPio2_3 = 0x1.3198a2e037073p-69;
 constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
-constexpr double kTwoPi = 0x1.921fb54442d18p+2;
 constexpr double kReductionLimit = 0x1p19 * 1.5707963267948966;  // |k| <= 2^19 below this
+// beyond: pi/2 in four 24-bit parts and a fifth, k * part exact for |k| < 2^29
+constexpr double kPio2L1 = 0x1.921fb6p+0, kPio2L2 = -0x1.777a5cp-25, kPio2L3 = -0x1.ee59dap-50;
+constexpr double kPio2L4 = 0x1.98a2ep-77, kPio2L5 = 0x1.b839a252049c1p-104;
+constexpr double kLongReductionLimit = 0x1p29 * 1.5707963267948966;  // 843,314,856 rad
+// beyond that (134 million turns): x mod (2 pi rounded to double), an absolute error up to 4e-17 |x|
+constexpr double kTwoPi = 0x1.921fb54442d18p+2;
 
 constexpr double kPio4Hi = 0x1.921fb54442d18p-1, kPio4Lo = 0x1.1a62633145c07p-55;
 constexpr double kPio2Hi = 0x1.921fb54442d18p+0, kPio2Lo = 0x1.1a62633145c07p-54;
@@ -67,14 +75,19 @@ double CosKernel(double r) {
 
 // x = k pi/2 + r; returns k mod 4
 int Reduce(double x, double* r) {
-  if (std::fabs(x) >= kReductionLimit) x = std::fmod(x, kTwoPi);  // exact; loses only the phase error of kTwoPi
+  if (std::fabs(x) >= kLongReductionLimit) x = std::fmod(x, kTwoPi);  // fmod is exact; kTwoPi is not 2 pi
   const double k = std::floor(x * kTwoOverPi + 0.5);
-  *r = ((x - k * kPio2_1) - k * kPio2_2) - k * kPio2_3;
+  if (std::fabs(x) < kReductionLimit) {
+    *r = ((x - k * kPio2_1) - k * kPio2_2) - k * kPio2_3;
+  } else {
+    *r = ((((x - k * kPio2L1) - k * kPio2L2) - k * kPio2L3) - k * kPio2L4) - k * kPio2L5;
+  }
   const long n = static_cast<long>(k);
   return static_cast<int>(n & 3);
 }
 
-// atan(t) for 0 <= t <= 1
+// atan(t) for 0 <= t <= 1. (Forming the reduced arguments from the numerator and denominator instead of the rounded
+// quotient was tried: no better, 2.5 ulp at worst.)
 double Atan01(double t) {
   auto series = [](double u) { return u + u * (u * u) * Horner(kA, u * u); };
   if (t <= kTanPi16) return series(t);

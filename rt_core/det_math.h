@@ -10,11 +10,14 @@
 // The functions are plain polynomial evaluations after Cody–Waite argument reduction, in this file's translation
 // unit compiled with -ffp-contract=off, so the operations and their order are fixed: only +, -, *, /, sqrt,
 // floor, fmod and ldexp, which IEEE 754 defines exactly. Accuracy against a long-double reference
-// (tests/rt_core/det_math_test.cc): sin and cos within 1.5 ulp for |x| <= 1,000 rad and 2.5 ulp to 800,000 rad,
-// exp within 1 ulp, atan2 within 2 ulp; special values (NaN, ±inf, ±0) as C's Annex F.
+// (tests/rt_core/det_math_test.cc): sin and cos within 1.6 ulp for |x| <= 1,000 rad and 2.5 ulp to 2^29 pi/2
+// (843 million rad; beyond, an absolute error up to 4e-17 |x|), exp within 1 ulp, atan2 within 2.5 ulp; special
+// values (NaN, ±inf, ±0) as C's Annex F.
 //
 // Changing a coefficient or the evaluation order changes the bits of every trajectory: recorded sessions then no
 // longer replay bit-identical against the new build. The test pins a checksum of the outputs for that reason.
+#include <limits>
+
 namespace shipsim::dmath {
 
 double Sin(double x) noexcept;
@@ -23,14 +26,15 @@ void SinCos(double x, double* sin_out, double* cos_out) noexcept;
 double Exp(double x) noexcept;
 double Atan2(double y, double x) noexcept;
 
-// x^n by repeated squaring (n >= 0): exact operations in a fixed order
+// x^n by repeated squaring, n >= 0 (NaN for n < 0): multiplications only, in a fixed order
 constexpr double IntPow(double x, int n) noexcept {
+  if (n < 0) return std::numeric_limits<double>::quiet_NaN();
   double result = 1.0, base = x;
-  for (unsigned k = static_cast<unsigned>(n < 0 ? -n : n); k != 0; k >>= 1) {
+  for (unsigned k = static_cast<unsigned>(n); k != 0; k >>= 1) {
     if (k & 1u) result *= base;
     base *= base;
   }
-  return n < 0 ? 1.0 / result : result;
+  return result;
 }
 
 }  // namespace shipsim::dmath

@@ -29,7 +29,7 @@ inline GroundTrack GroundTrackFrom(double u_mps, double v_mps, double psi_rad, d
   dmath::SinCos(psi_rad, &spsi, &cpsi);
   const double cphi = dmath::Cos(phi_rad);
   const double xd = u_mps * cpsi - v_mps * spsi * cphi, yd = u_mps * spsi + v_mps * cpsi * cphi;
-  return {WrapTwoPi(dmath::Atan2(yd, xd)), std::hypot(xd, yd)};
+  return {WrapTwoPi(dmath::Atan2(yd, xd)), std::sqrt(xd * xd + yd * yd)};  // not hypot: glibc's changed in 2.35
 }
 
 }  // namespace shipsim

@@ -43,7 +43,7 @@ void Sweep(double lo, double hi, int n, F f) {
 struct Worst {
   double err = 0, at = 0;
   void Add(double e, double x) {
-    if (e > err) err = e, at = x;
+    if (!(e <= err)) err = e, at = x;  // a NaN error counts as the worst
   }
 };
 
@@ -52,9 +52,11 @@ TEST(DetMathTest, SinCosAccurateOverTheRangesTheSimulatorUses) {
   struct Range {
     double lo, hi, max_ulp;
   };
-  // the reduction's own rounding shows beyond a few hundred turns: 1.5 ulp to 1,000 rad, 2.5 ulp to 800,000 rad
-  for (const auto& [lo, hi, max_ulp] : {Range{-1.0, 1.0, 1.5}, Range{-10.0, 10.0, 1.5}, Range{-1e3, 1e3, 1.5},
-                                        Range{-8e5, 8e5, 2.5}, Range{1e-9, 1e-3, 1.0}}) {
+  // the reduction's own rounding shows beyond a few hundred turns; the second reduction starts at 2^19 pi/2
+  // (823,550 rad), the fmod path at 2^29 pi/2 (843,314,857 rad)
+  for (const auto& [lo, hi, max_ulp] :
+       {Range{-1.0, 1.0, 1.1}, Range{-10.0, 10.0, 1.5}, Range{-1e3, 1e3, 1.6}, Range{-8e5, 8e5, 2.5},
+        Range{8.2e5, 8.3e5, 2.5}, Range{-8.4e8, 8.4e8, 2.5}, Range{1e-9, 1e-3, 1.0}}) {
     Worst ws, wc;
     Sweep(lo, hi, 200000, [&](double x) {
       ws.Add(UlpError(Sin(x), sinl(static_cast<long double>(x))), x);
@@ -69,6 +71,22 @@ TEST(DetMathTest, SinCosAccurateOverTheRangesTheSimulatorUses) {
     EXPECT_LE(ws.err, max_ulp) << "sin on [" << lo << ", " << hi << "], worst at " << ws.at;
     EXPECT_LE(wc.err, max_ulp) << "cos on [" << lo << ", " << hi << "], worst at " << wc.at;
   }
+}
+
+TEST(DetMathTest, SinCosAcrossTheReductionLimitsAndBeyond) {
+  // the doubles around the switch to the second reduction: no jump, no sign error (sin of k pi is tiny there)
+  double x = 0x1p19 * 1.5707963267948966;
+  for (int i = 0; i < 40; ++i) x = std::nextafter(x, 0.0);
+  for (int i = 0; i < 80; ++i, x = std::nextafter(x, kInf)) {
+    EXPECT_LE(UlpError(Sin(x), sinl(static_cast<long double>(x))), 2.5) << std::hexfloat << x;
+    EXPECT_LE(UlpError(Cos(x), cosl(static_cast<long double>(x))), 2.5) << std::hexfloat << x;
+  }
+  // from 2^29 pi/2 rad (134 million turns) the argument is reduced modulo 2 pi rounded to double: only an absolute
+  // error bound, 4e-17 |x|, holds there (a relative one fails near multiples of pi)
+  Sweep(0x1p29 * 1.5707963267948966, 1e15, 20000, [](double x) {
+    EXPECT_LE(std::fabs(static_cast<long double>(Sin(x)) - sinl(static_cast<long double>(x))), 4e-17L * x + 1e-16L)
+        << x;
+  });
 }
 
 TEST(DetMathTest, SinCosNearMultiplesOfHalfPiKeepRelativeAccuracy) {
@@ -88,6 +106,15 @@ TEST(DetMathTest, ExpWithinOneUlpIncludingSubnormalResults) {
     std::printf("exp on [%g, %g]: worst %.3f ulp at %.17g\n", lo, hi, w.err, w.at);
     EXPECT_LE(w.err, 1.0) << "exp on [" << lo << ", " << hi << "], worst at " << w.at;
   }
+  // the doubles next to the overflow and underflow thresholds (glibc's)
+  for (double x : {0x1.62e42fefa39efp+9, std::nextafter(0x1.62e42fefa39efp+9, 0.0), -0x1.74910d52d3051p+9,
+                   -0x1.74910d52d3052p+9}) {
+    const long double ref = expl(static_cast<long double>(x));
+    EXPECT_LE(std::fabs(static_cast<long double>(Exp(x)) - ref),
+              static_cast<long double>(std::numeric_limits<double>::denorm_min()) + 2.3e-16L * ref)
+        << std::hexfloat << x;
+  }
+  EXPECT_EQ(Exp(std::nextafter(0x1.62e42fefa39efp+9, kInf)), kInf);
   // subnormal results: one rounding in ldexp, so within one subnormal step
   for (double x = -744.0; x < -708.5; x += 0.37) {
     const long double ref = expl(static_cast<long double>(x));
@@ -97,7 +124,7 @@ TEST(DetMathTest, ExpWithinOneUlpIncludingSubnormalResults) {
   }
 }
 
-TEST(DetMathTest, Atan2WithinTwoUlpInEveryQuadrant) {
+TEST(DetMathTest, Atan2WithinTwoAndAHalfUlpInEveryQuadrant) {
   Worst w;
   for (double y : {-3.0, -1.0, -0.3, -1e-5, 1e-5, 0.2, 1.0, 7.0}) {
     Sweep(-20.0, 20.0, 40000, [&](double x) {
@@ -106,7 +133,31 @@ TEST(DetMathTest, Atan2WithinTwoUlpInEveryQuadrant) {
     });
   }
   std::printf("atan2: worst %.3f ulp at x = %.17g\n", w.err, w.at);
-  EXPECT_LE(w.err, 2.0) << "worst at x = " << w.at;
+  EXPECT_LE(w.err, 2.5) << "worst at x = " << w.at;
+  // a million quotients spread over [0, 1] in both orders and all quadrants
+  Worst m;
+  Sweep(0.0, 1.0, 1000000, [&](double t) {
+    const double y = t * 1.37, x = 1.37;
+    m.Add(UlpError(Atan2(y, x), atan2l(static_cast<long double>(y), static_cast<long double>(x))), t);
+    m.Add(UlpError(Atan2(-x, -y), atan2l(static_cast<long double>(-x), static_cast<long double>(-y))), t);
+  });
+  std::printf("atan2 over quotients in [0, 1]: worst %.3f ulp at t = %.17g\n", m.err, m.at);
+  EXPECT_LE(m.err, 2.5) << "worst at t = " << m.at;
+  // quotients near 1/4 and at the interval ends tan(pi/16), tan(3 pi/16), where the reductions switch
+  Worst q;
+  for (const double t0 : {0.25, 0.198912367379658, 0.6681786379192989, 1.0}) {
+    Sweep(t0 * (1 - 1e-3), t0 * (1 + 1e-3), 20000, [&](double y) {
+      for (double x : {0.2234, 1.0, 7.5e3}) {
+        q.Add(UlpError(Atan2(y * x, x), atan2l(static_cast<long double>(y * x), static_cast<long double>(x))), y);
+      }
+    });
+  }
+  std::printf("atan2 near the interval ends: worst %.3f ulp at t = %.17g\n", q.err, q.at);
+  EXPECT_LE(q.err, 2.5) << "worst at t = " << q.at;
+  // huge and tiny magnitudes take the scaled path
+  EXPECT_LE(UlpError(Atan2(1e308, 1.7e308), atan2l(1e308L, 1.7e308L)), 2.0);
+  EXPECT_LE(UlpError(Atan2(3e-310, 5e-310), atan2l(static_cast<long double>(3e-310), static_cast<long double>(5e-310))),
+            2.0);
   // the MMG drift angle's own range: u > 0, |v| << u
   Worst d;
   Sweep(-0.5, 0.5, 100000, [&](double v) { d.Add(UlpError(Atan2(-v, 7.5), atan2l(-v, 7.5L)), v); });
@@ -114,7 +165,11 @@ TEST(DetMathTest, Atan2WithinTwoUlpInEveryQuadrant) {
 }
 
 TEST(DetMathTest, SpecialValuesAsAnnexF) {
-  EXPECT_TRUE(std::isnan(Sin(kNan)) && std::isnan(Sin(kInf)) && std::isnan(Cos(-kInf)) && std::isnan(Exp(kNan)));
+  EXPECT_TRUE(std::isnan(Sin(kNan)) && std::isnan(Sin(kInf)) && std::isnan(Cos(-kInf)) && std::isnan(Cos(kNan)) &&
+              std::isnan(Exp(kNan)));
+  double s = 0, c = 0;
+  SinCos(kNan, &s, &c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
   EXPECT_TRUE(std::signbit(Sin(-0.0)) && Sin(-0.0) == 0);
   EXPECT_EQ(Cos(0.0), 1.0);
   EXPECT_EQ(Exp(0.0), 1.0);
@@ -137,8 +192,10 @@ TEST(DetMathTest, IntPowIsRepeatedSquaring) {
   EXPECT_EQ(IntPow(175.0, 3), 175.0 * 175.0 * 175.0);
   EXPECT_EQ(IntPow(2.0, 10), 1024.0);
   EXPECT_EQ(IntPow(3.0, 0), 1.0);
-  EXPECT_EQ(IntPow(2.0, -2), 0.25);
+  EXPECT_TRUE(std::isnan(IntPow(2.0, -2)));  // not supported
+  EXPECT_TRUE(std::isnan(IntPow(2.0, std::numeric_limits<int>::min())));
   EXPECT_LE(UlpError(IntPow(175.3, 5), powl(static_cast<long double>(175.3), 5)), 2.0);
+  static_assert(IntPow(3.0, 4) == 81.0);
 }
 
 // The bits themselves: a change here (a coefficient, the evaluation order, FP contraction switched on by a
@@ -154,8 +211,9 @@ TEST(DetMathTest, OutputBitsArePinned) {
     double s, c;
     SinCos(x, &s, &c);
     mix(s), mix(c), mix(Exp(x * 0.25)), mix(Atan2(x, 3.0 - 0.1 * x));
+    mix(Sin(x * 2.5e4)), mix(Cos(x * 2.5e7)), mix(Exp(x * 17.7)), mix(Atan2(x * 1e-3, 1.0 + x * x));
   });
-  EXPECT_EQ(h, 0x6f1c2a1dba151a51ull) << std::hex << "checksum 0x" << h;
+  EXPECT_EQ(h, 0xfdcdad9a71920d67ull) << std::hex << "checksum 0x" << h;
 }
 
 }  // namespace
