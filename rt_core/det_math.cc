@@ -95,6 +95,16 @@ double Atan01(double t) {
   return kPio4Hi + (kPio4Lo + series((t - 1.0) / (t + 1.0)));
 }
 
+// sin(q pi/2 + r): the quadrant picks the kernel and the sign; cos(x) = sin(x + pi/2) is quadrant q + 1
+double SinOfQuadrant(int q, double r) {
+  switch (q & 3) {
+    case 0: return SinKernel(r);
+    case 1: return CosKernel(r);
+    case 2: return -SinKernel(r);
+    default: return -CosKernel(r);
+  }
+}
+
 }  // namespace
 
 void SinCos(double x, double* sin_out, double* cos_out) noexcept {
@@ -109,37 +119,24 @@ void SinCos(double x, double* sin_out, double* cos_out) noexcept {
   }
   double r;
   const int q = Reduce(x, &r);
-  const double s = SinKernel(r), c = CosKernel(r);
-  switch (q) {
-    case 0: *sin_out = s, *cos_out = c; break;
-    case 1: *sin_out = c, *cos_out = -s; break;
-    case 2: *sin_out = -s, *cos_out = -c; break;
-    default: *sin_out = -c, *cos_out = s; break;
-  }
+  *sin_out = SinOfQuadrant(q, r);
+  *cos_out = SinOfQuadrant(q + 1, r);
 }
 
 double Sin(double x) noexcept {
   if (!std::isfinite(x)) return x - x;
   if (std::fabs(x) < 0x1p-27) return x;
   double r;
-  switch (Reduce(x, &r)) {
-    case 0: return SinKernel(r);
-    case 1: return CosKernel(r);
-    case 2: return -SinKernel(r);
-    default: return -CosKernel(r);
-  }
+  const int q = Reduce(x, &r);
+  return SinOfQuadrant(q, r);
 }
 
 double Cos(double x) noexcept {
   if (!std::isfinite(x)) return x - x;
   if (std::fabs(x) < 0x1p-27) return 1.0;
   double r;
-  switch (Reduce(x, &r)) {
-    case 0: return CosKernel(r);
-    case 1: return -SinKernel(r);
-    case 2: return -CosKernel(r);
-    default: return SinKernel(r);
-  }
+  const int q = Reduce(x, &r);
+  return SinOfQuadrant(q + 1, r);
 }
 
 double Exp(double x) noexcept {

@@ -21,14 +21,21 @@ struct GroundTrack {
   double sog_mps = 0;  // speed over ground
 };
 
-// Course and speed over ground from the body velocities at the origin, heading and heel: the horizontal velocity
-// of the heeled body axes (the same kinematics as Step(): x_dot = u cos psi - v sin psi cos phi, ...). Calm water,
-// no current.
-inline GroundTrack GroundTrackFrom(double u_mps, double v_mps, double psi_rad, double phi_rad) noexcept {
+// The earth-fixed horizontal velocity (x north, y east) of the body origin: the body velocities u, v turned by the
+// heading, v foreshortened by the heel (x_dot = u cos psi - v sin psi cos phi, y_dot = u sin psi + v cos psi cos phi).
+// Step() integrates it; the publishers derive course and speed over ground from it.
+struct PlaneVelocity {
+  double x_mps = 0, y_mps = 0;
+};
+inline PlaneVelocity PlaneVelocityFrom(double u_mps, double v_mps, double psi_rad, double cos_phi) noexcept {
   double spsi, cpsi;
   dmath::SinCos(psi_rad, &spsi, &cpsi);
-  const double cphi = dmath::Cos(phi_rad);
-  const double xd = u_mps * cpsi - v_mps * spsi * cphi, yd = u_mps * spsi + v_mps * cpsi * cphi;
+  return {u_mps * cpsi - v_mps * spsi * cos_phi, u_mps * spsi + v_mps * cpsi * cos_phi};
+}
+
+// Course and speed over ground from the body velocities at the origin, heading and heel. Calm water, no current.
+inline GroundTrack GroundTrackFrom(double u_mps, double v_mps, double psi_rad, double phi_rad) noexcept {
+  const auto [xd, yd] = PlaneVelocityFrom(u_mps, v_mps, psi_rad, dmath::Cos(phi_rad));
   return {WrapTwoPi(dmath::Atan2(yd, xd)), std::sqrt(xd * xd + yd * yd)};  // not hypot: glibc's changed in 2.35
 }
 

@@ -6,6 +6,7 @@
 #include "rt_core/det_math.h"
 #include "rt_core/forces/mmg.h"
 #include "rt_core/forces/son_nomoto.h"
+#include "rt_core/kinematics.h"
 
 namespace shipsim {
 namespace {
@@ -19,11 +20,10 @@ Vector8d Derivative(const ShipModel& model, const Vector8d& s, double rudder_rad
   const Vector4d tau = ComputeForces(model, k, rudder_rad, rps, wave, breakdown);
   Vector4d nu_dot = model.mass_matrix_inv * tau;
   if (!model.has_roll) nu_dot[kRoll] = 0;
-  double spsi, cpsi;
-  dmath::SinCos(s[6], &spsi, &cpsi);
   const double cphi = dmath::Cos(s[7]);
+  const PlaneVelocity xy = PlaneVelocityFrom(s[0], s[1], s[6], cphi);
   Vector8d ds;
-  ds << nu_dot, s[0] * cpsi - s[1] * spsi * cphi, s[0] * spsi + s[1] * cpsi * cphi, s[3] * cphi, s[2];
+  ds << nu_dot, xy.x_mps, xy.y_mps, s[3] * cphi, s[2];
   return ds;
 }
 
