@@ -43,11 +43,12 @@ target_link_libraries(shipsim_suitesparse INTERFACE ${CHOLMOD_LIBRARY} ${UMFPACK
                       ${SUITESPARSECONFIG_LIBRARY})
 add_library(SuiteSparse::SuiteSparse ALIAS shipsim_suitesparse)
 
-# Eigen on OpenBLAS/LAPACKE: dense products and LU go to the optimised kernels (about 2x faster here).
-add_library(shipsim_eigen INTERFACE)
-target_link_libraries(shipsim_eigen INTERFACE Eigen3::Eigen ${BLAS_LIBRARIES} ${LAPACKE_LIBRARY})
-target_include_directories(shipsim_eigen SYSTEM INTERFACE ${LAPACKE_INCLUDE_DIR})
-target_compile_definitions(shipsim_eigen INTERFACE EIGEN_USE_BLAS EIGEN_USE_LAPACKE)
+# Eigen on OpenBLAS/LAPACKE for the panel solver (shipsim_panel only): dense products and LU go to the optimised
+# kernels (about 2x faster here). Everything else uses Eigen's fixed-size, header-only part and links no BLAS.
+add_library(shipsim_eigen_blas INTERFACE)
+target_link_libraries(shipsim_eigen_blas INTERFACE Eigen3::Eigen ${BLAS_LIBRARIES} ${LAPACKE_LIBRARY})
+target_include_directories(shipsim_eigen_blas SYSTEM INTERFACE ${LAPACKE_INCLUDE_DIR})
+target_compile_definitions(shipsim_eigen_blas INTERFACE EIGEN_USE_BLAS EIGEN_USE_LAPACKE)
 
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -55,7 +56,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
 # ---- modules: the links mirror the one-way dependency rule (docs/ARCHITECTURE.md) -----------------------------
-add_subdirectory(rt_core)   # std, Eigen, SuiteSparse only
+add_subdirectory(rt_core)   # shipsim_rt_core (std, Eigen), shipsim_analysis, shipsim_panel (+ BLAS, SuiteSparse)
 add_subdirectory(io)        # -> rt_core
 add_subdirectory(bridge)    # -> rt_core
 add_subdirectory(config)    # -> rt_core (the only yaml-cpp user)

@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_step bench_step.cc)
-target_link_libraries(bench_step PRIVATE shipsim_config shipsim_rt_core benchmark::benchmark)
+target_link_libraries(bench_step PRIVATE shipsim_config shipsim_analysis benchmark::benchmark)
 target_compile_definitions(bench_step PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_n2k bench_n2k.cc)
@@ -14,7 +14,7 @@ target_compile_definitions(bench_loop PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOUR
 add_executable(dds_latency_probe dds_latency_probe.cc)
 target_link_libraries(dds_latency_probe PRIVATE shipsim_bridge)
 
-# The Rankine panel solver (issue #6): assembly, LU, one time step against the LU and memory-streaming floors
+# The Rankine panel solver: assembly, LU, one time step against the LU and memory-streaming floors
 # measured in the same run (docs/seakeeping.md, "Benchmark"). Not a test.
 add_executable(bench_panel bench_panel.cc)
-target_link_libraries(bench_panel PRIVATE shipsim_rt_core)
+target_link_libraries(bench_panel PRIVATE shipsim_panel)

@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
     rnd.resize(0, 0);
     TimeDomainOptions to;
     to.dt_s = 0.05;
-    to.beach_nu_max_1_s = 3.0;
+    to.beach_nu_max_1ps = 3.0;
     const PrescribedMotion motion{2, 0.01, 3.13, 1.0};
     auto time_steps = [&](BoundarySystem system, double& mem_mb) {
       mem_mb = static_cast<double>(system.memory_bytes()) / 1e6;

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "config/config.h"
-#include "rt_core/maneuver.h"
+#include "rt_core/analysis/maneuver.h"
 #include "rt_core/step.h"
 
 namespace {

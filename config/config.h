@@ -15,7 +15,7 @@
 #include "bridge/dds_config.h"
 #include "io/can_config.h"
 #include "rt_core/loop/command.h"
-#include "rt_core/maneuver.h"
+#include "rt_core/rudder_program.h"
 #include "rt_core/ship_model.h"
 
 namespace shipsim::config {

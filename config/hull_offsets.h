@@ -5,7 +5,7 @@
 #include <string>
 
 #include "config/config.h"
-#include "rt_core/panel/mesh.h"
+#include "rt_core/panel/hull_offsets.h"
 
 namespace shipsim::config {
 

@@ -1398,7 +1398,7 @@ void ReadCan(Reporter& rep, const Entry& entry, std::optional<io::CanConfig>* ou
       w.Quantity("timeout", Dim::kTime, &can.watchdog_timeout_s, kPositive);
       if (const auto p = w.Enum("policy", kWatchdogPolicies)) {
         can.watchdog_policy =
-            *p == 0 ? io::CanConfig::WatchdogPolicy::kHoldLast : io::CanConfig::WatchdogPolicy::kMidships;
+            *p == 0 ? WatchdogPolicy::kHoldLast : WatchdogPolicy::kMidships;
       }
       w.Finish();
     }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "rt_core/loop/loop_config.h"
+
 namespace shipsim::io {
 
 // PGNs we send and receive (NMEA 2000; layouts in docs/can.md).
@@ -37,7 +39,7 @@ struct CanConfig {
   uint16_t manufacturer_code = 2046;       // proprietary PGN header: 11-bit manufacturer code (2046: unassigned)
   uint8_t industry_code = 4;               // marine
   double watchdog_timeout_s = 2.0;         // no valid rudder order for this long -> policy
-  enum class WatchdogPolicy { kHoldLast, kMidships } watchdog_policy = WatchdogPolicy::kHoldLast;
+  WatchdogPolicy watchdog_policy = WatchdogPolicy::kHoldLast;
   double origin_lat_deg = 0, origin_lon_deg = 0;  // geodetic origin of the local x (north) / y (east) frame
   std::vector<OutputRate> outputs = {
       {kPgnRudder, 0.1, 2},        {kPgnEngineRapid, 0.1, 2}, {kPgnVesselHeading, 0.1, 2},

@@ -1,4 +1,6 @@
-// Small kinematic helpers shared by the state publishers (CAN, DDS). Header-only, allocation-free.
+// The ship's kinematic state as every part of the simulator passes it on (the state, the loop's records, the worker's
+// snapshot, a maneuver's samples), and small kinematic helpers shared by the state publishers (CAN, DDS).
+// Header-only, allocation-free.
 #pragma once
 
 #include <cmath>
@@ -7,6 +9,19 @@
 #include "rt_core/det_math.h"
 
 namespace shipsim {
+
+// Position, attitude, velocities and actuators at one instant. Earth frame x north, y east; body axes x forward,
+// y starboard, z down; velocities at the body origin (midship, waterline).
+struct Kinematics {
+  double t_s = 0;        // simulation time
+  double x_m = 0, y_m = 0;
+  double psi_rad = 0;    // heading, clockwise from north
+  double phi_rad = 0;    // roll (heel), + starboard down
+  double u_mps = 0, v_mps = 0;
+  double p_radps = 0, r_radps = 0;
+  double rudder_rad = 0;  // actual rudder angle, + to starboard (turns the ship to starboard)
+  double rps = 0;         // actual propeller rate, rev/s
+};
 
 // An angle in [0, 2 pi).
 inline double WrapTwoPi(double a) noexcept {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "rt_core/kinematics.h"
 #include "rt_core/ship_model.h"
 
 namespace shipsim {
@@ -32,18 +33,8 @@ struct StepCounters {
   uint64_t rps_order_clipped = 0;     // orders beyond the engine's limit
 };
 
-struct ShipState {
-  double t_s = 0;        // simulation time
-  // earth-fixed position and attitude (x north, y east)
-  double x_m = 0, y_m = 0;
-  double psi_rad = 0;    // heading, clockwise from north
-  double phi_rad = 0;    // roll (heel), + starboard down
-  // body-fixed velocities at the body origin (midship, waterline)
-  double u_mps = 0, v_mps = 0;
-  double p_radps = 0, r_radps = 0;
-  // actuators
-  double rudder_rad = 0;  // actual rudder angle, + to starboard (turns the ship to starboard)
-  double rps = 0;         // actual propeller rate, rev/s
+// Kinematics (time, position, attitude, velocities, actuators) and what the last step produced.
+struct ShipState : Kinematics {
   ForceBreakdown forces;  // at the start of the last step
   StepCounters counters;
 };

@@ -16,7 +16,7 @@ using Vector8d = Eigen::Matrix<double, 8, 1>;
 
 Vector8d Derivative(const ShipModel& model, const Vector8d& s, double rudder_rad, double rps,
                     const Vector4d& wave, ForceBreakdown* breakdown) noexcept {
-  const Kinematics k{s[0], s[1], s[2], s[3], s[7]};
+  const BodyMotion k{s[0], s[1], s[2], s[3], s[7]};
   const Vector4d tau = ComputeForces(model, k, rudder_rad, rps, wave, breakdown);
   Vector4d nu_dot = model.mass_matrix_inv * tau;
   if (!model.has_roll) nu_dot[kRoll] = 0;
@@ -29,7 +29,7 @@ Vector8d Derivative(const ShipModel& model, const Vector8d& s, double rudder_rad
 
 }  // namespace
 
-Vector4d ComputeForces(const ShipModel& model, const Kinematics& k, double rudder_rad, double rps,
+Vector4d ComputeForces(const ShipModel& model, const BodyMotion& k, double rudder_rad, double rps,
                        const Vector4d& wave_forces, ForceBreakdown* breakdown) noexcept {
   ForceBreakdown local;
   ForceBreakdown* b = breakdown ? breakdown : &local;
@@ -113,7 +113,7 @@ StepStatus Step(const ShipModel& model, const StepInput& in, double dt_s, ShipSt
 }
 
 double SelfPropulsionRps(const ShipModel& model, double u_mps) noexcept {
-  const Kinematics k{u_mps, 0, 0, 0, 0};
+  const BodyMotion k{u_mps, 0, 0, 0, 0};
   auto surge = [&](double n) { return ComputeForces(model, k, 0.0, n, Vector4d::Zero(), nullptr)[kSurge]; };
   double lo = 0.0, hi = model.params.engine.max_rps;
   if (surge(hi) < 0 || surge(lo) > 0) return -1.0;

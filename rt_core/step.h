@@ -9,7 +9,7 @@ namespace shipsim {
 enum class StepStatus { kOk, kNonFinite };
 
 // Kinematic state seen by the force models.
-struct Kinematics {
+struct BodyMotion {
   double u_mps = 0, v_mps = 0, p_radps = 0, r_radps = 0, phi_rad = 0;
 };
 
@@ -20,7 +20,7 @@ StepStatus Step(const ShipModel& model, const StepInput& input, double dt_s, Shi
 
 // Generalised forces on the right-hand side of M * nu_dot = tau (incl. Coriolis/centripetal and restoring terms),
 // and their breakdown. Pure; exposed for tests and for the self-propulsion search.
-Vector4d ComputeForces(const ShipModel& model, const Kinematics& k, double rudder_rad, double rps,
+Vector4d ComputeForces(const ShipModel& model, const BodyMotion& k, double rudder_rad, double rps,
                        const Vector4d& wave_forces, ForceBreakdown* breakdown) noexcept;
 
 // Propeller rate at which the ship runs straight at u_mps with the rudder amidships (X = 0), by bisection over

@@ -13,7 +13,7 @@ add_library(shipsim_tools_lib STATIC
   vtk_writer.cc
 )
 target_include_directories(shipsim_tools_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shipsim_tools_lib PUBLIC shipsim_config shipsim_rt_core shipsim_io shipsim_bridge
+target_link_libraries(shipsim_tools_lib PUBLIC shipsim_config shipsim_rt_core shipsim_analysis shipsim_panel shipsim_io shipsim_bridge
                       fmt::fmt nlohmann_json::nlohmann_json)
 # the fallback for --dds-config's default (tools/dds_tools.h: DefaultDdsConfigFile)
 target_compile_definitions(shipsim_tools_lib PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

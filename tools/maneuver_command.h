@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/config.h"
-#include "rt_core/maneuver.h"
+#include "rt_core/analysis/maneuver.h"
 #include "rt_core/ship_model.h"
 
 namespace shipsim::tools {

@@ -178,11 +178,11 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
     return Bad(fmt::format("--beach-width: expected a length >= 0 [m], got {}", *opt.beach_width_m));
   }
   if (opt.kg_m && !std::isfinite(*opt.kg_m)) return Bad(fmt::format("--kg: expected a height [m], got {}", *opt.kg_m));
-  if (opt.rho_kg_m3 && !(std::isfinite(*opt.rho_kg_m3) && *opt.rho_kg_m3 > 0)) {
-    return Bad(fmt::format("--rho: expected a positive density [kg/m^3], got {}", *opt.rho_kg_m3));
+  if (opt.rho_kgpm3 && !(std::isfinite(*opt.rho_kgpm3) && *opt.rho_kgpm3 > 0)) {
+    return Bad(fmt::format("--rho: expected a positive density [kg/m^3], got {}", *opt.rho_kgpm3));
   }
-  if (opt.g_m_s2 && !(std::isfinite(*opt.g_m_s2) && *opt.g_m_s2 > 0)) {
-    return Bad(fmt::format("--g: expected a positive acceleration [m/s^2], got {}", *opt.g_m_s2));
+  if (opt.g_mps2 && !(std::isfinite(*opt.g_mps2) && *opt.g_mps2 > 0)) {
+    return Bad(fmt::format("--g: expected a positive acceleration [m/s^2], got {}", *opt.g_mps2));
   }
   if (!(std::isfinite(opt.fs_growth) && opt.fs_growth >= 1 && opt.fs_growth <= 3)) {
     return Bad(fmt::format("--fs-growth: expected a ratio in [1, 3], got {}", opt.fs_growth));
@@ -195,8 +195,8 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
   // ---- the body ----
   double lc = 1;  // characteristic length: diameter or length
   nlohmann::json& par = r.parameters;
-  r.rho_kg_m3 = 1025;
-  r.g_m_s2 = 9.81;
+  r.rho_kgpm3 = 1025;
+  r.g_mps2 = 9.81;
   std::optional<double> kg_file;
   try {
     if (r.kind == "hemisphere") {
@@ -283,8 +283,8 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
       const Particulars& p = ship->particulars;
       r.name = std::filesystem::path(opt.body).stem().string();
       r.draft_m = p.draft_m;
-      r.rho_kg_m3 = ship->env.rho_kgpm3;
-      r.g_m_s2 = ship->env.g_mps2;
+      r.rho_kgpm3 = ship->env.rho_kgpm3;
+      r.g_mps2 = ship->env.g_mps2;
       kg_file = p.draft_m - p.z_g_m;
       lc = p.lpp_m;
       const int n = opt.panels.value_or(60);
@@ -312,8 +312,8 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
   if (r.body.name.empty()) r.body.name = r.name;
   if (r.title.empty()) r.title = r.name;
   if (r.body.panels.empty()) return Bad(opt.body + ": the mesh has no panels");
-  if (opt.rho_kg_m3) r.rho_kg_m3 = *opt.rho_kg_m3;
-  if (opt.g_m_s2) r.g_m_s2 = *opt.g_m_s2;
+  if (opt.rho_kgpm3) r.rho_kgpm3 = *opt.rho_kgpm3;
+  if (opt.g_mps2) r.g_mps2 = *opt.g_mps2;
   r.kg_m = opt.kg_m.value_or(kg_file.value_or(r.draft_m));
   r.z_g_m = r.kg_m - r.draft_m;
 
@@ -321,7 +321,7 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
   say(fmt::format("body: {} panels; checking quality", r.body.size()));
   r.quality = panel::CheckQuality(r.body);
   say("hydrostatics");
-  r.hydrostatics = panel::ComputeHydrostatics(r.body, r.rho_kg_m3, r.g_m_s2, r.z_g_m);
+  r.hydrostatics = panel::ComputeHydrostatics(r.body, r.rho_kgpm3, r.g_mps2, r.z_g_m);
   if (r.kind == "hemisphere") {
     const double a = r.draft_m;
     r.reference = Exact(2.0 / 3.0 * kPi * a * a * a, kPi * a * a, -3.0 * a / 8, 3.0 * a / 8, 3.0 * a / 8, a, r.kg_m);
@@ -369,13 +369,13 @@ nlohmann::json PanelMeshJson(const PanelMeshResult& r, const nlohmann::json& fil
   j["kind"] = r.kind;
   j["title"] = r.title;
   j["parameters"] = r.parameters;
-  j["rho_kg_m3"] = r.rho_kg_m3;
-  j["g_m_s2"] = r.g_m_s2;
+  j["rho_kgpm3"] = r.rho_kgpm3;
+  j["g_mps2"] = r.g_mps2;
   j["draft_m"] = r.draft_m;
   j["kg_m"] = r.kg_m;
   j["z_g_m"] = r.z_g_m;
   j["hydrostatics"] = {{"volume_m3", h.volume_m3},
-                       {"displacement_kg", r.rho_kg_m3 * h.volume_m3},
+                       {"displacement_kg", r.rho_kgpm3 * h.volume_m3},
                        {"centre_of_buoyancy_m", Vec(h.centre_of_buoyancy_m)},
                        {"waterplane_area_m2", h.waterplane_area_m2},
                        {"lcf_m", h.lcf_m},
@@ -598,8 +598,8 @@ void AddPanelBodyOptions(CLI::App* c, PanelMeshOptions* opt) {
   c->add_option("--kg", opt->kg_m, "KG, centre of gravity above the keel [m] (default: the ship file's; an analytic "
                                    "body's at the waterline)")
       ->group(d);
-  c->add_option("--rho", opt->rho_kg_m3, "water density [kg/m^3] (default: the ship file's, else 1025)")->group(d);
-  c->add_option("--g", opt->g_m_s2, "gravity [m/s^2] (default: the ship file's, else 9.81)")->group(d);
+  c->add_option("--rho", opt->rho_kgpm3, "water density [kg/m^3] (default: the ship file's, else 1025)")->group(d);
+  c->add_option("--g", opt->g_mps2, "gravity [m/s^2] (default: the ship file's, else 9.81)")->group(d);
 }
 
 std::function<int()> AddPanelMeshCommand(CLI::App* panel) {

@@ -32,7 +32,7 @@ struct PanelMeshOptions {
   std::optional<double> radius_m, draft_over_radius, length_m, beam_m, draft_m;
   std::optional<std::vector<double>> wigley_c;  // c1, c2, c3
   // KG above the keel [m] (default: a ship file's, else at the waterline), water density, gravity
-  std::optional<double> kg_m, rho_kg_m3, g_m_s2;
+  std::optional<double> kg_m, rho_kgpm3, g_mps2;
   // free surface [m]; defaults from the characteristic length (1.5 and 0.5 of it, panels an eighth)
   std::optional<double> fs_distance_m, fs_panel_m, beach_width_m;
   // or the panel size from the shortest wavelength to resolve: lambda / panels_per_wavelength
@@ -62,7 +62,7 @@ struct PanelMeshResult {
   panel::Mesh body, free_surface;  // free_surface empty with no_free_surface
   panel::MeshQuality quality;
   panel::Hydrostatics hydrostatics;
-  double rho_kg_m3 = 1025, g_m_s2 = 9.81, kg_m = 0, z_g_m = 0, draft_m = 0;
+  double rho_kgpm3 = 1025, g_mps2 = 9.81, kg_m = 0, z_g_m = 0, draft_m = 0;
   panel::FreeSurfaceSpec fs_spec;
   nlohmann::json parameters;  // the body's dimensions and panel counts, as used
   nlohmann::json reference;   // exact values (analytic bodies) or the ship file's particulars; may be null

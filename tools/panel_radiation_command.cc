@@ -89,8 +89,8 @@ panel::RadiationSettings Settings(const PanelRadiationOptions& opt, int mode, do
   s.ka = ka;
   s.length_m = a;
   s.volume_m3 = ReferenceVolume(body);
-  s.rho_kg_m3 = body.rho_kg_m3;
-  s.g_m_s2 = body.g_m_s2;
+  s.rho_kgpm3 = body.rho_kgpm3;
+  s.g_mps2 = body.g_mps2;
   s.panels_per_wavelength = opt.panels_per_wavelength;
   s.steps_per_period = opt.steps_per_period;
   s.periods = opt.periods;
@@ -147,18 +147,18 @@ std::vector<double> ToStd(const Eigen::VectorXd& v) { return std::vector<double>
 void WriteFields(const std::string& stem, const PanelMeshResult& body, const panel::RadiationResult& r) {
   const panel::Mesh& fs = r.free_surface;
   std::vector<VtkField> bf = GeometryFields(body.body), ff = GeometryFields(fs);
-  bf.push_back({"potential_m2_s", ToStd(r.body_phi), 1});
-  bf.push_back({"phi_t_m2_s2", ToStd(r.body_phi_t), 1});
-  bf.push_back({"pressure_pa", ToStd(-body.rho_kg_m3 * r.body_phi_t), 1});
+  bf.push_back({"potential_m2ps", ToStd(r.body_phi), 1});
+  bf.push_back({"phi_t_m2ps2", ToStd(r.body_phi_t), 1});
+  bf.push_back({"pressure_pa", ToStd(-body.rho_kgpm3 * r.body_phi_t), 1});
   ff.push_back({"elevation_m", ToStd(r.fs_elevation), 1});
-  ff.push_back({"potential_m2_s", ToStd(r.fs_phi), 1});
+  ff.push_back({"potential_m2ps", ToStd(r.fs_phi), 1});
   // fluid velocity on z = 0: the horizontal components from the B-spline gradient of phi, phi_z from the solve
   if (auto grad = panel::SplineGradient::Build(fs)) {
     Eigen::VectorXd dx(fs.size()), dy(fs.size());
     if (grad->Apply(r.fs_phi, dx, dy)) {
       std::vector<double> v;
       for (int i = 0; i < fs.size(); ++i) v.insert(v.end(), {dx(i), dy(i), r.fs_phi_z(i)});
-      ff.push_back({"velocity_m_s", v, 3});
+      ff.push_back({"velocity_mps", v, 3});
     }
   } else {
     Progress("warning: no velocity field: " + grad.error());
@@ -220,7 +220,7 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
     nlohmann::json row = {{"ka", r->ka},
                           {"added_mass_nd", r->added_mass_nd},
                           {"damping_nd", r->damping_nd},
-                          {"omega_rad_s", r->omega_rad_s},
+                          {"omega_radps", r->omega_radps},
                           {"wavelength_m", r->wavelength_m},
                           {"added_mass", r->added_mass},
                           {"damping", r->damping},
@@ -247,9 +247,9 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
       std::ofstream csv(stem + "_radiation.csv");
       csv << "# shipsim panel radiation " << body.name << " --mode " << opt.mode << "; A' = A/(rho V), B' = B/(rho V "
           << "omega), ka = omega^2 a/g, a = " << a << " m, V = " << ReferenceVolume(body) << " m^3\n";
-      csv << "ka,omega_rad_s,added_mass_nd,damping_nd,added_mass,damping,n_body,n_free_surface,dt_s\n";
+      csv << "ka,omega_radps,added_mass_nd,damping_nd,added_mass,damping,n_body,n_free_surface,dt_s\n";
       for (const auto& r : results)
-        csv << fmt::format("{},{},{},{},{},{},{},{},{}\n", r.ka, r.omega_rad_s, r.added_mass_nd, r.damping_nd,
+        csv << fmt::format("{},{},{},{},{},{},{},{},{}\n", r.ka, r.omega_radps, r.added_mass_nd, r.damping_nd,
                            r.added_mass, r.damping, r.n_body, r.n_fs, r.dt_s);
     }
     {

@@ -191,9 +191,7 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   can_cfg.interface = opt.can_interface.empty() ? "can0" : opt.can_interface;
   if (can_on) {
     lc.rudder_watchdog_s = can_cfg.watchdog_timeout_s;
-    lc.watchdog_policy = can_cfg.watchdog_policy == io::CanConfig::WatchdogPolicy::kMidships
-                             ? WatchdogPolicy::kMidships
-                             : WatchdogPolicy::kHoldLast;
+    lc.watchdog_policy = can_cfg.watchdog_policy;
   }
 
   ShipState initial;
@@ -234,7 +232,7 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   if (!opt.can_interface.empty()) {
     auto t = io::SocketCanTransport::Open(opt.can_interface, io::CommandFilters());
     if (!t) return std::unexpected("--can " + opt.can_interface + ": " + t.error());
-    loop.AttachInbox(&can_inbox);
+    loop.AttachInbox(&can_inbox, /*watchdog=*/true);
     loop.AttachOutbox(&can_state);
     can_node = std::make_unique<io::CanNode>(can_cfg, limits, std::move(*t), &can_inbox, &can_state, loop.dt_s(),
                                              can_log.get());
@@ -245,7 +243,7 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
     auto rp = io::LoadReplay(opt.can_replay_file, can_cfg, limits);
     if (!rp) return std::unexpected(rp.error());
     replay_counters = rp->counters;
-    loop.AttachInbox(&replay_inbox);
+    loop.AttachInbox(&replay_inbox, /*watchdog=*/true);
     replay_feed.emplace(&replay_inbox, std::move(rp->commands));
     replay_feed->Feed();
   }

@@ -8,7 +8,7 @@
 
 namespace shipsim {
 
-void MmgForces(const ShipModel& model, const MmgHull& h, const Kinematics& k, double rudder_rad, double rps,
+void MmgForces(const ShipModel& model, const MmgHull& h, const BodyMotion& k, double rudder_rad, double rps,
                ForceBreakdown* out, bool details) noexcept {
   const Particulars& pt = model.params.particulars;
   const double rho = model.params.env.rho_kgpm3;

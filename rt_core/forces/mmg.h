@@ -10,7 +10,7 @@ namespace shipsim {
 // Hull + propeller + rudder forces of the MMG model about the body origin (body axes), without the
 // rigid-body/added-mass Coriolis terms. Fills `out` (must not be null).
 // With details = false the diagnostic-only fields (rudder angle of attack) are skipped.
-void MmgForces(const ShipModel& model, const MmgHull& hull, const Kinematics& k, double rudder_rad, double rps,
+void MmgForces(const ShipModel& model, const MmgHull& hull, const BodyMotion& k, double rudder_rad, double rps,
                ForceBreakdown* out, bool details = true) noexcept;
 
 // Speed floor of the nondimensionalisation (the MMG polynomials divide by U).

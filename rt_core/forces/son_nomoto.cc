@@ -18,7 +18,7 @@ double Poly12(const double (&c)[12], double v, double r, double p, double phi) n
 
 }  // namespace
 
-Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& h, const Kinematics& k, double rudder_rad,
+Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& h, const BodyMotion& k, double rudder_rad,
                          double rps, ForceBreakdown* out, bool details) noexcept {
   const Particulars& pt = model.params.particulars;
   const double rho = model.params.env.rho_kgpm3;

@@ -9,7 +9,7 @@ namespace shipsim {
 
 // Hull (incl. roll restoring), propeller and rudder forces, dimensional, body axes. Returns the model's own
 // Coriolis/centripetal terms ((m + m_y) v r, -(m + m_x) u r, m_x l_x u r, 0), dimensional, separately.
-Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& hull, const Kinematics& k, double rudder_rad,
+Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& hull, const BodyMotion& k, double rudder_rad,
                          double rps, ForceBreakdown* out, bool details = true) noexcept;
 
 inline constexpr double kSonNomotoMinSpeedMps = 1e-3;

@@ -1,17 +1,13 @@
-// Commands that reach the loop through its inbox: from a scenario's timed script, CAN (#4), DDS (#5) or a test.
+// Commands that reach the loop through its inbox: from a scenario's timed script, CAN, DDS or a test.
 // Plain data, fixed size.
 #pragma once
 
 #include <cstdint>
 
+#include "rt_core/waves.h"
+
 namespace shipsim {
 
-// The wave environment the seakeeping side works in (regular waves; zero height = calm water).
-struct WaveEnvironment {
-  double height_m = 0;        // wave height H (crest to trough)
-  double period_s = 0;        // wave period T
-  double direction_rad = 0;   // direction the waves come FROM, clockwise from north
-};
 
 // kPause/kResume/kReset come from an instructor: pause freezes simulated time (the loop keeps ticking, taking
 // commands and publishing), reset returns the ship, its orders and the waves to the scenario start at t = 0.

@@ -26,8 +26,9 @@ Loop::Loop(const ShipModel& model, const LoopConfig& config, const ShipState& in
   config_.worker_latency_ticks = std::clamp(config_.worker_latency_ticks, 1, config_.worker_period_ticks);
 }
 
-bool Loop::AttachInbox(CommandInbox* inbox) {
+bool Loop::AttachInbox(CommandInbox* inbox, bool watchdog) {
   if (n_inboxes_ == kMaxInboxes) return false;
+  inbox_watched_[n_inboxes_] = watchdog;
   inboxes_[n_inboxes_++] = inbox;
   return true;
 }
@@ -54,30 +55,30 @@ void Loop::TakeCommands() noexcept {
       }
       // insert after every pending command with t <= c.t: stable in time, then in arrival order
       size_t k = n_pending_;
-      while (k > 0 && pending_cmds_[k - 1].t_s > c.t_s) {
+      while (k > 0 && pending_cmds_[k - 1].timed.t_s > c.t_s) {
         pending_cmds_[k] = pending_cmds_[k - 1];
         --k;
       }
-      pending_cmds_[k] = c;
+      pending_cmds_[k] = {c, inbox_watched_[i]};
       ++n_pending_;
     }
   }
   size_t due = 0;
-  while (due < n_pending_ && pending_cmds_[due].t_s <= now) {
-    const TimedCommand& tc = pending_cmds_[due];
+  while (due < n_pending_ && pending_cmds_[due].timed.t_s <= now) {
+    const TimedCommand& tc = pending_cmds_[due].timed;
     Apply(tc.command);
     ++commands_applied_;
     if (tc.command.source == CommandSource::kScript) ++script_applied_;
     if (tc.t_s > 0 && tc.t_s < state_.t_s - 0.5 * dt_s_) ++commands_late_;  // was due at an earlier tick
-    if (tc.command.source == CommandSource::kCan && tc.command.kind == CommandKind::kRudderOrder) {
-      last_can_rudder_t_s_ = state_.t_s;
+    if (pending_cmds_[due].watched && tc.command.kind == CommandKind::kRudderOrder) {
+      last_watched_rudder_t_s_ = state_.t_s;
       watchdog_tripped_ = false;
     }
     ++due;
   }
-  // rudder watchdog: CAN orders stopped
+  // rudder watchdog: the watched producers' orders stopped
   if (config_.rudder_watchdog_s > 0 && !watchdog_tripped_ &&
-      state_.t_s - last_can_rudder_t_s_ > config_.rudder_watchdog_s + 1e-9) {
+      state_.t_s - last_watched_rudder_t_s_ > config_.rudder_watchdog_s + 1e-9) {
     watchdog_tripped_ = true;
     ++watchdog_trips_;
     if (config_.watchdog_policy == WatchdogPolicy::kMidships) input_.rudder_order_rad = 0;
@@ -113,7 +114,7 @@ void Loop::Reset() noexcept {
   sim_ticks_ = 0;
   if (program_spec_) program_->Restart(state_.psi_rad);
   if (pending_) discard_pending_ = true;
-  last_can_rudder_t_s_ = 0;
+  last_watched_rudder_t_s_ = 0;
   watchdog_tripped_ = false;
   last_result_late_ = false;
   ++resets_;
@@ -121,7 +122,10 @@ void Loop::Reset() noexcept {
 
 void Loop::Apply(const Command& c) noexcept {
   switch (c.kind) {
-    case CommandKind::kRudderOrder: input_.rudder_order_rad = c.value; break;
+    case CommandKind::kRudderOrder:
+      input_.rudder_order_rad = c.value;
+      if (program_) ++rudder_overridden_;  // the maneuver program sets the order again this tick
+      break;
     case CommandKind::kRpsOrder: input_.rps_order = c.value; break;
     case CommandKind::kWaves: waves_ = c.waves; break;
     case CommandKind::kPause: paused_ = true; break;
@@ -144,23 +148,19 @@ void Loop::ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept {
     ++worker_late_;
     lateness_max_ = std::max(lateness_max_, sim_ticks_ - due);
   }
-  // reduced-order update: the wave forces are held between results (zero-order hold) until the reduced-order
-  // seakeeping model of a later issue interpolates them per tick
+  // zero-order hold of the wave forces between results
   input_.wave_forces = r.wave_forces;
 }
 
 TickRecord Loop::Record() const noexcept {
   TickRecord t;
   t.tick = tick_;
-  t.t_s = state_.t_s;
-  t.x_m = state_.x_m, t.y_m = state_.y_m, t.psi_rad = state_.psi_rad;
-  t.u_mps = state_.u_mps, t.v_mps = state_.v_mps, t.r_radps = state_.r_radps, t.p_radps = state_.p_radps;
-  t.phi_rad = state_.phi_rad, t.rudder_rad = state_.rudder_rad, t.rps = state_.rps;
+  static_cast<Kinematics&>(t) = state_;
   t.rudder_order_rad = input_.rudder_order_rad, t.rps_order = input_.rps_order;
   t.wave_forces = input_.wave_forces;
   t.waves = waves_;
   t.flags = (last_result_late_ ? kFlagWorkerLate : 0u) | (watchdog_tripped_ ? kFlagRudderWatchdog : 0u) |
-            (paused_ ? kFlagPaused : 0u);
+            (paused_ ? kFlagPaused : 0u) | (program_ ? kFlagRudderProgram : 0u);
   timespec ts;
   clock_gettime(CLOCK_REALTIME, &ts);
   t.wall_utc_s = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
@@ -196,11 +196,8 @@ void Loop::Tick(int64_t now_ns) noexcept {
     // 4. a new request every M simulated steps
     if (worker_ && sim_ticks_ % static_cast<uint64_t>(config_.worker_period_ticks) == 0) {
       WorkerSnapshot s;
+      static_cast<Kinematics&>(s) = state_;
       s.tick = sim_ticks_;
-      s.t_s = state_.t_s;
-      s.x_m = state_.x_m, s.y_m = state_.y_m, s.psi_rad = state_.psi_rad, s.u_mps = state_.u_mps;
-      s.v_mps = state_.v_mps, s.r_radps = state_.r_radps, s.p_radps = state_.p_radps, s.phi_rad = state_.phi_rad;
-      s.rudder_rad = state_.rudder_rad, s.rps = state_.rps;
       s.waves = waves_;
       if (!pending_ && worker_->TrySubmit(s)) {
         pending_ = true;
@@ -291,6 +288,7 @@ LoopTelemetry Loop::Telemetry() const noexcept {
   t.commands_dropped = commands_dropped_;
   t.commands_late = commands_late_;
   t.watchdog_trips = watchdog_trips_;
+  t.rudder_orders_overridden = rudder_overridden_;
   t.resets = resets_;
   t.paused = paused_;
   t.trace_dropped = trace_dropped_;

@@ -17,71 +17,15 @@
 #include "rt_core/loop/command.h"
 #include "rt_core/loop/histogram.h"
 #include "rt_core/loop/inbox.h"
+#include "rt_core/loop/loop_config.h"
 #include "rt_core/loop/mailbox.h"
+#include "rt_core/loop/records.h"
 #include "rt_core/loop/worker.h"
-#include "rt_core/maneuver.h"
+#include "rt_core/rudder_program.h"
 #include "rt_core/ship_model.h"
 #include "rt_core/ship_state.h"
 
 namespace shipsim {
-
-enum class LoopMode { kRealTime, kDeterministic };
-
-// What the loop does when the rudder orders of an external source (CAN) stop.
-enum class WatchdogPolicy { kHoldLast, kMidships };
-
-struct LoopConfig {
-  double rate_hz = 100.0;
-  LoopMode mode = LoopMode::kRealTime;
-  double speed = 1.0;               // multiple of real time for the pacing; 0 = as fast as possible
-  uint64_t max_ticks = 0;           // 0 = until stopped
-  int worker_period_ticks = 10;     // M: a request every M ticks
-  int worker_latency_ticks = 5;     // L: deterministic application delay, 1 <= L <= M
-  // rudder-order watchdog for orders from CAN: 0 = off. Counted from the start of the run, so that a helm that
-  // never speaks trips it too.
-  double rudder_watchdog_s = 0;
-  WatchdogPolicy watchdog_policy = WatchdogPolicy::kHoldLast;
-};
-
-// Status flags carried with every tick record.
-enum TickFlags : uint32_t {
-  kFlagWorkerLate = 1u << 0,        // the last applied worker result was late (real-time mode)
-  kFlagNonFinite = 1u << 1,         // the last step was rejected as non-finite
-  kFlagRudderWatchdog = 1u << 2,    // no valid CAN rudder order within the watchdog time: policy applied
-  kFlagPaused = 1u << 3,            // an instructor paused the simulation
-};
-
-// One tick's state as published (outbox, trace).
-struct TickRecord {
-  uint64_t tick = 0;                // ticks completed; t_s = tick * dt
-  double t_s = 0;
-  double x_m = 0, y_m = 0, psi_rad = 0, u_mps = 0, v_mps = 0, r_radps = 0, p_radps = 0, phi_rad = 0;
-  double rudder_rad = 0, rps = 0;
-  double rudder_order_rad = 0, rps_order = 0;
-  Vector4d wave_forces = Vector4d::Zero();
-  WaveEnvironment waves;
-  uint32_t flags = 0;
-  double wall_utc_s = 0;            // CLOCK_REALTIME when the tick ended: not part of the simulation (end-to-end
-                                    // latency measurements); the trace does not contain it
-};
-
-struct LoopTelemetry {
-  uint64_t ticks = 0;
-  uint64_t overruns = 0;              // periods skipped because the loop woke or finished too late
-  uint64_t worker_requests = 0, worker_results = 0, worker_late = 0, worker_busy_skips = 0;
-  uint64_t commands_applied = 0, script_events_applied = 0;
-  uint64_t commands_dropped = 0;      // commands lost because the loop's pending buffer was full
-  uint64_t commands_late = 0;         // commands applied after the tick they were stamped for (arrived late)
-  uint64_t watchdog_trips = 0;        // times the rudder watchdog fired
-  uint64_t resets = 0;
-  bool paused = false;
-  uint64_t trace_dropped = 0;         // real-time mode: trace records lost to a full trace queue
-  int64_t tick_compute_ns_p50 = 0, tick_compute_ns_p99 = 0, tick_compute_ns_p999 = 0, tick_compute_ns_max = 0;
-  int64_t wake_latency_ns_p50 = 0, wake_latency_ns_p99 = 0, wake_latency_ns_p999 = 0, wake_latency_ns_max = 0;
-  int64_t worker_latency_ns_p50 = 0, worker_latency_ns_p99 = 0, worker_latency_ns_max = 0;  // request -> applied
-  uint64_t worker_lateness_ticks_max = 0;
-  StepCounters step;
-};
 
 inline constexpr size_t kTraceCapacity = 1 << 16;
 inline constexpr size_t kMaxInboxes = 4;
@@ -94,7 +38,9 @@ class Loop {
        const WaveEnvironment& initial_waves);
 
   // Set-up, before Run(): these may allocate.
-  bool AttachInbox(CommandInbox* inbox);               // a further producer (CAN, DDS); at most kMaxInboxes - 1
+  // A further producer (CAN, DDS); at most kMaxInboxes - 1. `watchdog`: its rudder orders feed the rudder-order
+  // watchdog (LoopConfig::rudder_watchdog_s), e.g. a helm on a bus that may fall silent.
+  bool AttachInbox(CommandInbox* inbox, bool watchdog = false);
   void SetManeuverProgram(const ManeuverSpec& spec);    // zig-zag or turn driven from the heading each tick
   void AttachWorker(WorkerThread* worker) { worker_ = worker; }
   void AttachTrace(TraceQueue* trace) { trace_ = trace; }
@@ -149,7 +95,12 @@ class Loop {
 
   std::array<CommandInbox*, kMaxInboxes> inboxes_{};
   size_t n_inboxes_ = 0;
-  std::array<TimedCommand, kPendingCapacity> pending_cmds_{};  // taken but not yet due, sorted by t_s
+  struct PendingCommand {
+    TimedCommand timed;
+    bool watched = false;  // from an inbox that feeds the watchdog
+  };
+  std::array<bool, kMaxInboxes> inbox_watched_{};
+  std::array<PendingCommand, kPendingCapacity> pending_cmds_{};  // taken but not yet due, sorted by t_s
   size_t n_pending_ = 0;
   std::optional<RudderProgram> program_;
   const std::atomic<bool>* stop_ = nullptr;
@@ -158,7 +109,7 @@ class Loop {
   size_t n_outboxes_ = 0;
   std::array<TripleBuffer<LoopTelemetry>*, kMaxInboxes> telemetry_outs_{};
   size_t n_telemetry_outs_ = 0;
-  double last_can_rudder_t_s_ = 0;
+  double last_watched_rudder_t_s_ = 0;
   bool watchdog_tripped_ = false;
 
   WorkerThread* worker_ = nullptr;
@@ -174,7 +125,7 @@ class Loop {
 
   uint64_t overruns_ = 0, worker_requests_ = 0, worker_results_ = 0, worker_late_ = 0, worker_busy_skips_ = 0;
   uint64_t commands_applied_ = 0, script_applied_ = 0, commands_dropped_ = 0, trace_dropped_ = 0, lateness_max_ = 0;
-  uint64_t commands_late_ = 0, watchdog_trips_ = 0;
+  uint64_t commands_late_ = 0, watchdog_trips_ = 0, rudder_overridden_ = 0;
   LatencyHistogram compute_, wake_, worker_latency_;
   MonotonicClock wall_;                // compute time is always measured on the real clock
 };

@@ -1,5 +1,5 @@
 // The seakeeping worker: every M ticks the loop hands a snapshot of the maneuvering state to a worker thread, which
-// runs the expensive computation (the panel solver, later) and hands back wave forces, first-order motions and
+// runs the expensive computation (the panel solver) and hands back wave forces, first-order motions and
 // diagnostics. One request in flight at a time; hand-off by atomics, no locks, no allocation on the loop side.
 #pragma once
 
@@ -9,16 +9,15 @@
 #include <random>
 #include <thread>
 
+#include "rt_core/kinematics.h"
 #include "rt_core/loop/command.h"
 #include "rt_core/ship_model.h"
 
 namespace shipsim {
 
-struct WorkerSnapshot {
+// The ship's kinematics after the step of `tick`, and the sea state then.
+struct WorkerSnapshot : Kinematics {
   uint64_t tick = 0;   // the tick after whose step the snapshot was taken
-  double t_s = 0;
-  double x_m = 0, y_m = 0, psi_rad = 0, u_mps = 0, v_mps = 0, r_radps = 0, p_radps = 0, phi_rad = 0;
-  double rudder_rad = 0, rps = 0;
   WaveEnvironment waves;
 };
 

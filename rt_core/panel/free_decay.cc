@@ -74,9 +74,9 @@ std::expected<FreeDecayResult, std::string> RunFreeDecay(const Mesh& body, const
   if (!s.free[static_cast<std::size_t>(s.mode)]) return std::unexpected("the displaced mode must be free");
   TimeDomainOptions o;
   o.dt_s = s.dt_s;
-  o.rho_kg_m3 = s.rho_kg_m3;
-  o.g_m_s2 = s.g_m_s2;
-  o.beach_nu_max_1_s = s.nu_max_1_s;
+  o.rho_kgpm3 = s.rho_kgpm3;
+  o.g_mps2 = s.g_mps2;
+  o.beach_nu_max_1ps = s.nu_max_1ps;
   auto system = BoundarySystem::Build(body, fs, s.system, progress);
   if (!system) return std::unexpected(system.error());
   FreeDecayResult r;

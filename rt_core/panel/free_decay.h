@@ -35,8 +35,8 @@ struct FreeDecaySettings {
   std::array<bool, 6> free{false, false, true, false, true, false};
   double duration_s = 60;
   double dt_s = 0.2;
-  double nu_max_1_s = 0.8;          // beach
-  double rho_kg_m3 = 1025, g_m_s2 = 9.81;
+  double nu_max_1ps = 0.8;          // beach
+  double rho_kgpm3 = 1025, g_mps2 = 9.81;
   BoundarySystemOptions system;
 };
 

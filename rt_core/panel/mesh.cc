@@ -947,7 +947,7 @@ MeshQuality CheckQuality(const Mesh& body, double max_aspect_ratio) {
 
 // ---- hydrostatics --------------------------------------------------------------------------------------------------
 
-Hydrostatics ComputeHydrostatics(const Mesh& body, double rho_kg_m3, double g_m_s2, double z_g_m) {
+Hydrostatics ComputeHydrostatics(const Mesh& body, double rho_kgpm3, double g_mps2, double z_g_m) {
   Hydrostatics h;
   // Tetrahedra from the origin, which lies on the waterplane: the waterplane's own tetrahedra have no volume.
   double v6 = 0;
@@ -979,7 +979,7 @@ Hydrostatics ComputeHydrostatics(const Mesh& body, double rho_kg_m3, double g_m_
     syy += (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) * cr / 12;  // int y^2 dA
   }
   h.waterplane_area_m2 = area;
-  const double rg = rho_kg_m3 * g_m_s2;
+  const double rg = rho_kgpm3 * g_mps2;
   const double z_b = h.centre_of_buoyancy_m.z();
   if (area > 0) {
     h.lcf_m = sx / area;

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "rt_core/panel/hull_offsets.h"
+
 namespace shipsim::panel {
 
 struct Panel {
@@ -73,18 +75,6 @@ Mesh MakeWigley(const WigleyForm& form, int n_length, int n_depth);
 // coefficients make it so; MakeWigley clips to 0).
 double WigleyHalfBreadth(const WigleyForm& form, double xi, double zeta);
 
-// Hull offsets: sections across the ship, as in a ShipX .mgf or a table of offsets.
-struct HullOffsets {
-  struct Section {
-    double x_m = 0;                        // + forward of midship (Lpp/2)
-    std::vector<Eigen::Vector2d> points;   // (half-breadth y, height above base z), in order along the girth, from
-                                           // the top down or from the centreline up
-    int id = 0;                            // the section's number in its source (for messages); 0: none
-  };
-  std::string name;
-  double lpp_m = 0;
-  std::vector<Section> sections;           // any order; sorted by x by the mesher
-};
 // Mean wetted hull below z_base = draft (even keel): n_length panels along the ship, n_girth per side from the
 // waterline down to the keel; both sides (port and starboard). Sections are interpolated linearly in x between
 // the given ones and re-sampled by girth length. Errors (too few sections, a section that does not reach the
@@ -161,6 +151,6 @@ struct Hydrostatics {
   double c33 = 0, c35 = 0, c44 = 0, c55 = 0;
   double gm_t_m = 0, gm_l_m = 0;   // KB + BM - KG
 };
-Hydrostatics ComputeHydrostatics(const Mesh& body, double rho_kg_m3, double g_m_s2, double z_g_m);
+Hydrostatics ComputeHydrostatics(const Mesh& body, double rho_kgpm3, double g_mps2, double z_g_m);
 
 }  // namespace shipsim::panel

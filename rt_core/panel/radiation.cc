@@ -36,7 +36,7 @@ std::string CheckSettings(const RadiationSettings& s) {
 // One frequency's free surface and solver: the mesh sized to the wavelength, dt a fraction of the period, the
 // beach's strength proportional to omega.
 struct FrequencyRun {
-  double omega_rad_s = 0, period_s = 0;
+  double omega_radps = 0, period_s = 0;
   FreeSurfaceSpec spec;
   Mesh fs;
   TimeDomainOptions options;
@@ -45,14 +45,14 @@ struct FrequencyRun {
 
 std::expected<RankineTimeDomain, std::string> SetUp(const Mesh& body, const RadiationSettings& s,
                                                     const ProgressFn& progress, FrequencyRun& run) {
-  run.omega_rad_s = std::sqrt(s.ka * s.g_m_s2 / s.length_m);
-  run.period_s = 2.0 * kPi / run.omega_rad_s;
+  run.omega_radps = std::sqrt(s.ka * s.g_mps2 / s.length_m);
+  run.period_s = 2.0 * kPi / run.omega_radps;
   run.spec = RadiationFreeSurface(body, s);
   run.fs = MakeFreeSurface(body, run.spec);
   run.options.dt_s = run.period_s / s.steps_per_period;
-  run.options.rho_kg_m3 = s.rho_kg_m3;
-  run.options.g_m_s2 = s.g_m_s2;
-  run.options.beach_nu_max_1_s = s.beach_strength * run.omega_rad_s;
+  run.options.rho_kgpm3 = s.rho_kgpm3;
+  run.options.g_mps2 = s.g_mps2;
+  run.options.beach_nu_max_1ps = s.beach_strength * run.omega_radps;
   auto system = BoundarySystem::Build(body, run.fs, s.system, progress);
   if (!system) return std::unexpected(system.error());
   run.timings = system->timings();
@@ -70,7 +70,7 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   if (!td) return std::unexpected(td.error());
   RadiationResult res;
   res.ka = s.ka;
-  res.omega_rad_s = run.omega_rad_s;
+  res.omega_radps = run.omega_radps;
   res.wavelength_m = 2.0 * kPi * s.length_m / s.ka;
   res.fs_outer_m = run.spec.outer_distance_m;
   res.fs_panel_m = run.spec.max_panel_m;
@@ -78,16 +78,16 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   res.n_fs = run.fs.size();
   res.dt_s = run.options.dt_s;
   res.timings = run.timings;
-  const double w = run.omega_rad_s, period = run.period_s;
+  const double w = run.omega_radps, period = run.period_s;
   double volume = s.volume_m3;
-  if (!(volume > 0)) volume = ComputeHydrostatics(body, s.rho_kg_m3, s.g_m_s2, 0.0).volume_m3;
-  const double scale = s.rho_kg_m3 * volume * (s.mode >= 3 ? s.length_m * s.length_m : 1.0);
+  if (!(volume > 0)) volume = ComputeHydrostatics(body, s.rho_kgpm3, s.g_mps2, 0.0).volume_m3;
+  const double scale = s.rho_kgpm3 * volume * (s.mode >= 3 ? s.length_m * s.length_m : 1.0);
   res.a_inf_nd = td->infinite_frequency_added_mass()(s.mode, s.mode) / scale;
 
   PrescribedMotion m;
   m.mode = s.mode;
   m.amplitude = s.amplitude;
-  m.omega_rad_s = w;
+  m.omega_radps = w;
   m.ramp_s = s.ramp_periods * period;
   if (auto st = td->SetPrescribedMotion(m); !st) return std::unexpected(st.error());
   const long total = static_cast<long>(s.periods) * s.steps_per_period;
@@ -133,13 +133,13 @@ std::expected<ExcitationResult, std::string> RunExcitation(const Mesh& body, con
   if (!td) return std::unexpected(td.error());
   ExcitationResult res;
   res.ka = s.ka;
-  res.omega_rad_s = run.omega_rad_s;
+  res.omega_radps = run.omega_radps;
   res.n_body = body.size();
   res.n_fs = run.fs.size();
-  const double w = run.omega_rad_s, period = run.period_s;
+  const double w = run.omega_radps, period = run.period_s;
   AiryWave wave;
   wave.amplitude_m = s.amplitude;
-  wave.omega_rad_s = w;
+  wave.omega_radps = w;
   wave.direction_rad = direction_rad;
   wave.ramp_s = s.ramp_periods * period;
   td->SetIncidentWave(wave);

@@ -23,8 +23,8 @@ struct RadiationSettings {
   double ka = 1.0;
   double length_m = 1.0;              // a
   double volume_m3 = 0;               // for the nondimensional values; 0: from the mesh
-  double rho_kg_m3 = 1025.0;
-  double g_m_s2 = 9.81;
+  double rho_kgpm3 = 1025.0;
+  double g_mps2 = 9.81;
   double panels_per_wavelength = 20;  // free-surface panel size far out: lambda / this (rings grow to it from the body's waterline panel size)
   double domain_wavelengths = 5.0;    // waterline to outer edge, in wavelengths (beach included) ...
   double min_domain_lengths = 6.0;    // ... and at least this many a
@@ -40,7 +40,7 @@ struct RadiationSettings {
 };
 
 struct RadiationResult {
-  double ka = 0, omega_rad_s = 0, wavelength_m = 0;
+  double ka = 0, omega_radps = 0, wavelength_m = 0;
   double added_mass = 0, damping = 0;          // kg, kg/s (or kg m^2, kg m^2/s)
   double added_mass_nd = 0, damping_nd = 0;
   double a_inf_nd = 0;                         // A_inf / (rho V) of the same mode
@@ -64,7 +64,7 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
 // F(t) = Re(X e^{-i omega t}), from the same free-surface sizing and time windows as RunRadiation (settings.mode is
 // not used; settings.amplitude is the wave amplitude).
 struct ExcitationResult {
-  double ka = 0, omega_rad_s = 0;
+  double ka = 0, omega_radps = 0;
   Eigen::Matrix<std::complex<double>, 6, 1> force, froude_krylov;  // per metre of wave amplitude
   int n_body = 0, n_fs = 0;
 };

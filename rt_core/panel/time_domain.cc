@@ -94,7 +94,7 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
   for (int i = 0; i < s.nf_; ++i) {
     const Panel& p = fs.panels[static_cast<std::size_t>(i)];
     s.fs_centroids_.col(i) = p.centroid;
-    s.nu_(i) = o.beach_nu_max_1_s * p.beach_weight;
+    s.nu_(i) = o.beach_nu_max_1ps * p.beach_weight;
   }
   const int n = s.nb_ + s.nf_;
   s.zeta_.setZero(s.nf_);
@@ -113,7 +113,7 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
   Eigen::MatrixXd known = Eigen::MatrixXd::Zero(n, 6), psi(n, 6);
   known.topRows(s.nb_) = s.normals_.transpose();
   s.system_.Solve(known, psi);
-  s.a_inf_ = -o.rho_kg_m3 * s.normals_area_ * psi.topRows(s.nb_);
+  s.a_inf_ = -o.rho_kgpm3 * s.normals_area_ * psi.topRows(s.nb_);
 
   // Stability: power iteration on the free-surface Dirichlet-to-Neumann map K (phi_fs -> phi_z, body held).
   if (s.nf_ > 0) {
@@ -147,11 +147,11 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
     r.converged = converged;
     if (!converged) lambda *= 1.05;
     r.k_max_1_m = lambda;
-    r.omega_max_rad_s = std::sqrt(std::max(0.0, lambda) * o.g_m_s2);
+    r.omega_max_radps = std::sqrt(std::max(0.0, lambda) * o.g_mps2);
     // 5 % margin: the iteration converges from below, and eigenvalues next to the largest converge slowly
-    r.dt_limit_s = r.omega_max_rad_s > 0 ? 1.9 / r.omega_max_rad_s : std::numeric_limits<double>::infinity();
+    r.dt_limit_s = r.omega_max_radps > 0 ? 1.9 / r.omega_max_radps : std::numeric_limits<double>::infinity();
     const auto [dx_min, which] = SmallestEdge(fs);
-    r.dt_estimate_s = 2.0 * std::sqrt(dx_min / (kPi * o.g_m_s2));
+    r.dt_estimate_s = 2.0 * std::sqrt(dx_min / (kPi * o.g_mps2));
     char buf[600];
     if (!(lambda > 0)) {
       std::snprintf(buf, sizeof buf,
@@ -166,10 +166,10 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
                     "carries waves up to omega_max = %.4g rad/s (k_max = %.4g 1/m) and the scheme needs "
                     "omega_max dt <= 2 (checked with a 5 %% margin); the smallest free-surface panel edge is %.4g m (panel %d; the panel-size "
                     "estimate 2 sqrt(dx/(pi g)) is %.4g s); use a smaller time step or larger panels",
-                    o.dt_s, r.dt_limit_s, r.omega_max_rad_s, lambda, dx_min, which, r.dt_estimate_s);
+                    o.dt_s, r.dt_limit_s, r.omega_max_radps, lambda, dx_min, which, r.dt_estimate_s);
       return std::unexpected(std::string(buf));
     }
-    const double nu_max = o.beach_nu_max_1_s;
+    const double nu_max = o.beach_nu_max_1ps;
     if (nu_max * o.dt_s > 1.0) {
       std::snprintf(buf, sizeof buf,
                     "beach damping %.4g 1/s times the time step %.4g s exceeds 1: the explicit beach is unstable",
@@ -182,7 +182,7 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
 
 std::expected<void, std::string> RankineTimeDomain::SetPrescribedMotion(const PrescribedMotion& m) {
   if (m.mode < 0 || m.mode > 5) return std::unexpected("prescribed motion: mode " + std::to_string(m.mode) + " not 0..5");
-  if (!std::isfinite(m.amplitude) || !std::isfinite(m.omega_rad_s) || !std::isfinite(m.ramp_s))
+  if (!std::isfinite(m.amplitude) || !std::isfinite(m.omega_radps) || !std::isfinite(m.ramp_s))
     return std::unexpected("prescribed motion: amplitude, frequency and ramp must be finite");
   kind_ = MotionKind::kPrescribed;
   prescribed_ = m;
@@ -220,7 +220,7 @@ void RankineTimeDomain::Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6
   xi_ddot.setZero();
   if (kind_ != MotionKind::kPrescribed) return;
   const auto [r, r1, r2] = Ramp{prescribed_.ramp_s}.Eval(t);
-  const double w = prescribed_.omega_rad_s, a = prescribed_.amplitude;
+  const double w = prescribed_.omega_radps, a = prescribed_.amplitude;
   const double s = std::sin(w * t), c = std::cos(w * t);
   const int j = prescribed_.mode;
   xi(j) = a * r * s;
@@ -230,9 +230,9 @@ void RankineTimeDomain::Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6
 
 double RankineTimeDomain::IncidentElevation(const Eigen::Vector3d& x, double t) const {
   if (!wave_.active()) return 0;
-  const double k = wave_.omega_rad_s * wave_.omega_rad_s / o_.g_m_s2;
+  const double k = wave_.omega_radps * wave_.omega_radps / o_.g_mps2;
   const double th = k * (x.x() * std::cos(wave_.direction_rad) + x.y() * std::sin(wave_.direction_rad)) -
-                    wave_.omega_rad_s * t + wave_.phase_rad;
+                    wave_.omega_radps * t + wave_.phase_rad;
   return wave_.amplitude_m * Ramp{wave_.ramp_s}.Eval(t)[0] * std::cos(th);
 }
 
@@ -243,7 +243,7 @@ void RankineTimeDomain::IncidentOnBody(double t) {
     phiIt_body_.setZero();
     return;
   }
-  const double w = wave_.omega_rad_s, g = o_.g_m_s2, k = w * w / g;
+  const double w = wave_.omega_radps, g = o_.g_mps2, k = w * w / g;
   const double cb = std::cos(wave_.direction_rad), sb = std::sin(wave_.direction_rad);
   const auto [r, r1, r2] = Ramp{wave_.ramp_s}.Eval(t);
   (void)r2;
@@ -278,13 +278,13 @@ void RankineTimeDomain::SolveAndForces() {
   } else {
     k2.head(nb_) = -dphiIt_dn_;
   }
-  k2.tail(nf_) = -o_.g_m_s2 * zeta_now_;
+  k2.tail(nf_) = -o_.g_mps2 * zeta_now_;
   auto x1 = unknown_.col(0);
   system_.SolveStep(k1, k2, x1, phit_body_);
   phi_body_ = x1.head(nb_);
   phiz_fs_ = x1.tail(nf_);
-  f_dist_.noalias() = o_.rho_kg_m3 * normals_area_ * phit_body_;
-  f_fk_.noalias() = o_.rho_kg_m3 * normals_area_ * phiIt_body_;
+  f_dist_.noalias() = o_.rho_kgpm3 * normals_area_ * phit_body_;
+  f_fk_.noalias() = o_.rho_kgpm3 * normals_area_ * phiIt_body_;
   if (kind_ == MotionKind::kFree) {
     f_rest_.noalias() = -free_.restoring * xi_;
     Vector6d rhs = f_dist_ + f_fk_ + f_rest_ - free_.extra_damping * xi_dot_;
@@ -296,7 +296,7 @@ void RankineTimeDomain::SolveAndForces() {
 }
 
 void RankineTimeDomain::Step() {
-  const double dt = o_.dt_s, g = o_.g_m_s2;
+  const double dt = o_.dt_s, g = o_.g_mps2;
   zeta_prev_ = zeta_;
   // kinematic condition, explicit in phi_z^n, with the beach
   zeta_.array() += dt * (phiz_fs_.array() - 2.0 * nu_.array() * zeta_.array() +

@@ -49,17 +49,17 @@ struct Ramp {
 // the wave travels to, counter-clockwise from +x (b = pi: head seas for a ship heading +x).
 struct AiryWave {
   double amplitude_m = 0;
-  double omega_rad_s = 0;
+  double omega_radps = 0;
   double direction_rad = 0;
   double phase_rad = 0;
   double ramp_s = 0;
-  bool active() const { return amplitude_m != 0 && omega_rad_s > 0; }
+  bool active() const { return amplitude_m != 0 && omega_radps > 0; }
 };
 
 struct PrescribedMotion {  // xi_mode(t) = amplitude r(t) sin(omega t)
   int mode = 2;            // 0..5: surge, sway, heave, roll, pitch, yaw
   double amplitude = 0;    // m or rad
-  double omega_rad_s = 0;
+  double omega_radps = 0;
   double ramp_s = 0;
 };
 
@@ -74,16 +74,16 @@ struct FreeMotion {
 
 struct TimeDomainOptions {
   double dt_s = 0.05;
-  double rho_kg_m3 = 1025.0;
-  double g_m_s2 = 9.81;
+  double rho_kgpm3 = 1025.0;
+  double g_mps2 = 9.81;
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  // rotations and moments about this point
-  double beach_nu_max_1_s = 0;  // damping rate at the outer edge of the beach
+  double beach_nu_max_1ps = 0;  // damping rate at the outer edge of the beach
 };
 
 // The reference's estimate of the limit, dt <= 2 sqrt(dx/(pi g)) with dx the smallest free-surface panel edge
 // (panel_method_reference.md 3.3): cheap, before any assembly, but conservative for slivers (a 0.2 m wide panel at
 // a ship's stem next to 4 m ones). The error names the panel, its size, the limit and dt.
-std::expected<void, std::string> CheckStability(const Mesh& free_surface, double dt_s, double g_m_s2);
+std::expected<void, std::string> CheckStability(const Mesh& free_surface, double dt_s, double g_mps2);
 
 // The check Create() applies: the largest eigenvalue k_max (1/m) of the discrete Dirichlet-to-Neumann map on the
 // free surface (phi_fs -> phi_z with the body held), by power iteration through the factorised system, gives
@@ -91,7 +91,7 @@ std::expected<void, std::string> CheckStability(const Mesh& free_surface, double
 // nu_max dt <= 1).
 struct StabilityReport {
   double k_max_1_m = 0;
-  double omega_max_rad_s = 0;
+  double omega_max_radps = 0;
   double dt_limit_s = 0;          // 1.9 / omega_max (5 % margin on the neutral limit 2 / omega_max)
   double dt_estimate_s = 0;       // CheckStability's panel-size estimate, for comparison
   int iterations = 0;

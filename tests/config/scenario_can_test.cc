@@ -84,7 +84,7 @@ TEST_F(ScenarioCan, FullSectionParses) {
   EXPECT_EQ(can.manufacturer_code, 2045);
   EXPECT_EQ(can.industry_code, 3);
   EXPECT_DOUBLE_EQ(can.watchdog_timeout_s, 1.5);
-  EXPECT_EQ(can.watchdog_policy, io::CanConfig::WatchdogPolicy::kMidships);
+  EXPECT_EQ(can.watchdog_policy, WatchdogPolicy::kMidships);
   EXPECT_NEAR(can.origin_lat_deg, 59.4, 1e-12);
   EXPECT_NEAR(can.origin_lon_deg, -10.5, 1e-12);
   ASSERT_EQ(can.outputs.size(), io::CanConfig{}.outputs.size());
@@ -156,7 +156,7 @@ TEST_F(ScenarioCan, OriginInRadiansStoredInDegrees) {
 TEST_F(ScenarioCan, WatchdogHoldLast) {
   const Scenario sc = Ok(Replace(kCan, "policy: midships", "policy: hold_last"));
   ASSERT_TRUE(sc.can.has_value());
-  EXPECT_EQ(sc.can->watchdog_policy, io::CanConfig::WatchdogPolicy::kHoldLast);
+  EXPECT_EQ(sc.can->watchdog_policy, WatchdogPolicy::kHoldLast);
 }
 
 TEST_F(ScenarioCan, RateWithItsOwnSource) {

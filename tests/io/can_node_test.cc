@@ -185,7 +185,8 @@ GTEST_TEST(CandumpLogTest, FormatAndParseRoundTrip) {
   EXPECT_TRUE(ParseLogLine("(1.0) vcan0 123#DEADBEEF"));
 }
 
-// The rudder watchdog lives in the loop (so that a replay trips it at the same tick).
+// The rudder watchdog lives in the loop (so that a replay trips it at the same tick) and watches the inboxes
+// attached with watchdog = true, whatever transport fills them.
 GTEST_TEST(RudderWatchdogTest, PoliciesAndFlag) {
   for (WatchdogPolicy policy : {WatchdogPolicy::kHoldLast, WatchdogPolicy::kMidships}) {
     const ShipModel model = shipsim::testing::Build(shipsim::testing::Kvlcc2Params());
@@ -199,7 +200,9 @@ GTEST_TEST(RudderWatchdogTest, PoliciesAndFlag) {
     StepInput in;
     in.rps_order = 2;
     Loop loop(model, lc, s0, in, {});
-    loop.inbox().Push(TimedCommand{0.2, {CommandKind::kRudderOrder, CommandSource::kCan, 20 * kDeg, {}}});
+    CommandInbox helm;
+    ASSERT_TRUE(loop.AttachInbox(&helm, /*watchdog=*/true));
+    helm.Push(TimedCommand{0.2, {CommandKind::kRudderOrder, CommandSource::kCan, 20 * kDeg, {}}});
     for (int k = 0; k < 70; ++k) loop.Tick(0);  // t = 0.7 s: last order at 0.2 s, watchdog 0.5 s -> not yet
     loop.outbox().Update();
     EXPECT_FALSE(loop.outbox().front().flags & kFlagRudderWatchdog);
@@ -209,12 +212,43 @@ GTEST_TEST(RudderWatchdogTest, PoliciesAndFlag) {
     EXPECT_EQ(loop.outbox().front().rudder_order_rad, policy == WatchdogPolicy::kMidships ? 0.0 : 20 * kDeg);
     EXPECT_EQ(loop.Telemetry().watchdog_trips, 1u);
     // a valid order clears it
-    loop.inbox().Push(Command{CommandKind::kRudderOrder, CommandSource::kCan, -5 * kDeg, {}});
+    helm.Push(Command{CommandKind::kRudderOrder, CommandSource::kCan, -5 * kDeg, {}});
     loop.Tick(0);
     loop.outbox().Update();
     EXPECT_FALSE(loop.outbox().front().flags & kFlagRudderWatchdog);
     EXPECT_EQ(loop.outbox().front().rudder_order_rad, -5 * kDeg);
   }
+}
+
+// The watchdog knows inboxes, not transports: an order tagged CAN through an unwatched inbox does not feed it, an
+// order tagged DDS through a watched one does.
+GTEST_TEST(RudderWatchdogTest, WatchesInboxesNotSourceTags) {
+  const ShipModel model = shipsim::testing::Build(shipsim::testing::Kvlcc2Params());
+  LoopConfig lc;
+  lc.mode = LoopMode::kDeterministic;
+  lc.rudder_watchdog_s = 0.5;
+  lc.watchdog_policy = WatchdogPolicy::kMidships;
+  ShipState s0;
+  s0.u_mps = 7.9;
+  s0.rps = 2;
+  StepInput in;
+  in.rps_order = 2;
+  Loop loop(model, lc, s0, in, {});
+  CommandInbox watched, unwatched;
+  ASSERT_TRUE(loop.AttachInbox(&watched, /*watchdog=*/true));
+  ASSERT_TRUE(loop.AttachInbox(&unwatched));
+  for (int k = 0; k < 40; ++k) {  // 4 s of orders every 0.1 s through the unwatched inbox
+    unwatched.Push(Command{CommandKind::kRudderOrder, CommandSource::kCan, 10 * kDeg, {}});
+    for (int j = 0; j < 10; ++j) loop.Tick(0);
+  }
+  EXPECT_EQ(loop.Telemetry().watchdog_trips, 1u);
+  loop.outbox().Update();
+  EXPECT_TRUE(loop.outbox().front().flags & kFlagRudderWatchdog);
+  watched.Push(Command{CommandKind::kRudderOrder, CommandSource::kDds, 5 * kDeg, {}});
+  loop.Tick(0);
+  loop.outbox().Update();
+  EXPECT_FALSE(loop.outbox().front().flags & kFlagRudderWatchdog);
+  EXPECT_EQ(loop.outbox().front().rudder_order_rad, 5 * kDeg);
 }
 
 // A live session (real-time loop, CAN node thread, a helm thread sending orders at wall-clock moments) recorded
@@ -257,7 +291,7 @@ GTEST_TEST(CanRecordReplayTest, RecordedSessionReproducesBitIdentically) {
     lc.max_ticks = ticks;
     lc.rudder_watchdog_s = 1.0;
     Loop loop(model, lc, s0, in, {});
-    loop.AttachInbox(&b.inbox);
+    loop.AttachInbox(&b.inbox, /*watchdog=*/true);
     loop.AttachOutbox(&b.state);
     b.node->Start();
     std::thread helm([&] {
@@ -290,7 +324,7 @@ GTEST_TEST(CanRecordReplayTest, RecordedSessionReproducesBitIdentically) {
     CommandInbox replay_inbox;
     for (const auto& c : rp->commands) ASSERT_TRUE(replay_inbox.Push(c));
     replay_inbox.Close();
-    loop.AttachInbox(&replay_inbox);
+    loop.AttachInbox(&replay_inbox, /*watchdog=*/true);
     record(&loop, &replay);
   }
   ASSERT_EQ(live.size(), replay.size());

@@ -24,7 +24,7 @@ GTEST_TEST(MmgForcesTest, HullPropellerRudderMatchHandDerivation) {
   const ShipModel model = testing::Build(testing::Kvlcc2Params());
   const auto& hull = std::get<MmgHull>(model.params.hull);
   ForceBreakdown b;
-  MmgForces(model, hull, Kinematics{7.5, -0.4, 0, 0.003, 0}, 15 * kDeg, 2.0, &b);
+  MmgForces(model, hull, BodyMotion{7.5, -0.4, 0, 0.003, 0}, 15 * kDeg, 2.0, &b);
   // hull, eqs. 9-11
   EXPECT_TRUE(Near(b.hull[kSurge], -4222043.961));
   EXPECT_TRUE(Near(b.hull[kSway], 5411426.736));
@@ -48,7 +48,7 @@ GTEST_TEST(MmgForcesTest, WakeUsesNegativeSideCoefficientForNegativeInflowAngle)
   ForceBreakdown b;
   // v > 0, r = 0: beta_P = beta < 0, so C_2 = 1.1:  1 - w = 0.6 (1 + (1 - e^{-2|beta|}) 0.1)
   const double u = 7.5, v = 0.4, beta = std::atan(-v / u);
-  MmgForces(model, hull, Kinematics{u, v, 0, 0, 0}, 0, 2.0, &b);
+  MmgForces(model, hull, BodyMotion{u, v, 0, 0, 0}, 0, 2.0, &b);
   EXPECT_TRUE(Near(b.wake_fraction, 1 - 0.6 * (1 + (1 - std::exp(-2 * std::abs(beta))) * 0.1), 1e-12));
 }
 
@@ -59,7 +59,7 @@ GTEST_TEST(MmgForcesTest, RollExtensionMoments) {
   const ShipModel model = testing::Build(p);
   ForceBreakdown b;
   const double phi = 2 * kDeg, pr = 0.01;
-  MmgForces(model, std::get<MmgHull>(model.params.hull), Kinematics{7.5, -0.4, pr, 0.003, phi}, 15 * kDeg, 2.0, &b);
+  MmgForces(model, std::get<MmgHull>(model.params.hull), BodyMotion{7.5, -0.4, pr, 0.003, phi}, 15 * kDeg, 2.0, &b);
   // K_H = -z_H Y_H - B44 p - rho g V GM sin(phi); K_R = -z_R Y_R
   const double w = 1025.0 * 9.81 * 312600, ixx = p.particulars.mass_kg * (23.2 * 23.2) + 1e10;
   const double b44 = 2 * 0.05 * std::sqrt(ixx * w * 5.71);
@@ -70,7 +70,7 @@ GTEST_TEST(MmgForcesTest, RollExtensionMoments) {
 GTEST_TEST(SonNomotoForcesTest, TotalsMatchHandDerivation) {
   const ShipModel model = testing::Build(testing::Sr108Params());
   ForceBreakdown b;
-  const Kinematics k{7.0, -0.2, 0.001, 0.004, 0.02};
+  const BodyMotion k{7.0, -0.2, 0.001, 0.004, 0.02};
   const Vector4d tau = ComputeForces(model, k, 10 * kDeg, 1.2, Vector4d::Zero(), &b);
   EXPECT_TRUE(Near(b.advance_ratio, 0.7350160142));
   EXPECT_TRUE(Near(b.rudder_angle_of_attack_rad, 0.1546060752));
@@ -82,7 +82,7 @@ GTEST_TEST(SonNomotoForcesTest, TotalsMatchHandDerivation) {
 
 GTEST_TEST(ComputeForcesTest, WaveForcesAddToTheRightHandSide) {
   const ShipModel model = testing::Build(testing::Kvlcc2Params());
-  const Kinematics k{7.5, -0.4, 0, 0.003, 0};
+  const BodyMotion k{7.5, -0.4, 0, 0.003, 0};
   const Vector4d wave(1e5, -2e5, 3e5, -4e6);
   const Vector4d a = ComputeForces(model, k, 0.1, 2.0, Vector4d::Zero(), nullptr);
   const Vector4d b = ComputeForces(model, k, 0.1, 2.0, wave, nullptr);

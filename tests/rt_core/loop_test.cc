@@ -184,6 +184,47 @@ GTEST_TEST(LoopInputTest, TimedAndImmediateCommandsTakeEffectAtTheirTick) {
   EXPECT_EQ(loop.Telemetry().commands_applied, 3u);
 }
 
+// A scenario maneuver owns the rudder: orders from other producers are overridden on the next tick, and that is
+// visible (a flag on every record, a counter in the telemetry), not silent.
+GTEST_TEST(LoopInputTest, ManeuverProgramOverridesOrdersVisibly) {
+  Fixture f;
+  Loop loop(f.model, f.Config(LoopMode::kDeterministic, 0), f.initial, f.input, {});
+  ManeuverSpec turn;
+  turn.type = ManeuverType::kTurning;
+  turn.rudder_angle_rad = 35 * kDeg;
+  turn.execute_time_s = 0.05;
+  loop.SetManeuverProgram(turn);
+  CommandInbox helm;
+  ASSERT_TRUE(loop.AttachInbox(&helm));
+  for (int k = 0; k < 10; ++k) loop.Tick(0);
+  EXPECT_EQ(loop.Telemetry().rudder_orders_overridden, 0u);
+  helm.Push(Command{CommandKind::kRudderOrder, CommandSource::kDds, -10 * kDeg, {}});
+  helm.Push(Command{CommandKind::kRudderOrder, CommandSource::kCan, -20 * kDeg, {}});
+  loop.Tick(0);
+  loop.outbox().Update();
+  EXPECT_EQ(loop.outbox().front().rudder_order_rad, 35 * kDeg);
+  EXPECT_TRUE(loop.outbox().front().flags & kFlagRudderProgram);
+  EXPECT_EQ(loop.Telemetry().rudder_orders_overridden, 2u);
+  // the engine order is not the program's: it goes through
+  helm.Push(Command{CommandKind::kRpsOrder, CommandSource::kDds, 1.0, {}});
+  loop.Tick(0);
+  loop.outbox().Update();
+  EXPECT_EQ(loop.outbox().front().rps_order, 1.0);
+  EXPECT_EQ(loop.Telemetry().rudder_orders_overridden, 2u);
+}
+
+// Without a program nothing is overridden and the flag stays clear.
+GTEST_TEST(LoopInputTest, NoProgramNoOverride) {
+  Fixture f;
+  Loop loop(f.model, f.Config(LoopMode::kDeterministic, 0), f.initial, f.input, {});
+  loop.inbox().Push(Command{CommandKind::kRudderOrder, CommandSource::kTest, 10 * kDeg, {}});
+  loop.Tick(0);
+  loop.outbox().Update();
+  EXPECT_EQ(loop.outbox().front().rudder_order_rad, 10 * kDeg);
+  EXPECT_FALSE(loop.outbox().front().flags & kFlagRudderProgram);
+  EXPECT_EQ(loop.Telemetry().rudder_orders_overridden, 0u);
+}
+
 // A producer that feeds a timed script slowly, from its own thread, gives the same deterministic trace as one
 // that pushed everything before the start: the loop waits for the producer's watermark.
 GTEST_TEST(LoopInputTest, DeterministicModeWaitsForTheFeedWatermark) {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rt_core/maneuver.h"
+#include "rt_core/analysis/maneuver.h"
 #include "tests/rt_core/test_ships.h"
 
 namespace shipsim {

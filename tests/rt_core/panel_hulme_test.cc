@@ -86,7 +86,7 @@ TEST_P(HaskindTest, ExcitingForceMatchesHulmeDamping) {
   s.amplitude = 0.01;
   auto r = RunExcitation(body, s, 0.0);
   ASSERT_TRUE(r.has_value()) << r.error();
-  const double rho = s.rho_kg_m3, g = s.g_m_s2, w = r->omega_rad_s;
+  const double rho = s.rho_kgpm3, g = s.g_mps2, w = r->omega_radps;
   const double b = c.b_nd * rho * (2.0 / 3.0 * std::numbers::pi) * w;
   const double expected = std::sqrt((c.mode == 2 ? 2.0 : 4.0) * rho * g * g * g * b / (w * w * w));
   const double got = std::abs(r->force(c.mode));

@@ -215,7 +215,7 @@ Problem SmallHemisphere() {
   spec.beach_width_m = 3.0;
   s.fs = MakeFreeSurface(s.body, spec);
   s.o.dt_s = 2 * kPi / std::sqrt(9.81) / 40;  // ka = 1, 40 steps per period
-  s.o.beach_nu_max_1_s = std::sqrt(9.81);
+  s.o.beach_nu_max_1ps = std::sqrt(9.81);
   return s;
 }
 
@@ -236,8 +236,8 @@ std::vector<double> HeaveForces(const Problem& s, int steps) {
   PrescribedMotion m;
   m.mode = 2;
   m.amplitude = 0.01;
-  m.omega_rad_s = std::sqrt(9.81);
-  m.ramp_s = 2 * kPi / m.omega_rad_s;
+  m.omega_radps = std::sqrt(9.81);
+  m.ramp_s = 2 * kPi / m.omega_radps;
   EXPECT_TRUE(td->SetPrescribedMotion(m).has_value());
   std::vector<double> f;
   for (int k = 0; k < steps; ++k) {

@@ -21,7 +21,7 @@ constexpr double kU0 = 7.0;
 Eigen::Vector3d PrimeForces(const ShipModel& m, double vp, double rp, double pp, double phi, double delta, double n) {
   const double L = m.lpp_m(), rho = m.params.env.rho_kgpm3;
   const double u = std::sqrt(kU0 * kU0 - vp * vp * kU0 * kU0), v = vp * kU0;
-  const Kinematics k{u, v, pp * kU0 / L, rp * kU0 / L, phi};
+  const BodyMotion k{u, v, pp * kU0 / L, rp * kU0 / L, phi};
   const Vector4d t = ComputeForces(m, k, delta, n, Vector4d::Zero(), nullptr);
   const double fq = 0.5 * rho * L * L * kU0 * kU0;
   return {t[kSway] / fq, t[kYaw] / (fq * L), t[kRoll] / (fq * L)};

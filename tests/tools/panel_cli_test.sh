@@ -62,7 +62,7 @@ j = json.load(open(sys.argv[1]))
 assert json.load(open(sys.argv[2])) == j, "the JSON file holds what --json printed"
 v = j["hydrostatics"]["volume_m3"]
 assert abs(v / 24009.4 - 1) < 0.005, v
-assert j["kind"] == "ship" and j["rho_kg_m3"] == 1025.0
+assert j["kind"] == "ship" and j["rho_kgpm3"] == 1025.0
 assert abs(j["kg_m"] - 9.55) < 1e-9
 assert abs(j["hydrostatics"]["gm_t_m"] - 0.996) < 0.3, j["hydrostatics"]["gm_t_m"]
 PY
@@ -119,7 +119,7 @@ for f in hemisphere_heave_radiation.csv hemisphere_heave_radiation.svg hemispher
          hemisphere_heave_ka1_fields.vtp hemisphere_heave_ka1_elevation.png; do
   [[ -s "$tmp/r/$f" ]] || fail "radiation --out: $f missing"
 done
-for field in elevation_m potential_m2_s velocity_m_s pressure_pa; do
+for field in elevation_m potential_m2ps velocity_mps pressure_pa; do
   grep -q "Name=\"$field\"" "$tmp/r/hemisphere_heave_ka1_fields.vtp" || fail "radiation fields: no $field"
 done
 expect_bad_radiation() {

@@ -1,4 +1,4 @@
-#include "rt_core/maneuver.h"
+#include "rt_core/analysis/maneuver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,43 +48,6 @@ std::optional<double> FitCircleDiameter(const std::vector<ManeuverSample>& s, si
 
 }  // namespace
 
-RudderProgram::RudderProgram(const ManeuverSpec& spec, double initial_heading_rad)
-    : spec_(spec), psi0_(initial_heading_rad) {
-  execute_times_s_.reserve(kMaxRecordedExecutes);  // Order() then never allocates (it runs inside the loop's tick)
-}
-
-void RudderProgram::Restart(double initial_heading_rad) noexcept {
-  psi0_ = initial_heading_rad;
-  order_ = 0;
-  execute_times_s_.clear();  // capacity stays: no allocation
-}
-
-void RudderProgram::RecordExecute(double t_s) noexcept {
-  if (execute_times_s_.size() < kMaxRecordedExecutes) execute_times_s_.push_back(t_s);
-}
-
-double RudderProgram::Order(double t_s, double psi_rad) noexcept {
-  if (t_s < spec_.execute_time_s) return 0.0;
-  const double dir = spec_.direction;
-  if (execute_times_s_.empty()) {
-    order_ = dir * spec_.rudder_angle_rad;
-    RecordExecute(t_s);
-    return order_;
-  }
-  if (spec_.type == ManeuverType::kZigzag) {
-    const double dev = dir * (psi_rad - psi0_);  // heading change in the first rudder's direction
-    const bool to_first_side = order_ * dir > 0;
-    if (to_first_side && dev >= spec_.heading_change_rad) {
-      order_ = -dir * spec_.rudder_angle_rad;
-      RecordExecute(t_s);
-    } else if (!to_first_side && dev <= -spec_.heading_change_rad) {
-      order_ = dir * spec_.rudder_angle_rad;
-      RecordExecute(t_s);
-    }
-  }
-  return order_;
-}
-
 std::vector<ManeuverSample> RunManeuver(const ShipModel& model, const ManeuverSpec& spec,
                                         std::vector<double>* execute_times_s, StepCounters* counters) {
   ShipState st;
@@ -95,8 +58,7 @@ std::vector<ManeuverSample> RunManeuver(const ShipModel& model, const ManeuverSp
   std::vector<ManeuverSample> out;
   out.reserve(steps + 1);
   auto record = [&] {
-    out.push_back({st.t_s, st.x_m, st.y_m, st.psi_rad, st.u_mps, st.v_mps, st.r_radps, st.p_radps, st.phi_rad,
-                   st.rudder_rad, st.rps});
+    out.push_back(static_cast<const Kinematics&>(st));
   };
   record();
   StepInput in;

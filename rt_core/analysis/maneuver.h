@@ -6,49 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "rt_core/rudder_program.h"
 #include "rt_core/ship_model.h"
 #include "rt_core/ship_state.h"
 
 namespace shipsim {
 
-enum class ManeuverType { kTurning, kZigzag };
-
-struct ManeuverSpec {
-  ManeuverType type = ManeuverType::kTurning;
-  double rudder_angle_rad = 0;      // commanded |rudder angle| of the maneuver (> 0)
-  double heading_change_rad = 0;    // zig-zag: heading deviation that triggers each rudder reversal
-  int direction = +1;               // +1: first rudder order to starboard, -1: to port
-  double approach_speed_mps = 0;    // initial surge speed (straight, steady)
-  double rps_order = 0;             // propeller order held during the maneuver
-  double execute_time_s = 0;        // time of the first rudder order (straight running before it)
-  double duration_s = 0;            // total simulated time
-  double dt_s = 0.01;               // RK4 step
-};
-
 // One sample of the maneuver time series (the CSV columns).
-struct ManeuverSample {
-  double t_s, x_m, y_m, psi_rad, u_mps, v_mps, r_radps, p_radps, phi_rad, rudder_rad, rps;
-};
-
-// The rudder order a maneuver gives at a state: constant for a turn, bang-bang on heading for a zig-zag.
-// Holds the zig-zag's switching state; feed it every step in time order.
-class RudderProgram {
- public:
-  RudderProgram(const ManeuverSpec& spec, double initial_heading_rad);
-  double Order(double t_s, double psi_rad) noexcept;
-  // Back to the start (an instructor's reset), from this heading; keeps the recorded executes' storage.
-  void Restart(double initial_heading_rad) noexcept;
-  // times at which the rudder order changed (first execute, then every reversal; the first 256 are kept)
-  const std::vector<double>& execute_times_s() const { return execute_times_s_; }
-  static constexpr size_t kMaxRecordedExecutes = 256;
-
- private:
-  void RecordExecute(double t_s) noexcept;
-  ManeuverSpec spec_;
-  double psi0_;
-  double order_ = 0;
-  std::vector<double> execute_times_s_;
-};
+using ManeuverSample = Kinematics;
 
 // Runs the maneuver from a steady straight approach. Samples at every step.
 std::vector<ManeuverSample> RunManeuver(const ShipModel& model, const ManeuverSpec& spec,

@@ -1,0 +1,29 @@
+// How a Loop runs: its rate, mode, pacing, the seakeeping worker's schedule and the order watchdog. Plain data: a
+// scenario file's `loop:` section fills it (config/), the command line overrides fields (tools/), the Loop takes it
+// as it is.
+#pragma once
+
+#include <cstdint>
+
+namespace shipsim {
+
+enum class LoopMode { kRealTime, kDeterministic };
+
+// What the loop does when the rudder orders of a watched producer (an inbox attached with `watchdog = true`, e.g.
+// a helm on CAN) stop.
+enum class WatchdogPolicy { kHoldLast, kMidships };
+
+struct LoopConfig {
+  double rate_hz = 100.0;
+  LoopMode mode = LoopMode::kRealTime;
+  double speed = 1.0;               // multiple of real time for the pacing; 0 = as fast as possible
+  uint64_t max_ticks = 0;           // 0 = until stopped
+  int worker_period_ticks = 10;     // M: a request every M ticks
+  int worker_latency_ticks = 5;     // L: deterministic application delay, 1 <= L <= M
+  // rudder-order watchdog over the watched inboxes: 0 = off. Counted from the start of the run, so that a helm
+  // that never speaks trips it too.
+  double rudder_watchdog_s = 0;
+  WatchdogPolicy watchdog_policy = WatchdogPolicy::kHoldLast;
+};
+
+}  // namespace shipsim

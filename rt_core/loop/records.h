@@ -1,0 +1,54 @@
+// What the loop publishes: one record per tick (state, orders, waves, flags) and its running telemetry. The
+// consumers (CAN node, DDS bridge, trace writer, status line) include this header, not loop.h.
+#pragma once
+
+#include <cstdint>
+
+#include "rt_core/kinematics.h"
+#include "rt_core/ship_model.h"
+#include "rt_core/ship_state.h"
+#include "rt_core/waves.h"
+
+namespace shipsim {
+
+// Status flags carried with every tick record.
+enum TickFlags : uint32_t {
+  kFlagWorkerLate = 1u << 0,        // the last applied worker result was late (real-time mode)
+  kFlagNonFinite = 1u << 1,         // the last step was rejected as non-finite
+  kFlagRudderWatchdog = 1u << 2,    // no valid rudder order from a watched producer within the watchdog time
+  kFlagPaused = 1u << 3,            // an instructor paused the simulation
+  kFlagRudderProgram = 1u << 4,     // a scenario maneuver owns the rudder: other producers' rudder orders are
+                                    // overridden (and counted, LoopTelemetry::rudder_orders_overridden)
+};
+
+// One tick's state as published (outbox, trace): the ship's kinematics and the tick's inputs.
+struct TickRecord : Kinematics {
+  uint64_t tick = 0;                // ticks completed; t_s = tick * dt
+  double rudder_order_rad = 0, rps_order = 0;
+  Vector4d wave_forces = Vector4d::Zero();
+  WaveEnvironment waves;
+  uint32_t flags = 0;
+  double wall_utc_s = 0;            // CLOCK_REALTIME when the tick ended: not part of the simulation (end-to-end
+                                    // latency measurements); the trace does not contain it
+};
+
+struct LoopTelemetry {
+  uint64_t ticks = 0;
+  uint64_t overruns = 0;              // periods skipped because the loop woke or finished too late
+  uint64_t worker_requests = 0, worker_results = 0, worker_late = 0, worker_busy_skips = 0;
+  uint64_t commands_applied = 0, script_events_applied = 0;
+  uint64_t commands_dropped = 0;      // commands lost because the loop's pending buffer was full
+  uint64_t commands_late = 0;         // commands applied after the tick they were stamped for (arrived late)
+  uint64_t watchdog_trips = 0;        // times the rudder watchdog fired
+  uint64_t rudder_orders_overridden = 0;  // rudder orders (CAN, DDS, script) a scenario maneuver overrode
+  uint64_t resets = 0;
+  bool paused = false;
+  uint64_t trace_dropped = 0;         // real-time mode: trace records lost to a full trace queue
+  int64_t tick_compute_ns_p50 = 0, tick_compute_ns_p99 = 0, tick_compute_ns_p999 = 0, tick_compute_ns_max = 0;
+  int64_t wake_latency_ns_p50 = 0, wake_latency_ns_p99 = 0, wake_latency_ns_p999 = 0, wake_latency_ns_max = 0;
+  int64_t worker_latency_ns_p50 = 0, worker_latency_ns_p99 = 0, worker_latency_ns_max = 0;  // request -> applied
+  uint64_t worker_lateness_ticks_max = 0;
+  StepCounters step;
+};
+
+}  // namespace shipsim

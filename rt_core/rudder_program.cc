@@ -1,0 +1,42 @@
+#include "rt_core/rudder_program.h"
+
+namespace shipsim {
+
+RudderProgram::RudderProgram(const ManeuverSpec& spec, double initial_heading_rad)
+    : spec_(spec), psi0_(initial_heading_rad) {
+  execute_times_s_.reserve(kMaxRecordedExecutes);  // Order() then never allocates (it runs inside the loop's tick)
+}
+
+void RudderProgram::Restart(double initial_heading_rad) noexcept {
+  psi0_ = initial_heading_rad;
+  order_ = 0;
+  execute_times_s_.clear();  // capacity stays: no allocation
+}
+
+void RudderProgram::RecordExecute(double t_s) noexcept {
+  if (execute_times_s_.size() < kMaxRecordedExecutes) execute_times_s_.push_back(t_s);
+}
+
+double RudderProgram::Order(double t_s, double psi_rad) noexcept {
+  if (t_s < spec_.execute_time_s) return 0.0;
+  const double dir = spec_.direction;
+  if (execute_times_s_.empty()) {
+    order_ = dir * spec_.rudder_angle_rad;
+    RecordExecute(t_s);
+    return order_;
+  }
+  if (spec_.type == ManeuverType::kZigzag) {
+    const double dev = dir * (psi_rad - psi0_);  // heading change in the first rudder's direction
+    const bool to_first_side = order_ * dir > 0;
+    if (to_first_side && dev >= spec_.heading_change_rad) {
+      order_ = -dir * spec_.rudder_angle_rad;
+      RecordExecute(t_s);
+    } else if (!to_first_side && dev <= -spec_.heading_change_rad) {
+      order_ = dir * spec_.rudder_angle_rad;
+      RecordExecute(t_s);
+    }
+  }
+  return order_;
+}
+
+}  // namespace shipsim

@@ -1,0 +1,45 @@
+// The maneuver a scenario describes and the rudder program that flies it: a constant order for a turn, bang-bang
+// on heading for a zig-zag. The loop's tick calls RudderProgram::Order (allocation-free); the offline analysis of
+// the indices is rt_core/analysis/maneuver.h.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace shipsim {
+
+enum class ManeuverType { kTurning, kZigzag };
+
+struct ManeuverSpec {
+  ManeuverType type = ManeuverType::kTurning;
+  double rudder_angle_rad = 0;      // commanded |rudder angle| of the maneuver (> 0)
+  double heading_change_rad = 0;    // zig-zag: heading deviation that triggers each rudder reversal
+  int direction = +1;               // +1: first rudder order to starboard, -1: to port
+  double approach_speed_mps = 0;    // initial surge speed (straight, steady)
+  double rps_order = 0;             // propeller order held during the maneuver
+  double execute_time_s = 0;        // time of the first rudder order (straight running before it)
+  double duration_s = 0;            // total simulated time
+  double dt_s = 0.01;               // RK4 step
+};
+
+// The rudder order a maneuver gives at a state: constant for a turn, bang-bang on heading for a zig-zag.
+// Holds the zig-zag's switching state; feed it every step in time order.
+class RudderProgram {
+ public:
+  RudderProgram(const ManeuverSpec& spec, double initial_heading_rad);
+  double Order(double t_s, double psi_rad) noexcept;
+  // Back to the start (an instructor's reset), from this heading; keeps the recorded executes' storage.
+  void Restart(double initial_heading_rad) noexcept;
+  // times at which the rudder order changed (first execute, then every reversal; the first 256 are kept)
+  const std::vector<double>& execute_times_s() const { return execute_times_s_; }
+  static constexpr size_t kMaxRecordedExecutes = 256;
+
+ private:
+  void RecordExecute(double t_s) noexcept;
+  ManeuverSpec spec_;
+  double psi0_;
+  double order_ = 0;
+  std::vector<double> execute_times_s_;
+};
+
+}  // namespace shipsim
