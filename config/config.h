@@ -15,6 +15,7 @@
 #include "bridge/dds_config.h"
 #include "io/can_config.h"
 #include "rt_core/loop/command.h"
+#include "rt_core/loop/loop_config.h"
 #include "rt_core/rudder_program.h"
 #include "rt_core/ship_model.h"
 
@@ -45,10 +46,10 @@ struct Scenario {
   std::optional<double> rps_order;  // nullopt: the self-propulsion rate at the approach speed
   std::optional<ManeuverSpec> maneuver;  // rudder_angle/heading/direction/execute/duration/dt filled from the file
 
-  // `loop:` (optional): how `shipsim run` drives the ship
-  double rate_hz = 100.0;              // tick rate; 1/dt when absent and dt is given, else 100 Hz
-  int worker_period_ticks = 10;        // a seakeeping request every M ticks
-  int worker_latency_ticks = 5;        // deterministic mode: the result of request k is applied at tick k + L
+  // `loop:` (optional) and what else settles how `shipsim run` drives the ship, as the Loop takes it: rate_hz
+  // (1/dt when `loop.rate` is absent), the worker's period and latency, max_ticks = duration * rate, the rudder
+  // watchdog of the `can:` section. Mode and pacing (real time, speed) are the command line's.
+  LoopConfig loop;
   WaveEnvironment initial_waves;       // `initial.waves` (optional): calm water when absent
   // `script:` (optional): timed commands, sorted by time
   std::vector<TimedCommand> script;

@@ -1143,7 +1143,7 @@ bool ReadWaves(Reporter& rep, const Entry& entry, WaveEnvironment* w) {
 void ReadLoop(Reporter& rep, Section& top, bool dt_given, bool dt_ok, bool duration_ok, Scenario* sc) {
   const auto e = top.Find("loop");
   if (!e) {
-    if (dt_ok) sc->rate_hz = 1.0 / sc->dt_s;
+    if (dt_ok) sc->loop.rate_hz = 1.0 / sc->dt_s;
     return;
   }
   Section s(rep, *e);
@@ -1151,7 +1151,7 @@ void ReadLoop(Reporter& rep, Section& top, bool dt_given, bool dt_ok, bool durat
   double rate = 0;
   const bool rate_given = s.Has("rate");
   const bool rate_ok = s.OptionalQuantity("rate", Dim::kFrequency, &rate, kLoopRate) && rate_given;
-  if (!rate_given && dt_ok) sc->rate_hz = 1.0 / sc->dt_s;
+  if (!rate_given && dt_ok) sc->loop.rate_hz = 1.0 / sc->dt_s;
   if (rate_ok) {
     const auto r = s.Find("rate");
     if (dt_given) {
@@ -1169,17 +1169,17 @@ void ReadLoop(Reporter& rep, Section& top, bool dt_given, bool dt_ok, bool durat
                               sc->duration_s));
       }
     }
-    sc->rate_hz = rate;
+    sc->loop.rate_hz = rate;
   }
-  const bool period_ok = s.OptionalInteger("worker_period", &sc->worker_period_ticks, kTickCount);
-  const bool latency_ok = s.OptionalInteger("worker_latency", &sc->worker_latency_ticks, kTickCount);
-  if (period_ok && latency_ok && sc->worker_latency_ticks > sc->worker_period_ticks) {
+  const bool period_ok = s.OptionalInteger("worker_period", &sc->loop.worker_period_ticks, kTickCount);
+  const bool latency_ok = s.OptionalInteger("worker_latency", &sc->loop.worker_latency_ticks, kTickCount);
+  if (period_ok && latency_ok && sc->loop.worker_latency_ticks > sc->loop.worker_period_ticks) {
     // one request in flight at a time: its result must be applied before the next request is due
     const auto e = s.Find("worker_latency") ? s.Find("worker_latency") : s.Find("worker_period");
     rep.Error(e->line, e->path,
               fmt::format("worker_latency = {} ticks exceeds worker_period = {} ticks: the result of a request must "
                           "be applied before the next request",
-                          sc->worker_latency_ticks, sc->worker_period_ticks));
+                          sc->loop.worker_latency_ticks, sc->loop.worker_period_ticks));
   }
   s.Finish();
 }
@@ -1516,6 +1516,13 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
   }
   if (const auto e = top.Find("script")) ReadScript(rep, *e, *sc, ship_ok, duration_ok, &sc->script);
   if (const auto e = top.Find("can")) ReadCan(rep, *e, &sc->can);
+  {  // the CAN section's watchdog (or its defaults): the loop applies it once a watched inbox (the bus) is attached
+    const io::CanConfig can = sc->can.value_or(io::CanConfig{});
+    sc->loop.rudder_watchdog_s = can.watchdog_timeout_s;
+    sc->loop.watchdog_policy = can.watchdog_policy;
+  }
+  if (duration_ok && sc->loop.rate_hz > 0)
+    sc->loop.max_ticks = static_cast<uint64_t>(std::llround(sc->duration_s * sc->loop.rate_hz));
   if (const auto e = top.Find("dds")) ReadDds(rep, *e, sc->file, &sc->dds);
   if (const auto e = top.Find("maneuver")) {
     Section s(rep, *e);

@@ -175,24 +175,19 @@ class Feeder {
 std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, const ShipModel& model,
                                                  const RunOptions& opt, SeakeepingWorker* worker,
                                                  const std::atomic<bool>& stop) {
-  LoopConfig lc;
-  lc.rate_hz = opt.rate_hz.value_or(sc.rate_hz);
+  LoopConfig lc = sc.loop;  // the scenario's, with the command line's overrides
   lc.mode = opt.deterministic ? LoopMode::kDeterministic : LoopMode::kRealTime;
   lc.speed = opt.speed;
-  lc.max_ticks = static_cast<uint64_t>(std::llround(opt.duration_s.value_or(sc.duration_s) * lc.rate_hz));
-  lc.worker_period_ticks = sc.worker_period_ticks;
-  lc.worker_latency_ticks = sc.worker_latency_ticks;
+  if (opt.rate_hz || opt.duration_s) {
+    lc.rate_hz = opt.rate_hz.value_or(sc.loop.rate_hz);
+    lc.max_ticks = static_cast<uint64_t>(std::llround(opt.duration_s.value_or(sc.duration_s) * lc.rate_hz));
+  }
 
-  const bool can_on = !opt.can_interface.empty() || !opt.can_replay_file.empty();
   if (!opt.can_replay_file.empty() && !opt.deterministic) {
     return std::unexpected("--can-replay needs --deterministic (a replay reproduces a run tick for tick)");
   }
   io::CanConfig can_cfg = sc.can.value_or(io::CanConfig{});
   can_cfg.interface = opt.can_interface.empty() ? "can0" : opt.can_interface;
-  if (can_on) {
-    lc.rudder_watchdog_s = can_cfg.watchdog_timeout_s;
-    lc.watchdog_policy = can_cfg.watchdog_policy;
-  }
 
   ShipState initial;
   initial.u_mps = sc.approach_speed_mps;

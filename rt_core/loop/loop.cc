@@ -29,6 +29,7 @@ Loop::Loop(const ShipModel& model, const LoopConfig& config, const ShipState& in
 bool Loop::AttachInbox(CommandInbox* inbox, bool watchdog) {
   if (n_inboxes_ == kMaxInboxes) return false;
   inbox_watched_[n_inboxes_] = watchdog;
+  has_watched_inbox_ = has_watched_inbox_ || watchdog;
   inboxes_[n_inboxes_++] = inbox;
   return true;
 }
@@ -77,7 +78,7 @@ void Loop::TakeCommands() noexcept {
     ++due;
   }
   // rudder watchdog: the watched producers' orders stopped
-  if (config_.rudder_watchdog_s > 0 && !watchdog_tripped_ &&
+  if (has_watched_inbox_ && config_.rudder_watchdog_s > 0 && !watchdog_tripped_ &&
       state_.t_s - last_watched_rudder_t_s_ > config_.rudder_watchdog_s + 1e-9) {
     watchdog_tripped_ = true;
     ++watchdog_trips_;

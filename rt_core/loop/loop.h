@@ -39,7 +39,8 @@ class Loop {
 
   // Set-up, before Run(): these may allocate.
   // A further producer (CAN, DDS); at most kMaxInboxes - 1. `watchdog`: its rudder orders feed the rudder-order
-  // watchdog (LoopConfig::rudder_watchdog_s), e.g. a helm on a bus that may fall silent.
+  // watchdog (LoopConfig::rudder_watchdog_s), e.g. a helm on a bus that may fall silent. Without a watched inbox
+  // the watchdog is off.
   bool AttachInbox(CommandInbox* inbox, bool watchdog = false);
   void SetManeuverProgram(const ManeuverSpec& spec);    // zig-zag or turn driven from the heading each tick
   void AttachWorker(WorkerThread* worker) { worker_ = worker; }
@@ -100,6 +101,7 @@ class Loop {
     bool watched = false;  // from an inbox that feeds the watchdog
   };
   std::array<bool, kMaxInboxes> inbox_watched_{};
+  bool has_watched_inbox_ = false;     // the watchdog runs only over watched inboxes
   std::array<PendingCommand, kPendingCapacity> pending_cmds_{};  // taken but not yet due, sorted by t_s
   size_t n_pending_ = 0;
   std::optional<RudderProgram> program_;

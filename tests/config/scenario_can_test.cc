@@ -85,6 +85,9 @@ TEST_F(ScenarioCan, FullSectionParses) {
   EXPECT_EQ(can.industry_code, 3);
   EXPECT_DOUBLE_EQ(can.watchdog_timeout_s, 1.5);
   EXPECT_EQ(can.watchdog_policy, WatchdogPolicy::kMidships);
+  // the loop configuration the run command uses as it is carries the watchdog
+  EXPECT_DOUBLE_EQ(sc.loop.rudder_watchdog_s, 1.5);
+  EXPECT_EQ(sc.loop.watchdog_policy, WatchdogPolicy::kMidships);
   EXPECT_NEAR(can.origin_lat_deg, 59.4, 1e-12);
   EXPECT_NEAR(can.origin_lon_deg, -10.5, 1e-12);
   ASSERT_EQ(can.outputs.size(), io::CanConfig{}.outputs.size());

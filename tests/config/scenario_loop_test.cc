@@ -59,9 +59,12 @@ TEST_F(ScenarioLoop, DefaultsWithoutLoopWavesOrScript) {
   EXPECT_FALSE(sc.maneuver.has_value());
   EXPECT_DOUBLE_EQ(sc.duration_s, 60.0);
   EXPECT_DOUBLE_EQ(sc.dt_s, 0.01);
-  EXPECT_DOUBLE_EQ(sc.rate_hz, 100.0);
-  EXPECT_EQ(sc.worker_period_ticks, 10);
-  EXPECT_EQ(sc.worker_latency_ticks, 5);
+  EXPECT_DOUBLE_EQ(sc.loop.rate_hz, 100.0);
+  EXPECT_EQ(sc.loop.worker_period_ticks, 10);
+  EXPECT_EQ(sc.loop.worker_latency_ticks, 5);
+  EXPECT_EQ(sc.loop.max_ticks, 6000u);  // duration * rate
+  // without a can: section the loop carries the CAN defaults; they apply only once a bus inbox is attached
+  EXPECT_DOUBLE_EQ(sc.loop.rudder_watchdog_s, io::CanConfig{}.watchdog_timeout_s);
   EXPECT_DOUBLE_EQ(sc.initial_waves.height_m, 0.0);
   EXPECT_TRUE(sc.script.empty());
 }
@@ -69,15 +72,15 @@ TEST_F(ScenarioLoop, DefaultsWithoutLoopWavesOrScript) {
 TEST_F(ScenarioLoop, RateFollowsDtWhenAbsent) {
   const Scenario sc = Ok(Replace(kMinimal, "  duration: 60 s\n", "  dt: 0.02 s\n  duration: 60 s\n"));
   EXPECT_DOUBLE_EQ(sc.dt_s, 0.02);
-  EXPECT_DOUBLE_EQ(sc.rate_hz, 50.0);
+  EXPECT_DOUBLE_EQ(sc.loop.rate_hz, 50.0);
 }
 
 TEST_F(ScenarioLoop, LoopSectionInSi) {
   const Scenario sc = Ok(Replace(kRun, "rate: 100 Hz", "rate: 0.1 kHz"));
-  EXPECT_DOUBLE_EQ(sc.rate_hz, 100.0);
+  EXPECT_DOUBLE_EQ(sc.loop.rate_hz, 100.0);
   EXPECT_DOUBLE_EQ(sc.dt_s, 0.01);
-  EXPECT_EQ(sc.worker_period_ticks, 20);
-  EXPECT_EQ(sc.worker_latency_ticks, 7);
+  EXPECT_EQ(sc.loop.worker_period_ticks, 20);
+  EXPECT_EQ(sc.loop.worker_latency_ticks, 7);
 }
 
 TEST_F(ScenarioLoop, RateAndDtDisagree) {
@@ -88,7 +91,7 @@ TEST_F(ScenarioLoop, RateAndDtDisagree) {
 
 TEST_F(ScenarioLoop, RateOnlySetsDt) {
   const Scenario sc = Ok(Replace(Replace(kRun, "  dt: 0.01 s\n", ""), "rate: 100 Hz", "rate: 1 kHz"));
-  EXPECT_DOUBLE_EQ(sc.rate_hz, 1000.0);
+  EXPECT_DOUBLE_EQ(sc.loop.rate_hz, 1000.0);
   EXPECT_DOUBLE_EQ(sc.dt_s, 0.001);
 }
 
