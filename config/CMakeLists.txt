@@ -1,8 +1,13 @@
 # shipsim::config — YAML ship and scenario files -> validated parameter structs (the only yaml-cpp user).
 add_library(shipsim_config
-  loader.cc
+  units.cc          # quantities, units and "<number> <unit>" parsing
+  yaml_section.cc   # the strict YAML reader: Reporter, Entry, Section, typed values, FILE:LINE: KEY errors
+  ship_file.cc      # ship files: LoadShipFile, LoadHullGeometry
+  scenario_file.cc  # scenario files: LoadScenarioFile, CheckFile
+  can_section.cc    # a scenario's can: section
+  dds_section.cc    # a scenario's dds: section
+  hull_offsets.cc   # ShipX .mgf hull offsets
 )
 add_library(shipsim::config ALIAS shipsim_config)
 target_include_directories(shipsim_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shipsim_config PUBLIC shipsim_rt_core PRIVATE yaml-cpp fmt::fmt)
-target_sources(shipsim_config PRIVATE hull_offsets.cc)  # ShipX .mgf hull offsets (issue #6)

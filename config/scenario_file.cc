@@ -1,0 +1,351 @@
+// Scenario files (top-level `scenario:`): the ship file named, time step and duration, the initial condition, the
+// loop settings, the timed script, the CAN and DDS sections and the maneuver; and CheckFile, which tells ship and
+// scenario files apart. The format is in docs/config.md.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "config/can_section.h"
+#include "config/config.h"
+#include "config/dds_section.h"
+#include "config/ship_file.h"
+#include "config/units.h"
+#include "config/yaml_section.h"
+
+namespace shipsim::config {
+
+using namespace detail;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr Bound kHeadingChange{0, 180 * kDeg, true, true, "must be in (0, 180) deg"};
+constexpr Bound kLoopRate{0, 10e3, true, false, "must be > 0 and <= 10 kHz"};
+constexpr Bound kTickCount{1, kInf, false, false, "must be >= 1"};
+
+constexpr std::string_view kManeuverTypes[] = {"turning", "zigzag"};
+constexpr std::string_view kDirections[] = {"starboard", "port"};
+constexpr std::string_view kScriptCommands[] = {"rudder", "telegraph", "waves"};
+
+// {height, period, direction}: `initial.waves` and a script event's `waves`. All three keys are required.
+bool ReadWaves(Reporter& rep, const Entry& entry, WaveEnvironment* w) {
+  Section s(rep, entry);
+  if (!s.valid()) return false;
+  const size_t before = rep.count();
+  s.Quantity("height", Dim::kLength, &w->height_m, kNonNegative);
+  s.Quantity("period", Dim::kTime, &w->period_s, kPositive);
+  double dir = 0;
+  if (s.Quantity("direction", Dim::kAngle, &dir)) {
+    // the direction the waves come from, clockwise from north, in [0, 2 pi)
+    constexpr double kTwoPi = 2 * std::numbers::pi;
+    dir = std::fmod(dir, kTwoPi);
+    if (dir < 0) dir += kTwoPi;
+    w->direction_rad = dir < kTwoPi ? dir : 0.0;
+  }
+  s.Finish();
+  return rep.count() == before;
+}
+
+// `loop:` (optional): tick rate and the seakeeping worker's period and latency. Settles dt and rate_hz: without
+// loop.rate, rate = 1/dt; with loop.rate only, dt = 1/rate; with both, they must agree.
+void ReadLoop(Reporter& rep, Section& top, bool dt_given, bool dt_ok, bool duration_ok, Scenario* sc) {
+  const auto e = top.Find("loop");
+  if (!e) {
+    if (dt_ok) sc->loop.rate_hz = 1.0 / sc->dt_s;
+    return;
+  }
+  Section s(rep, *e);
+  if (!s.valid()) return;
+  double rate = 0;
+  const bool rate_given = s.Has("rate");
+  const bool rate_ok = s.OptionalQuantity("rate", Dim::kFrequency, &rate, kLoopRate) && rate_given;
+  if (!rate_given && dt_ok) sc->loop.rate_hz = 1.0 / sc->dt_s;
+  if (rate_ok) {
+    const auto r = s.Find("rate");
+    if (dt_given) {
+      if (dt_ok && !(std::abs(sc->dt_s * rate - 1.0) < 1e-9)) {
+        rep.Error(r->line, r->path,
+                  fmt::format("loop.rate = {:g} Hz disagrees with scenario.dt = {:g} s (1/dt = {:g} Hz); give one of "
+                              "them, or values with dt * rate = 1",
+                              rate, sc->dt_s, 1.0 / sc->dt_s));
+      }
+    } else {
+      sc->dt_s = 1.0 / rate;
+      if (duration_ok && sc->dt_s > sc->duration_s) {
+        rep.Error(r->line, r->path,
+                  fmt::format("the time step 1/rate = {:g} s exceeds scenario.duration = {:g} s", sc->dt_s,
+                              sc->duration_s));
+      }
+    }
+    sc->loop.rate_hz = rate;
+  }
+  const bool period_ok = s.OptionalInteger("worker_period", &sc->loop.worker_period_ticks, kTickCount);
+  const bool latency_ok = s.OptionalInteger("worker_latency", &sc->loop.worker_latency_ticks, kTickCount);
+  if (period_ok && latency_ok && sc->loop.worker_latency_ticks > sc->loop.worker_period_ticks) {
+    // one request in flight at a time: its result must be applied before the next request is due
+    const auto e = s.Find("worker_latency") ? s.Find("worker_latency") : s.Find("worker_period");
+    rep.Error(e->line, e->path,
+              fmt::format("worker_latency = {} ticks exceeds worker_period = {} ticks: the result of a request must "
+                          "be applied before the next request",
+                          sc->loop.worker_latency_ticks, sc->loop.worker_period_ticks));
+  }
+  s.Finish();
+}
+
+// `script:` (optional): a sequence of events {t, and exactly one of rudder, telegraph, waves}, in time order.
+void ReadScript(Reporter& rep, const Entry& entry, const Scenario& sc, bool ship_ok, bool duration_ok,
+                std::vector<TimedCommand>* script) {
+  if (!entry.value.IsSequence()) {
+    rep.Error(entry.line, entry.path,
+              fmt::format("expected a sequence of timed events such as '- {{t: 10 s, rudder: 10 deg}}', got {}",
+                          KindOf(entry.value)));
+    return;
+  }
+  std::optional<double> last_t;  // of the last event with a valid t
+  for (size_t i = 0; i < entry.value.size(); ++i) {
+    const YAML::Node item = entry.value[i];
+    const int item_line = LineOf(item) > 0 ? LineOf(item) : entry.line;
+    Section ev(rep, item, fmt::format("{}[{}]", entry.path, i), item_line);
+    if (!ev.valid()) continue;
+    TimedCommand tc;
+    tc.command.source = CommandSource::kScript;
+    if (ev.Quantity("t", Dim::kTime, &tc.t_s, kNonNegative)) {
+      const auto t = ev.Find("t");
+      if (duration_ok && tc.t_s > sc.duration_s * (1 + 1e-12)) {
+        rep.Error(t->line, t->path,
+                  fmt::format("t = {:g} s is after the end of the run (scenario.duration = {:g} s)", tc.t_s,
+                              sc.duration_s));
+      } else if (last_t && tc.t_s < *last_t) {
+        rep.Error(t->line, t->path,
+                  fmt::format("t = {:g} s is before the previous event's t = {:g} s; events must be in time order",
+                              tc.t_s, *last_t));
+      }
+      last_t = std::max(last_t.value_or(tc.t_s), tc.t_s);
+    }
+    std::vector<Entry> commands;
+    for (const auto key : kScriptCommands) {
+      if (auto c = ev.Find(key)) commands.push_back(std::move(*c));
+    }
+    std::ranges::stable_sort(commands, {}, &Entry::line);  // document order (same line: rudder, telegraph, waves)
+    if (commands.empty()) {
+      rep.Error(ev.line(), ev.path(),
+                fmt::format("an event needs exactly one command: {}", fmt::join(kScriptCommands, ", ")));
+    } else if (commands.size() > 1) {
+      rep.Error(commands[1].line, commands[1].path,
+                fmt::format("an event holds exactly one command, got both '{}' and '{}'; give each its own event",
+                            commands[0].key, commands[1].key));
+    } else if (const Entry& c = commands.front(); c.key == "rudder") {
+      tc.command.kind = CommandKind::kRudderOrder;
+      if (const auto v = ReadQuantity(rep, c, Dim::kAngle, kAny)) {
+        tc.command.value = *v;
+        if (ship_ok && std::abs(*v) > sc.ship.steering.max_angle_rad * (1 + 1e-12)) {
+          rep.Error(c.line, c.path,
+                    fmt::format("|rudder| = {:g} deg exceeds the ship's steering limit max_angle = {:g} deg ({})",
+                                std::abs(*v) / kDeg, sc.ship.steering.max_angle_rad / kDeg, sc.ship_file));
+        }
+      }
+    } else if (c.key == "telegraph") {
+      tc.command.kind = CommandKind::kRpsOrder;
+      if (const auto v = ReadQuantity(rep, c, Dim::kRotationRate, kAny)) {
+        tc.command.value = *v;
+        if (ship_ok && std::abs(*v) > sc.ship.engine.max_rps * (1 + 1e-12)) {
+          rep.Error(c.line, c.path,
+                    fmt::format("|telegraph| = {:g} rps exceeds the engine limit max_rate = {:g} rps of {}",
+                                std::abs(*v), sc.ship.engine.max_rps, sc.ship_file));
+        }
+      }
+    } else {
+      tc.command.kind = CommandKind::kWaves;
+      ReadWaves(rep, c, &tc.command.waves);
+    }
+    ev.Finish();
+    script->push_back(tc);
+  }
+}
+
+void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
+  Section top(rep, root, "", 0);
+  if (!top.valid()) return;
+  if (top.Has("ship") && !top.Has("scenario")) {
+    rep.Error(0, "", "this is a ship file (top-level 'ship:'), not a scenario file");
+    return;
+  }
+  bool duration_ok = false, dt_ok = false, dt_given = false;
+  bool ship_ok = false;
+  if (const auto e = top.Require("scenario", "section with name, ship, dt and duration")) {
+    Section s(rep, *e);
+    if (s.valid()) {
+      s.String("name", &sc->name);
+      std::string ship;
+      if (s.String("ship", &ship)) {
+        fs::path ship_path(ship);
+        if (ship_path.is_relative()) ship_path = fs::path(sc->file).parent_path() / ship_path;
+        sc->ship_file = ship_path.lexically_normal().string();
+        auto loaded = LoadShip(sc->ship_file);
+        const auto entry = s.Find("ship");
+        if (loaded) {
+          sc->ship = std::move(*loaded);
+          ship_ok = true;
+        } else {
+          rep.Error(entry->line, entry->path,
+                    fmt::format("ship file '{}' is invalid ({} error{})", sc->ship_file, loaded.error().size(),
+                                loaded.error().size() == 1 ? "" : "s"));
+          rep.Append(loaded.error());
+        }
+      }
+      dt_given = s.Has("dt");
+      dt_ok = s.OptionalQuantity("dt", Dim::kTime, &sc->dt_s, kPositive);
+      duration_ok = s.Quantity("duration", Dim::kTime, &sc->duration_s, kPositive);
+      s.OptionalQuantity("output_interval", Dim::kTime, &sc->output_interval_s, kPositive);
+      if (dt_ok && duration_ok && sc->dt_s > sc->duration_s) {
+        const auto dt = s.Find("dt");
+        rep.Error(dt->line, dt->path, "must not exceed the duration");
+      }
+      s.Finish();
+    }
+  }
+  ReadLoop(rep, top, dt_given, dt_ok, duration_ok, sc);
+  if (const auto e = top.Require("initial", "section with speed or froude_number, and propeller")) {
+    Section s(rep, *e);
+    if (s.valid()) {
+      const auto speed = s.Find("speed");
+      const auto fn = s.Find("froude_number");
+      if (speed && fn) {
+        rep.Error(fn->line, fn->path, "give either speed or froude_number, not both");
+      } else if (speed) {
+        s.Quantity("speed", Dim::kSpeed, &sc->approach_speed_mps, kPositive);
+      } else if (fn) {
+        double froude = 0;
+        if (s.Number("froude_number", &froude, kPositive) && ship_ok) {
+          sc->approach_speed_mps = froude * std::sqrt(sc->ship.env.g_mps2 * sc->ship.particulars.lpp_m);
+        }
+      } else {
+        rep.Error(s.line(), "initial.speed", "missing the approach speed: give speed (e.g. '15 kn') or froude_number");
+      }
+      if (const auto p = s.Require("propeller", "'self_propulsion' or a propeller rate such as '160 rpm'")) {
+        const auto v = Unwrap(rep, *p);
+        if (v && v->value.IsScalar() && v->value.Scalar() == "self_propulsion") {
+          sc->rps_order.reset();
+        } else if (v && (!v->value.IsScalar() || !ParseLeadingNumber(v->value.Scalar()))) {
+          rep.Error(v->line, v->path,
+                    fmt::format("expected 'self_propulsion' or a propeller rate such as '160 rpm', got {}",
+                                KindOf(v->value)));
+        } else if (v) {
+          const auto n = ReadQuantity(rep, *v, Dim::kRotationRate, kAny);
+          if (n) {
+            sc->rps_order = *n;
+            if (ship_ok && std::abs(*n) > sc->ship.engine.max_rps * (1 + 1e-12)) {
+              rep.Error(v->line, v->path,
+                        fmt::format("|propeller| = {:g} rps exceeds the engine limit max_rate = {:g} rps of {}",
+                                    std::abs(*n), sc->ship.engine.max_rps, sc->ship_file));
+            }
+          }
+        }
+      }
+      if (const auto w = s.Find("waves")) ReadWaves(rep, *w, &sc->initial_waves);
+      s.Finish();
+    }
+  }
+  if (const auto e = top.Find("script")) ReadScript(rep, *e, *sc, ship_ok, duration_ok, &sc->script);
+  if (const auto e = top.Find("can")) ReadCan(rep, *e, &sc->can);
+  {  // the CAN section's watchdog (or its defaults): the loop applies it once a watched inbox (the bus) is attached
+    const io::CanConfig can = sc->can.value_or(io::CanConfig{});
+    sc->loop.rudder_watchdog_s = can.watchdog_timeout_s;
+    sc->loop.watchdog_policy = can.watchdog_policy;
+  }
+  if (duration_ok && sc->loop.rate_hz > 0)
+    sc->loop.max_ticks = static_cast<uint64_t>(std::llround(sc->duration_s * sc->loop.rate_hz));
+  if (const auto e = top.Find("dds")) ReadDds(rep, *e, sc->file, &sc->dds);
+  if (const auto e = top.Find("maneuver")) {
+    Section s(rep, *e);
+    if (s.valid()) {
+      ManeuverSpec m;
+      const auto type = s.Enum("type", kManeuverTypes);
+      if (type) m.type = *type == 0 ? ManeuverType::kTurning : ManeuverType::kZigzag;
+      if (s.Quantity("rudder_angle", Dim::kAngle, &m.rudder_angle_rad, kRudderLimit) && ship_ok &&
+          m.rudder_angle_rad > sc->ship.steering.max_angle_rad * (1 + 1e-12)) {
+        const auto ra = s.Find("rudder_angle");
+        rep.Error(ra->line, ra->path,
+                  fmt::format("{:g} deg exceeds the ship's steering limit max_angle = {:g} deg ({})",
+                              m.rudder_angle_rad / kDeg, sc->ship.steering.max_angle_rad / kDeg, sc->ship_file));
+      }
+      if (const auto d = s.Enum("direction", kDirections)) m.direction = *d == 0 ? +1 : -1;
+      const auto heading = s.Find("heading_change");
+      if (type == 1u) {
+        s.Quantity("heading_change", Dim::kAngle, &m.heading_change_rad, kHeadingChange);
+      } else if (type == 0u && heading) {
+        rep.Error(heading->line, heading->path, "applies to zigzag maneuvers only, not to type: turning");
+      }
+      if (s.OptionalQuantity("execute_time", Dim::kTime, &m.execute_time_s, kNonNegative) && duration_ok &&
+          m.execute_time_s >= sc->duration_s && s.Has("execute_time")) {
+        const auto et = s.Find("execute_time");
+        rep.Error(et->line, et->path, "must be before the end of the run (scenario.duration)");
+      }
+      m.approach_speed_mps = sc->approach_speed_mps;
+      m.duration_s = sc->duration_s;
+      m.dt_s = sc->dt_s;
+      m.rps_order = 0;  // the caller fills it (self-propulsion or the scenario's rps_order)
+      sc->maneuver = m;
+      s.Finish();
+    }
+  }
+  top.Finish();
+}
+
+bool HasTopKey(const YAML::Node& root, std::string_view key) {
+  if (!root.IsMap()) return false;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::expected<Scenario, Diagnostics> LoadScenarioFile(const std::string& path) {
+  return Guarded(path, [&]() -> std::expected<Scenario, Diagnostics> {
+    Reporter rep(path);
+    Scenario sc;
+    sc.file = path;
+    if (const auto root = ParseFile(rep, path)) ReadScenarioDocument(rep, *root, &sc);
+    if (!rep.ok()) return std::unexpected(rep.Take());
+    return sc;
+  });
+}
+
+Diagnostics CheckFile(const std::string& path) {
+  try {
+    Reporter rep(path);
+    const auto root = ParseFile(rep, path);
+    if (!root) return rep.Take();
+    const bool ship = HasTopKey(*root, "ship");
+    const bool scenario = HasTopKey(*root, "scenario");
+    if (scenario && !ship) {
+      auto r = LoadScenarioFile(path);
+      return r ? Diagnostics{} : std::move(r.error());
+    }
+    if (ship) {
+      auto r = LoadShipFile(path);
+      return r ? Diagnostics{} : std::move(r.error());
+    }
+    rep.Error(0, "", "neither a ship file (top-level 'ship:') nor a scenario file (top-level 'scenario:')");
+    return rep.Take();
+  } catch (const std::exception& e) {
+    return InternalError(path, e.what());
+  } catch (...) {
+    return InternalError(path, "unknown exception");
+  }
+}
+
+}  // namespace shipsim::config
