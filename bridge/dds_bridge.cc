@@ -18,7 +18,6 @@ using namespace detail;
 
 namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
-constexpr double kG = 9.80665;
 constexpr size_t kMaxRejections = 16;
 constexpr int kMaxWaveGrid = 64;  // 64 x 64 = 4096, the IDL's bound
 
@@ -94,7 +93,10 @@ std::expected<void, std::string> DdsBridge::Impl::Init() {
   if (cfg.wavefield_n < 1 || cfg.wavefield_n > kMaxWaveGrid || !(cfg.wavefield_spacing_m > 0))
     return std::unexpected("DdsBridge: wavefield_n must be 1.." + std::to_string(kMaxWaveGrid) +
                            " and wavefield_spacing_m > 0");
-  limits = {cfg.ship_id, info.max_rudder_rad, info.max_rps};
+  if (!(info.g_mps2 > 0) || !std::isfinite(info.g_mps2))
+    return std::unexpected("DdsBridge: gravity g = " + std::to_string(info.g_mps2) +
+                           " m/s^2: StaticInfo::g_mps2 must be the ship file's (> 0)");
+  limits = {cfg.ship_id, info.max_rudder_rad, info.max_rps, info.g_mps2};
 
   auto joined = JoinDomain(cfg);
   if (!joined) return std::unexpected(joined.error());
@@ -157,6 +159,9 @@ void DdsBridge::Impl::Run() {
     if (use_ticks.load(std::memory_order_relaxed)) {
       // wake with every tick of the loop: the state goes out within microseconds of its tick
       const uint32_t seen = ticks.load(std::memory_order_acquire);
+      // Stop() sets `stop` before it bumps `ticks`: if `seen` already includes Stop()'s bump, `stop` is visible
+      // here, and waiting on `seen` would sleep until a tick that never comes (the loop has ended)
+      if (stop.load(std::memory_order_relaxed)) break;
       Cycle();
       ticks.wait(seen, std::memory_order_acquire);
     } else {
@@ -235,6 +240,7 @@ void DdsBridge::Impl::PublishState(const TickRecord& r) {
   if (r.flags & kFlagWorkerLate) f |= 1u << 1;
   if (r.flags & kFlagPaused) f |= 1u << 2;
   if (r.flags & kFlagNonFinite) f |= 1u << 3;
+  if (r.flags & kFlagRudderProgram) f |= 1u << 4;
   s.status_flags = f;
   Write(w_state, &s, &n_state);
 }
@@ -268,21 +274,14 @@ void DdsBridge::Impl::PublishStatus() {
 
 void DdsBridge::Impl::PublishWaveField() {
   const int n = cfg.wavefield_n;
-  const double d = cfg.wavefield_spacing_m, h = rec.waves.height_m, t_per = rec.waves.period_s;
-  if (h > 0 && t_per > 0 && std::isfinite(h) && std::isfinite(t_per)) {
-    // regular Airy wave travelling TO beta = from-direction + pi; deep water k = omega^2 / g
-    const double omega = kTwoPi / t_per, k = omega * omega / kG, beta = rec.waves.direction_rad + std::numbers::pi;
-    const double cb = std::cos(beta), sb = std::sin(beta), half = 0.5 * (n - 1);
-    for (int i = 0; i < n; ++i) {
-      const double x = rec.x_m + (i - half) * d;
-      for (int j = 0; j < n; ++j) {
-        const double y = rec.y_m + (j - half) * d;
-        wave_buf[static_cast<size_t>(i * n + j)] =
-            static_cast<float>(0.5 * h * std::cos(k * (x * cb + y * sb) - omega * rec.t_s));
-      }
+  const double d = cfg.wavefield_spacing_m, half = 0.5 * (n - 1);
+  const waves::PlaneWave w = waves::EarthWave(rec.waves, info.g_mps2);  // inactive in calm water: zeros
+  for (int i = 0; i < n; ++i) {
+    const double x = rec.x_m + (i - half) * d;
+    for (int j = 0; j < n; ++j) {
+      const double y = rec.y_m + (j - half) * d;
+      wave_buf[static_cast<size_t>(i * n + j)] = static_cast<float>(waves::Elevation(w, x, y, rec.t_s));
     }
-  } else {
-    std::fill(wave_buf.begin(), wave_buf.end(), 0.0f);
   }
   shipsim_msgs_msg_dds__WaveField_ s{};
   s.ship_id = C(cfg.ship_id);

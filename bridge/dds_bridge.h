@@ -15,7 +15,9 @@
 
 #include "bridge/dds_config.h"
 #include "rt_core/loop/inbox.h"
-#include "rt_core/loop/loop.h"
+#include "rt_core/loop/loop_config.h"
+#include "rt_core/loop/mailbox.h"
+#include "rt_core/loop/records.h"
 
 namespace shipsim::bridge {
 
@@ -31,6 +33,7 @@ struct StaticInfo {
   double lpp_m = 0, breadth_m = 0, draft_m = 0, displacement_m3 = 0, mass_kg = 0, gm_m = 0;
   double max_rudder_rad = 0, max_rudder_rate_radps = 0, max_rps = 0;
   double origin_lat_deg = 0, origin_lon_deg = 0;
+  double g_mps2 = 0;  // the ship file's gravity: the wave field and the SET_WAVES check use it (must be > 0)
 };
 
 // CAN figures for SimStatus; tools fill them (bridge never depends on io).

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <numbers>
 
+#include "rt_core/kinematics.h"
+#include "rt_core/waves.h"
+
 namespace shipsim::bridge {
 namespace {
-constexpr double kG = 9.80665;
-constexpr double kTwoPi = 2 * std::numbers::pi;
-
 // printf-style formatting (g++ 12 has no <format>)
 [[gnu::format(printf, 1, 2)]] std::string Fmt(const char* fmt, ...) {
   char buf[512];
@@ -25,8 +25,6 @@ const char* ActionName(int64_t action) {
   static constexpr const char* kNames[] = {"PAUSE", "RESUME", "RESET", "SET_WAVES", "SET_RUDDER", "SET_TELEGRAPH"};
   return action >= 0 && action < 6 ? kNames[action] : "action?";
 }
-
-double DeepWaterWavelength(double period_s) { return kG * period_s * period_s / kTwoPi; }
 
 std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFields& f, const CommandLimitsDds& lim) {
   if (f.ship_id != lim.ship_id)
@@ -54,16 +52,13 @@ std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFi
       if (h > kMaxWaveHeightM) return std::unexpected(Fmt("%s: height %g m above %g m", name, h, kMaxWaveHeightM));
       if (t < kMinWavePeriodS) return std::unexpected(Fmt("%s: period %g s below %g s", name, t, kMinWavePeriodS));
       if (t > kMaxWavePeriodS) return std::unexpected(Fmt("%s: period %g s above %g s", name, t, kMaxWavePeriodS));
-      const double lambda = DeepWaterWavelength(t), steep = h / lambda;
+      const double lambda = waves::DeepWaterWavelength(t, lim.g_mps2), steep = h / lambda;
       if (steep > kMaxSteepness)
         return std::unexpected(Fmt("%s: too steep: H/lambda = %.3f above 1/7 (height %g m, period %g s, wavelength "
                                    "%.1f m): such a wave breaks",
                                    name, steep, h, t, lambda));
-      double dir = std::fmod(f.wave_direction_rad, kTwoPi);
-      if (dir < 0) dir += kTwoPi;
-      if (dir >= kTwoPi) dir = 0;  // -tiny + 2 pi rounds to 2 pi
       c.kind = CommandKind::kWaves;
-      c.waves = WaveEnvironment{h, t, dir};
+      c.waves = WaveEnvironment{h, t, WrapTwoPi(f.wave_direction_rad)};
       break;
     }
     case 4: {

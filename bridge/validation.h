@@ -24,6 +24,7 @@ struct CommandLimitsDds {
   std::string ship_id;         // the only ship id accepted
   double max_rudder_rad = 0;   // |rudder| <= max_rudder_rad + kRudderTolerance / 2
   double max_rps = 0;          // |rps| <= max_rps
+  double g_mps2 = 0;           // the ship file's gravity, for the wavelength of SET_WAVES's steepness check
 };
 
 inline constexpr double kRudderTolerance = 1e-6;  // rad; half of it is allowed beyond the limit
@@ -35,8 +36,5 @@ const char* ActionName(int64_t action);  // "PAUSE" ... "SET_TELEGRAPH", "action
 // The Command for the loop (source kDds), or the reason for the rejection (e.g. "SET_WAVES: period 0.5 s below
 // 1 s"). SET_WAVES directions are normalised to [0, 2 pi).
 std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFields& f, const CommandLimitsDds& lim);
-
-// Deep-water regular waves: wavelength g T^2 / (2 pi) [m].
-double DeepWaterWavelength(double period_s);
 
 }  // namespace shipsim::bridge

@@ -14,7 +14,8 @@
 #include "io/can_transport.h"
 #include "io/n2k.h"
 #include "rt_core/loop/inbox.h"
-#include "rt_core/loop/loop.h"
+#include "rt_core/loop/mailbox.h"
+#include "rt_core/loop/records.h"
 
 namespace shipsim::io {
 

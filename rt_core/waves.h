@@ -82,6 +82,7 @@ struct WavePoint {
   double vx_mps = 0, vy_mps = 0;  // orbital velocity along the frame's x and y
   double w_up_mps = 0;        // orbital velocity upward
   double dynamic_pressure_pa = 0;  // -rho d phi / dt = rho g A e^{-k d} cos(theta)
+  double ax_mps2 = 0, ay_mps2 = 0, a_up_mps2 = 0;  // d/dt of the orbital velocity (= grad phi_t)
 };
 
 inline WavePoint AtPoint(const PlaneWave& w, double rho_kgpm3, double g_mps2, double x_m, double y_m, double depth_m,
@@ -101,6 +102,10 @@ inline WavePoint AtPoint(const PlaneWave& w, double rho_kgpm3, double g_mps2, do
   p.vy_mps = v * ct * sb;
   p.w_up_mps = v * st;
   p.dynamic_pressure_pa = -rho_kgpm3 * p.phi_t_m2ps2;
+  const double acc = v * w.omega_radps;
+  p.ax_mps2 = acc * st * cb;
+  p.ay_mps2 = acc * st * sb;
+  p.a_up_mps2 = -acc * ct;
   return p;
 }
 

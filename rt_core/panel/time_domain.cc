@@ -228,12 +228,19 @@ void RankineTimeDomain::Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6
   xi_ddot(j) = a * (r2 * s + 2.0 * r1 * w * c - r * w * w * s);
 }
 
+waves::PlaneWave RankineTimeDomain::IncidentPlaneWave() const {
+  waves::PlaneWave w;
+  w.amplitude_m = wave_.amplitude_m;
+  w.omega_radps = wave_.omega_radps;
+  w.k_1pm = waves::DeepWaterWavenumber(wave_.omega_radps, o_.g_mps2);
+  w.to_rad = wave_.direction_rad;
+  w.phase_rad = wave_.phase_rad;
+  return w;
+}
+
 double RankineTimeDomain::IncidentElevation(const Eigen::Vector3d& x, double t) const {
   if (!wave_.active()) return 0;
-  const double k = wave_.omega_radps * wave_.omega_radps / o_.g_mps2;
-  const double th = k * (x.x() * std::cos(wave_.direction_rad) + x.y() * std::sin(wave_.direction_rad)) -
-                    wave_.omega_radps * t + wave_.phase_rad;
-  return wave_.amplitude_m * Ramp{wave_.ramp_s}.Eval(t)[0] * std::cos(th);
+  return Ramp{wave_.ramp_s}.Eval(t)[0] * waves::Elevation(IncidentPlaneWave(), x.x(), x.y(), t);
 }
 
 void RankineTimeDomain::IncidentOnBody(double t) {
@@ -243,25 +250,19 @@ void RankineTimeDomain::IncidentOnBody(double t) {
     phiIt_body_.setZero();
     return;
   }
-  const double w = wave_.omega_radps, g = o_.g_mps2, k = w * w / g;
-  const double cb = std::cos(wave_.direction_rad), sb = std::sin(wave_.direction_rad);
+  const waves::PlaneWave w = IncidentPlaneWave();
   const auto [r, r1, r2] = Ramp{wave_.ramp_s}.Eval(t);
   (void)r2;
-  const double amp = g * wave_.amplitude_m / w;
   for (int i = 0; i < nb_; ++i) {
-    const double x = body_centroids_(0, i), y = body_centroids_(1, i), z = body_centroids_(2, i);
-    const double th = k * (x * cb + y * sb) - w * t + wave_.phase_rad;
-    const double e = std::exp(k * z), s = std::sin(th), c = std::cos(th);
-    // phi_I = amp r e^{kz} sin(th); grad = amp r e^{kz} (k cb cos, k sb cos, k sin)
-    const Eigen::Vector3d grad_dir(k * cb * c, k * sb * c, k * s);
-    // d/dt: r' sin(th) - r w cos(th) for the value; for the gradient: (r' (k cb c, k sb c, k s) + r w (k cb s,
-    // k sb s, -k c))
-    const Eigen::Vector3d gradt_dir(k * cb * (r1 * c + r * w * s), k * sb * (r1 * c + r * w * s),
-                                    k * (r1 * s - r * w * c));
+    // the ramped potential r(t) phi_I: its gradient r grad phi_I, and d/dt of both (r' phi_I + r phi_I,t)
+    const waves::WavePoint p = waves::AtPoint(w, o_.rho_kgpm3, o_.g_mps2, body_centroids_(0, i),
+                                              body_centroids_(1, i), -body_centroids_(2, i), t);
+    const Eigen::Vector3d grad(p.vx_mps, p.vy_mps, p.w_up_mps);
+    const Eigen::Vector3d grad_t(p.ax_mps2, p.ay_mps2, p.a_up_mps2);
     const Eigen::Vector3d n = body_normals_.col(i);
-    dphiI_dn_(i) = amp * e * r * grad_dir.dot(n);
-    dphiIt_dn_(i) = amp * e * gradt_dir.dot(n);
-    phiIt_body_(i) = amp * e * (r1 * s - r * w * c);
+    dphiI_dn_(i) = r * grad.dot(n);
+    dphiIt_dn_(i) = (r1 * grad + r * grad_t).dot(n);
+    phiIt_body_(i) = r1 * p.potential_m2ps + r * p.phi_t_m2ps2;
   }
 }
 

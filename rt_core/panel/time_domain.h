@@ -1,4 +1,4 @@
-// Time-domain linear seakeeping at zero speed with the Rankine panel method (issue #6, part 2).
+// Time-domain linear seakeeping at zero speed with the Rankine panel method.
 //
 // Potentials: total = incident (linear Airy, deep water) + disturbance. The disturbance obeys, on z = 0,
 //   d zeta/dt = d phi/dz - 2 nu zeta + (nu^2 / g) phi,     d phi/dt = -g zeta      (source paper eqs. 5-6 at U = 0,
@@ -8,8 +8,8 @@
 // discrete free-surface operator it is neutrally stable iff omega_max dt <= 2 (Create checks it with a margin on
 // the operator's largest eigenvalue; CheckStability is the reference's panel-size estimate). Read as leapfrog (zeta at half steps,
 // phi at whole steps) the scheme is second-order; the pressure's phi_t = -g zeta at whole steps uses zeta
-// extrapolated from the last two half steps, which keeps the forces second-order in dt (first-order without it:
-// A' of the heaving hemisphere at ka = 1 moved 1.7 % between 60 and 120 steps per period).
+// extrapolated from the last two half steps, which keeps the forces second-order in dt (first-order without it;
+// docs/seakeeping.md shows the difference).
 //
 // Body condition on the mean wetted surface: dphi/dn = sum_j xi_dot_j n_j - dphi_I/dn (n out of the body,
 // generalised normals n_4..6 = (x - x_ref) x n). The pressure needs d phi/dt on the body; it is not differenced in
@@ -32,6 +32,7 @@
 
 #include "rt_core/panel/bvp.h"
 #include "rt_core/panel/mesh.h"
+#include "rt_core/waves.h"
 
 namespace shipsim::panel {
 
@@ -45,8 +46,10 @@ struct Ramp {
   std::array<double, 3> Eval(double t) const;
 };
 
-// Linear deep-water incident wave: zeta_I = A r(t) cos(k (x cos b + y sin b) - omega t + phase), b the direction
-// the wave travels to, counter-clockwise from +x (b = pi: head seas for a ship heading +x).
+// Linear deep-water incident wave in the seakeeping frame: zeta_I = A r(t) cos(k (x cos b + y sin b) - omega t +
+// phase), b the direction the wave travels to, counter-clockwise from +x seen from above (b = pi: head seas, b =
+// pi/2: waves from starboard). rt_core/waves.h evaluates it; an earth-frame sea state (from, clockwise from north)
+// becomes one through seakeeping::SeakeepingWave (rt_core/seakeeping/frames.h), the only conversion.
 struct AiryWave {
   double amplitude_m = 0;
   double omega_radps = 0;
@@ -135,6 +138,7 @@ class RankineTimeDomain {
 
   // Incident wave at a point (for tests and output): elevation, potential and its time derivative and gradient.
   double IncidentElevation(const Eigen::Vector3d& x, double t) const;
+  waves::PlaneWave IncidentPlaneWave() const;  // the incident wave without its ramp
 
  private:
   void Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6d& xi_ddot) const;

@@ -1,4 +1,4 @@
-// DDS bridge tests (issue #5). Each test case is its own process in its own network namespace (netns_main.cc)
+// DDS bridge tests. Each test case is its own process in its own network namespace (netns_main.cc)
 // and uses its own domain id, with config/dds/loopback.xml. In one process the bridge and the client share the
 // domain (Cyclone allows one instance of a domain id per process: in-process delivery); CrossProcess runs the
 // client in a second process, over the loopback in the namespace.
@@ -53,6 +53,7 @@ StaticInfo Info() {
   i.lpp_m = 230, i.breadth_m = 32.2, i.draft_m = 10.8, i.displacement_m3 = 52030, i.mass_kg = 5.3e7, i.gm_m = 0.6;
   i.max_rudder_rad = 35 * kPi / 180, i.max_rudder_rate_radps = 2.32 * kPi / 180, i.max_rps = 2.0;
   i.origin_lat_deg = 60.1, i.origin_lon_deg = 24.9;
+  i.g_mps2 = 9.81;
   return i;
 }
 
@@ -93,7 +94,7 @@ TickRecord Record(uint64_t tick, double dt) {
   r.u_mps = 7.5, r.v_mps = -0.4, r.r_radps = 0.01, r.p_radps = 0.002, r.phi_rad = 0.05;
   r.rudder_rad = 0.1, r.rps = 1.5, r.rudder_order_rad = 0.2, r.rps_order = 1.6;
   r.wave_forces = Vector4d(1e4, -2e4, 3e5, -4e5);
-  r.flags = kFlagRudderWatchdog | kFlagNonFinite;
+  r.flags = kFlagRudderWatchdog | kFlagNonFinite | kFlagRudderProgram;
   return r;
 }
 
@@ -194,7 +195,7 @@ TEST(DdsBridge, ShipStateRoundTrip) {
     EXPECT_DOUBLE_EQ(j["wave_y_n"].get<double>(), -2e4);
     EXPECT_DOUBLE_EQ(j["wave_k_nm"].get<double>(), 3e5);
     EXPECT_DOUBLE_EQ(j["wave_n_nm"].get<double>(), -4e5);
-    EXPECT_EQ(j["status_flags"].get<uint32_t>(), (1u << 0) | (1u << 3));  // watchdog, non-finite
+    EXPECT_EQ(j["status_flags"].get<uint32_t>(), (1u << 0) | (1u << 3) | (1u << 4));  // watchdog, non-finite, program
   }
   // the counter follows dds_write's return, the in-process delivery may be quicker
   for (int i = 0; i < 100 && rig.bridge->counters().state_published < got.size(); ++i)
@@ -314,7 +315,8 @@ TEST(DdsBridge, WaveFieldIsAiryWaveAroundTheShip) {
   EXPECT_DOUBLE_EQ(j["center_y_m"].get<double>(), r.y_m);
   EXPECT_DOUBLE_EQ(j["spacing_m"].get<double>(), 10);
   EXPECT_DOUBLE_EQ(j["sim_time_s"].get<double>(), r.t_s);
-  const double w0 = 2 * kPi / 8.0, k = w0 * w0 / 9.80665, beta = 0.3 + kPi;
+  // Airy by hand with the ship file's g (Info()), travelling to 0.3 + pi clockwise from north
+  const double w0 = 2 * kPi / 8.0, k = w0 * w0 / Info().g_mps2, beta = 0.3 + kPi;
   for (int i = 0; i < 5; ++i)
     for (int jj = 0; jj < 5; ++jj) {
       const double x = r.x_m + (i - 2) * 10.0, y = r.y_m + (jj - 2) * 10.0;
@@ -518,7 +520,7 @@ TEST(DdsBridge, RecreatedClientDoesNotDisturbTheBridge) {
 }
 
 TEST(DdsBridge, ValidatorRejectsBadActionsAndChecksLimits) {
-  const CommandLimitsDds lim{"ship1", 0.6, 2.0};
+  const CommandLimitsDds lim{"ship1", 0.6, 2.0, 9.81};
   InstructorFields f;
   f.ship_id = "ship1";
   for (int64_t a : {-1, 6, 9, 1 << 20}) {
@@ -541,7 +543,7 @@ TEST(DdsBridge, ValidatorRejectsBadActionsAndChecksLimits) {
   f.rps = 0;
   f.action = 3;  // SET_WAVES
   f.wave_period_s = 10;
-  f.wave_height_m = DeepWaterWavelength(10) / 7;  // exactly at the breaking limit
+  f.wave_height_m = 9.81 * 10 * 10 / (2 * kPi) / 7;  // exactly at the breaking limit: lambda = g T^2 / (2 pi)
   EXPECT_TRUE(ValidateInstructorCommand(f, lim));
   f.wave_height_m *= 1.001;
   EXPECT_FALSE(ValidateInstructorCommand(f, lim));

@@ -14,6 +14,7 @@
 
 #include "io/can_node.h"
 #include "io/candump_log.h"
+#include "rt_core/loop/loop.h"
 #include "rt_core/step.h"
 #include "tests/rt_core/test_ships.h"
 
