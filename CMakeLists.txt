@@ -4,6 +4,7 @@ project(shipsim VERSION 0.1.0 LANGUAGES CXX)
 # ---- options -------------------------------------------------------------------------------------------------
 option(SHIPSIM_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(SHIPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHIPSIM_TSAN "Build with ThreadSanitizer (-O1 -g; the threads tests: ctest -L threads)" OFF)
 option(SHIPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHIPSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
@@ -24,6 +25,14 @@ endif()
 if(SHIPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(SHIPSIM_TSAN)
+  if(SHIPSIM_SANITIZE)
+    message(FATAL_ERROR "SHIPSIM_TSAN and SHIPSIM_SANITIZE are mutually exclusive (TSan cannot run with ASan)")
+  endif()
+  # -O1 after the build type's flags, so that it wins over RelWithDebInfo's -O2 or Debug's -O0
+  add_compile_options(-fsanitize=thread -O1 -g -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # ---- dependencies (all Debian 12 packages; tools/setup installs them) ------------------------------------------

@@ -1,6 +1,6 @@
 # NMEA 2000 codec (io/n2k) and geodesy (rt_core/geodesy, used by io for 129025).
 shipsim_test(io_n2k_test io/n2k_test.cc LIBS shipsim_io)
-shipsim_test(io_can_node_test io/can_node_test.cc LIBS shipsim_io shipsim_config)
+shipsim_test(io_can_node_test io/can_node_test.cc LIBS shipsim_io shipsim_config LABELS threads)
 shipsim_test(io_geodesy_test io/geodesy_test.cc LIBS shipsim_rt_core)
 
 # the canboat cross-check: n2k_emit writes frames + intended values, canboatjs' analyzerjs decodes them

@@ -2,6 +2,7 @@
 // snapshot, and its run time is controllable (fixed delay plus optional random extra).
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -28,9 +29,10 @@ class TestWorker final : public SeakeepingWorker {
     if (ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms));
     r->wave_forces = Forces(s);
     r->motions = {0, 0, 0.01 * s.waves.height_m, 0, 0, 0};
-    ++calls;
+    calls.fetch_add(1, std::memory_order_relaxed);
   }
-  int calls = 0;
+  // Written on the worker thread, read by the test thread while the worker may still be computing: atomic.
+  std::atomic<int> calls{0};
 
  private:
   double delay_ms_, extra_ms_;
