@@ -1,5 +1,5 @@
 // Benchmarks (not tests): the cost of one loop tick, and what attaching a CAN node adds to it (one more inbox to
-// drain, with an order every 10 ticks, and one more state outbox to write). Goal (issue #4): <= 2 us added.
+// drain, with an order every 10 ticks, and one more state outbox to write). Goal: <= 2 us added.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>

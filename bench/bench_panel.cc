@@ -1,11 +1,11 @@
-// Benchmark of the Rankine panel solver (issue #6, part 5; not a test): for N = 1,000 .. 6,000 unknowns, the
+// Benchmark of the Rankine panel solver (not a test): for N = 1,000 .. 6,000 unknowns, the
 // influence assembly, the LU factorisation, the solution operator and one time step, with GFLOP/s and memory, and
 // the floors beside them measured in the same run: an Eigen/OpenBLAS LU of a random matrix of the same N, and the
 // time to stream the factors (N^2 doubles) once at the memory bandwidth measured here, now.
 //
 //   bench_panel [--sizes 1000,2000,...] [--steps 40] [--json FILE]
 //
-// The goal (issue #6): a time step <= 1.3x the streaming floor, and N = 3,000 steps in <= 20 ms.
+// The goal: a time step <= 1.3x the streaming floor, and N = 3,000 steps in <= 20 ms.
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Benchmarks (not tests): one RK4 step of the 4-DOF model, and a 1,000 s turning maneuver at dt = 0.01 s.
-// Goal (issue #2): <= 2 us per step and >= 20,000x faster than real time.
+// Goal: <= 2 us per step and >= 20,000x faster than real time.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>

@@ -302,7 +302,7 @@ for r in rows:
     for who, err in (("shipsim", o["stderr"]), ("cyclictest", c["stderr"])):
         if err:
             notes.append(f"{r['rate_hz']} Hz {who} stderr: `{' | '.join(err.splitlines())}`")
-notes.append("Goals from the issue (no pass/fail here): ratio p99 <= 1.2; tick compute p99 <= 20 us.")
+notes.append("Goals (no pass/fail here): ratio p99 <= 1.2; tick compute p99 <= 20 us.")
 md = "\n".join(lines + notes) + "\n"
 with open(md_path, "w") as f:
     f.write(md)

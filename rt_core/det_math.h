@@ -2,17 +2,15 @@
 // Elementary functions that return the same bits on every IEEE-754 machine.
 //
 // glibc picks its sin, cos, exp, pow and atan2 at load time by the CPU (FMA/AVX2 variants on newer x86-64, SSE2
-// on older ones and in a qemu TCG guest); the variants differ in the last bit for about 1 argument in 1,400
-// (measured on this machine with GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA). One such bit in the heading or the
+// on older ones and in a qemu TCG guest); the variants differ in the last bit for a small fraction of arguments
+// (docs/maneuvering.md gives the measurement). One such bit in the heading or the
 // drift angle is enough to make a trajectory recorded on one machine (a HIL rig, the qemu VM of tests/vcan) differ
 // from its replay on another. Everything whose result feeds the simulated state uses these instead of <cmath>.
 //
 // The functions are plain polynomial evaluations after Cody–Waite argument reduction, in this file's translation
 // unit compiled with -ffp-contract=off, so the operations and their order are fixed: only +, -, *, /, sqrt,
-// floor, fmod and ldexp, which IEEE 754 defines exactly. Accuracy against a long-double reference
-// (tests/rt_core/det_math_test.cc): sin and cos within 1.6 ulp for |x| <= 1,000 rad and 2.5 ulp to 2^29 pi/2
-// (843 million rad; beyond, an absolute error up to 4e-17 |x|), exp within 1 ulp, atan2 within 2.5 ulp; special
-// values (NaN, ±inf, ±0) as C's Annex F.
+// floor, fmod and ldexp, which IEEE 754 defines exactly. Accurate to a few ulp, special values (NaN, ±inf, ±0)
+// as C's Annex F; tests/rt_core/det_math_test.cc asserts the bounds, docs/maneuvering.md states them.
 //
 // Changing a coefficient or the evaluation order changes the bits of every trajectory: recorded sessions then no
 // longer replay bit-identical against the new build. The test pins a checksum of the outputs for that reason.

@@ -4,9 +4,9 @@
 // point ("mid-latitude sailing"):
 //   lat = lat0 + x / M(lat0),   lon = lon0 + y / (N(lat_m) cos lat_m),   lat_m = (lat0 + lat) / 2.
 // Both directions are closed-form and exact inverses of each other. With N cos(lat) taken at the origin alone
-// (the plain "flat earth" of MATLAB's flat2lla) the distance error is second order in the north offset: ~19 m
-// at 20 km north-east of a 60 deg origin; with the mean latitude it is < 1 m within 20 km of the origin up to
-// 70 deg (tests/io/geodesy_test.cc checks against Vincenty's inverse). Not for use near the poles. Pure math.
+// (the plain "flat earth" of MATLAB's flat2lla) the distance error is second order in the north offset; the mean
+// latitude removes most of it (tests/io/geodesy_test.cc checks the error against Vincenty's inverse and
+// docs/can.md gives it). Not for use near the poles. Pure math.
 #pragma once
 
 namespace shipsim {

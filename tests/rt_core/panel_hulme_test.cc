@@ -1,4 +1,4 @@
-// Validation (issue #6, part 3): added mass and damping of a floating hemisphere in forced heave and surge from
+// Validation: added mass and damping of a floating hemisphere in forced heave and surge from
 // the time-domain Rankine panel solver, against Hulme (1982), J. Fluid Mech. 121:443-463, Tables 1 and 2, as
 // transcribed in ../shared/reference/panel_method_reference.md 1a (heave: LHEEA/Hulme_Heaving_Sphere
 // comparison/HulmeResult.dat [V]; surge: a partial third-party transcription [V-partial]). Goal: within 5 % for

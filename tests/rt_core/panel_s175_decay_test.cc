@@ -1,4 +1,4 @@
-// Validation (issue #6, part 3): S-175 free heave and pitch decay at zero speed in the Rankine time domain, natural
+// Validation: S-175 free heave and pitch decay at zero speed in the Rankine time domain, natural
 // periods against ../shared/reference/s175_reference.md 5.2: heave T3 = 7.45 s and pitch T5 = 7.16 s, the
 // uncoupled natural periods computed there [C] from the ShipX/VERES strip-theory added mass A(omega) (MSS
 // HYDRO/vessels_shipx/s175, T = 9.5 m). Each decay holds the other mode, as that reference's definition does.

@@ -1,4 +1,4 @@
-// The Rankine panel solver's building blocks (issue #6): influence coefficients against brute-force quadrature,
+// The Rankine panel solver's building blocks: influence coefficients against brute-force quadrature,
 // the discrete Green identity on closed and on free-surface geometries against known harmonic functions, the time
 // stepper's stability check, determinism and the no-allocation rule for Step().
 #include <gtest/gtest.h>

@@ -31,7 +31,7 @@ GTEST_TEST(SteeringGearTest, NeverExceedsRateOrLimit) {
 
 GTEST_TEST(SteeringGearTest, SolasHardOverTime) {
   // SOLAS II-1/29.3.2: 35 deg on one side to 30 deg on the other in 28 s, i.e. 65/28 = 2.3214 deg/s. The
-  // default 2.32 deg/s (issue #2) is that figure rounded: the swing takes 65/2.32 = 28.02 s, to one step.
+  // default 2.32 deg/s is that figure rounded: the swing takes 65/2.32 = 28.02 s, to one step.
   const SteeringGear gear{35 * kDeg, 2.32 * kDeg};
   double d = 35 * kDeg, t = 0;
   while (d > -30 * kDeg) d = AdvanceRudder(gear, d, -35 * kDeg, 0.01), t += 0.01;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SocketCAN recovery on a real vcan (issue #4 §1): vcan0 goes down for 2 s while shipsim runs on it. The node
+# SocketCAN recovery on a real vcan: vcan0 goes down for 2 s while shipsim runs on it. The node
 # must count the loss, keep the loop running, reopen its socket once the interface is back, and be heard on the
 # bus again (a candump started after the interface came back sees its sensor frames).
 # Usage: tests/vcan/shipsim_can_recovery_vm_test.sh BUILD_DIR

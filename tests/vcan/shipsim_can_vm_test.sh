@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Real SocketCAN, end to end (issue #4 §5): inside the qemu VM (tests/vcan/README.md) shipsim runs on vcan0;
+# Real SocketCAN, end to end: inside the qemu VM (tests/vcan/README.md) shipsim runs on vcan0;
 # can-utils' cansend gives rudder orders as a helm at source 0x23 would (PGN 127245), `shipsim helm` gives a
 # telegraph order, candump records the bus. The host checks that the rudder feedback (127245 from 0x40), the heading
 # (127250) and the engine speed (127488) respond as commanded, that every order was accepted, and then replays the

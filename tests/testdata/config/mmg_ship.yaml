@@ -25,7 +25,7 @@ particulars:
   breadth: 25.4 m
   draft: 9.5 m
   displacement: 24009.4 m^3
-  mass: {value: 24610 t, source: "issue #2 condition A; = rho * displacement of S4 (24 609.6 t) [V]"}
+  mass: {value: 24610 t, source: "condition A of docs/ship_data.md; = rho * displacement of S4 (24 609.6 t) [V]"}
   lcg: -2.547 m          # + forward of midship; S4 LCB 2.547 m aft
   kg: 9.55 m             # above base; S4 VCG
   gm: 0.996 m
