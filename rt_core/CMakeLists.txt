@@ -33,10 +33,17 @@ add_library(shipsim::analysis ALIAS shipsim_analysis)
 target_link_libraries(shipsim_analysis PUBLIC shipsim_rt_core)
 
 add_library(shipsim_panel
+  panel/analytic_hydrostatics.cc
+  panel/body_meshes.cc
   panel/bvp.cc
   panel/free_decay.cc
+  panel/free_surface_mesh.cc
+  panel/hull_mesh.cc
+  panel/hydrostatics.cc
   panel/influence.cc
-  panel/mesh.cc
+  panel/mesh_internal.cc
+  panel/mesh_quality.cc
+  panel/mesh_types.cc
   panel/radiation.cc
   panel/spline_gradient.cc
   panel/time_domain.cc

@@ -1,4 +1,4 @@
-// The mixed boundary-value problem of the linear Rankine panel method (issue #6, part 2): Green's second identity
+// The mixed boundary-value problem of the linear Rankine panel method: Green's second identity
 // with Rankine sources 1/r on the body and the free surface, collocated at panel centroids,
 //
 //   2 pi phi_i = sum_j [ S_ij dphi/dn_j - D_ij phi_j ]     (n out of the fluid; S, D from influence.h),

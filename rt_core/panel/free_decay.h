@@ -1,4 +1,4 @@
-// Free-decay tests in the time domain (issue #6, part 3): release a floating body from a displaced position in
+// Free-decay tests in the time domain: release a floating body from a displaced position in
 // calm water, march the 6-DOF equation of motion (source paper eq. 7) with the Rankine free surface, and read the
 // natural period off the decaying oscillation.
 #pragma once

@@ -1,4 +1,4 @@
-// Added mass and radiation damping from forced harmonic oscillation in the time domain (issue #6, part 3).
+// Added mass and radiation damping from forced harmonic oscillation in the time domain.
 //
 // For one frequency (ka = omega^2 a / g, a the body's characteristic length): a free-surface mesh is sized to the
 // wavelength (panels per wavelength, domain and beach widths in wavelengths), the body is oscillated in one mode

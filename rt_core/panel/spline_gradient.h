@@ -1,4 +1,4 @@
-// Spatial derivatives of panel-centroid fields on a structured grid (issue #6): a tensor-product bi-quadratic
+// Spatial derivatives of panel-centroid fields on a structured grid: a tensor-product bi-quadratic
 // B-spline in the grid's index parameters, collocated at the panel centroids, whose sparse collocation operator is
 // assembled once and factorised once with UMFPACK (SuiteSparse). Physical derivatives d/dx, d/dy follow from the
 // Jacobian of the mapping (x, y)(s, t), itself the spline of the centroid coordinates (same factorisation).

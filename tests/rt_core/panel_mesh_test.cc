@@ -1,6 +1,7 @@
-// Panel meshes (rt_core/panel/mesh.h): panel geometry, the generators' analytic hydrostatics, the S-175 hull from its
-// ShipX offsets (config/hull_offsets.h) against ShipX's own hydrostatics, quality checks, the free-surface O-grid,
-// and the .mgf reader and the ship file's `hull_geometry:` section.
+// Panel meshes (rt_core/panel/mesh.h): panel geometry, the generators' analytic hydrostatics, the smooth bodies' exact
+// hydrostatics (rt_core/panel/analytic_hydrostatics.h), the S-175 hull from its ShipX offsets (config/hull_offsets.h)
+// against ShipX's own hydrostatics, quality checks, the free-surface O-grid, and the .mgf reader and the ship file's
+// `hull_geometry:` section.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 
 #include "config/config.h"
 #include "config/hull_offsets.h"
+#include "rt_core/panel/analytic_hydrostatics.h"
 #include "rt_core/panel/mesh.h"
 #include "tests/config/test_util.h"
 
@@ -195,6 +197,103 @@ TEST(Wigley, BlockCoefficientsConverge) {
   EXPECT_EQ(m.size(), m.rows * m.cols);
   EXPECT_EQ(WaterlineLoop(m).size(), 80u);
   ExpectClean(m);
+}
+
+// ---- the smooth bodies' exact hydrostatics --------------------------------------------------------------------------
+
+// Hemisphere of radius a: V = (1/2)(4/3) pi a^3 = (2/3) pi a^3; the waterplane is a great circle, A_w = pi a^2;
+// V z_B = -int_0^a z pi (a^2 - z^2) dz = -pi a^4 / 4, so z_B = -3a/8; I_T = I_L = pi a^4 / 4, so BM = I / V = 3a/8.
+// KB + BM = (a - 3a/8) + 3a/8 = a: the metacentre is the sphere's centre, and GM = 0 with G there.
+TEST(AnalyticHydrostatics, Hemisphere) {
+  const double a = 2.0;
+  const AnalyticHydrostatics e = HemisphereHydrostatics(a);
+  EXPECT_NEAR(e.volume_m3, 2.0 / 3.0 * kPi * 8, 1e-12);
+  EXPECT_NEAR(e.waterplane_area_m2, kPi * 4, 1e-12);
+  EXPECT_NEAR(e.centre_of_buoyancy_z_m, -0.75, 1e-15);
+  ASSERT_TRUE(e.bm_t_m && e.bm_l_m);
+  EXPECT_NEAR(*e.bm_t_m, 0.75, 1e-15);
+  EXPECT_NEAR(*e.bm_l_m, 0.75, 1e-15);
+  EXPECT_NEAR(MetacentricHeight(a, e.centre_of_buoyancy_z_m, *e.bm_t_m, a), 0.0, 1e-15);
+  // the mesh inscribes the sphere: it comes close from below
+  const Hydrostatics h = ComputeHydrostatics(MakeHemisphere(a, 64, 16), kRho, kG, 0.0);
+  EXPECT_LT(h.volume_m3, e.volume_m3);
+  EXPECT_GT(h.volume_m3, 0.995 * e.volume_m3);
+  EXPECT_NEAR(h.centre_of_buoyancy_m.z(), e.centre_of_buoyancy_z_m, 2e-3 * a);
+  EXPECT_NEAR(h.bm_t_m, *e.bm_t_m, 3e-3 * a);
+}
+
+// Vertical cylinder, radius a, draft T: V = pi a^2 T, A_w = pi a^2, z_B = -T/2 (a prism);
+// I_T = I_L = pi a^4 / 4, so BM = a^2 / (4T). With a = 1.5, T = 3: V = 6.75 pi, BM = 0.1875 m.
+TEST(AnalyticHydrostatics, VerticalCylinder) {
+  const double a = 1.5, t = 3;
+  const AnalyticHydrostatics e = VerticalCylinderHydrostatics(a, t);
+  EXPECT_NEAR(e.volume_m3, 6.75 * kPi, 1e-12);
+  EXPECT_NEAR(e.waterplane_area_m2, 2.25 * kPi, 1e-12);
+  EXPECT_NEAR(e.centre_of_buoyancy_z_m, -1.5, 1e-15);
+  ASSERT_TRUE(e.bm_t_m && e.bm_l_m);
+  EXPECT_NEAR(*e.bm_t_m, 0.1875, 1e-15);
+  EXPECT_NEAR(*e.bm_l_m, 0.1875, 1e-15);
+  // GM = KB + BM - KG = T/2 + a^2/(4T) - KG: with KG = T, -1.5 + 0.1875
+  EXPECT_NEAR(MetacentricHeight(t, e.centre_of_buoyancy_z_m, *e.bm_t_m, t), -1.3125, 1e-15);
+  const Hydrostatics h = ComputeHydrostatics(MakeVerticalCylinder(a, t, 96, 6, 4), kRho, kG, 0.0);
+  EXPECT_NEAR(h.volume_m3, e.volume_m3, 1e-3 * e.volume_m3);
+  EXPECT_NEAR(h.bm_t_m, *e.bm_t_m, 3e-3 * *e.bm_t_m);
+}
+
+// Box L x B x T: V = L B T, A_w = L B, z_B = -T/2, I_T = L B^3 / 12 and I_L = B L^3 / 12, so BM_T = B^2 / (12T) and
+// BM_L = L^2 / (12T). The box mesh is the body itself, so its hydrostatics agree to rounding, GM included.
+TEST(AnalyticHydrostatics, BoxEqualsItsMesh) {
+  const double l = 10, b = 4, t = 2, kg = 2.5;
+  const AnalyticHydrostatics e = BoxHydrostatics(l, b, t);
+  EXPECT_NEAR(e.volume_m3, 80, 1e-12);
+  EXPECT_NEAR(e.waterplane_area_m2, 40, 1e-12);
+  EXPECT_NEAR(e.centre_of_buoyancy_z_m, -1, 1e-15);
+  ASSERT_TRUE(e.bm_t_m && e.bm_l_m);
+  EXPECT_NEAR(*e.bm_t_m, 16.0 / 24, 1e-15);
+  EXPECT_NEAR(*e.bm_l_m, 100.0 / 24, 1e-14);
+  const Hydrostatics h = ComputeHydrostatics(MakeBox(l, b, t, 5, 3, 2), kRho, kG, kg - t);
+  EXPECT_NEAR(h.volume_m3, e.volume_m3, 1e-12 * e.volume_m3);
+  EXPECT_NEAR(h.waterplane_area_m2, e.waterplane_area_m2, 1e-12);
+  EXPECT_NEAR(h.centre_of_buoyancy_m.z(), e.centre_of_buoyancy_z_m, 1e-12);
+  EXPECT_NEAR(h.bm_t_m, *e.bm_t_m, 1e-12);
+  EXPECT_NEAR(h.bm_l_m, *e.bm_l_m, 1e-12);
+  EXPECT_NEAR(h.gm_t_m, MetacentricHeight(t, e.centre_of_buoyancy_z_m, *e.bm_t_m, kg), 1e-12);
+  EXPECT_NEAR(h.gm_l_m, MetacentricHeight(t, e.centre_of_buoyancy_z_m, *e.bm_l_m, kg), 1e-12);
+}
+
+// The modified Wigley form in closed form: with xi = 2x/L, zeta = z/T (dx dz = (L/2) T dxi dzeta) and
+// X = int_-1^1 (1 - xi^2)(1 + c1 xi^2 + c2 xi^4) dxi = 4/3 + 4 c1/15 + 4 c2/35, int_-1^0 (1 - zeta^2) = 2/3,
+// int_-1^0 zeta^2 (1 - zeta^8) = 1/3 - 1/11 = 8/33, int_-1^1 (1 - xi^2)^4 = 256/315,
+// int_-1^0 zeta (1 - zeta^2) = -1/4, int_-1^0 zeta^3 (1 - zeta^8) = -1/6:
+//   A_w = (L B / 2) X,   V = (L B T / 2) [(2/3) X + c3 (8/33)(256/315)],
+//   z_B = T [-(1/4) X - (c3/6)(256/315)] / [(2/3) X + c3 (8/33)(256/315)]  (classical Wigley: -3T/8).
+// The midpoint rule converges to these at second order.
+TEST(AnalyticHydrostatics, WigleyMidpointRuleMatchesTheClosedForm) {
+  WigleyForm classical;
+  classical.c1 = classical.c2 = classical.c3 = 0;
+  WigleyForm mixed;  // all three terms
+  mixed.length_m = 4;
+  mixed.beam_m = 0.5;
+  mixed.draft_m = 0.25;
+  mixed.c1 = 0.3;
+  mixed.c2 = 0.1;
+  mixed.c3 = 0.8;
+  for (const WigleyForm& f : {classical, WigleyForm{}, mixed}) {
+    const double x = 4.0 / 3 + 4 * f.c1 / 15 + 4 * f.c2 / 35;
+    const double q = 256.0 / 315;
+    const double awp = f.length_m * f.beam_m / 2 * x;
+    const double den = 2.0 / 3 * x + f.c3 * 8.0 / 33 * q;
+    const double v = f.length_m * f.beam_m * f.draft_m / 2 * den;
+    const double zb = f.draft_m * (-x / 4 - f.c3 / 6 * q) / den;
+    const AnalyticHydrostatics e = WigleyHydrostatics(f);
+    EXPECT_NEAR(e.volume_m3, v, 1e-5 * v) << f.c1 << " " << f.c2 << " " << f.c3;
+    EXPECT_NEAR(e.waterplane_area_m2, awp, 1e-5 * awp);
+    EXPECT_NEAR(e.centre_of_buoyancy_z_m, zb, 1e-5 * f.draft_m);
+    EXPECT_FALSE(e.bm_t_m || e.bm_l_m);
+    const double coarse = std::abs(WigleyHydrostatics(f, 100).volume_m3 - v);
+    EXPECT_LT(std::abs(e.volume_m3 - v), coarse / 10);  // 4 times the points: about 16 times closer
+  }
+  EXPECT_NEAR(WigleyHydrostatics(classical).centre_of_buoyancy_z_m, -3 * classical.draft_m / 8, 1e-5);
 }
 
 // ---- S-175 ---------------------------------------------------------------------------------------------------------

@@ -1,0 +1,37 @@
+// The free surface around a body: an O-grid on z = 0 from the body's waterline out to an elliptic outer edge, with
+// the numerical beach's weights, and the body's waterline loop it starts from (frame: mesh_types.h).
+#pragma once
+
+#include <vector>
+
+#include "rt_core/panel/mesh_types.h"
+
+namespace shipsim::panel {
+
+struct FreeSurfaceSpec {
+  double outer_distance_m = 0;   // from the waterline out to the outer edge (includes the beach)
+  double beach_width_m = 0;      // outer ring that is the numerical beach
+  double max_panel_m = 0;        // panel size far from the body (from the shortest resolved wavelength)
+  double growth = 1.15;          // ratio of neighbouring ring widths near the body
+};
+// An O-grid on z = 0 from the body's waterline outward: one column per waterline edge of the body mesh (so the
+// two meshes share the waterline vertices), ring widths growing geometrically from the body's waterline panel size
+// to max_panel_m, an outer boundary an ellipse around the waterline. beach_weight is set on every panel.
+// Details: the ellipse is centred on the waterline's bounding box, with semi-axes half its length and half its
+// breadth plus outer_distance_m. Each column is a smooth curve leaving the waterline along its normal and meeting the
+// ellipse at right angles (all of them straight lines instead if those curves would fold the grid); a column's outer
+// point has the elliptic angle its waterline point has in the waterline's own bounding ellipse. Ring r lies at the
+// same fraction of every column's length, so the ring widths along every column are <= max_panel_m. Distance from
+// the waterline is measured along the columns; beach_weight is the cubic smoothstep of that distance at the panel
+// centroid, 0 up to the inner edge of the beach, 1 at the outer edge.
+// The column spacing along the rings grows outward with the ellipse's perimeter (an O-grid's columns are fixed).
+// Vertex r * cols + j is ring r, column j; ring 0 is the body's waterline: FS vertex j is body vertex
+// WaterlineLoop(body)[j], at the same position. Throws std::invalid_argument for a bad spec, a body without one
+// closed waterline, or a grid that would fold.
+Mesh MakeFreeSurface(const Mesh& body, const FreeSurfaceSpec& spec);
+
+// The body's waterline as a closed, ordered loop of vertex indices (counter-clockwise seen from above), from the
+// body panels' edges that lie on z = 0. Empty when the waterline is not one closed loop.
+std::vector<int> WaterlineLoop(const Mesh& body, double tol_m = 1e-9);
+
+}  // namespace shipsim::panel
