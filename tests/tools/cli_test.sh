@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end tests of the shipsim command line: subcommand help, check-config exit codes and error format,
-# maneuver output files and the --json key contract of issue #2.
+# maneuver output files and the --json key contract.
 set -euo pipefail
 bin=$1
 root=$2
@@ -54,5 +54,23 @@ for k in ["lpp_m", "overshoot1_deg", "overshoot2_deg"]:
     assert isinstance(j[k], float), k
 assert all("pass" in c for c in j["imo_msc137_criteria"])
 PY
-grep -q "<svg" "$out/s175_zigzag_10_10.svg" || fail "svg"
+# the plots (cairo's SVG surface; text as glyph outlines): well-formed SVG, 900 px wide, the zig-zag's two panels
+# taller than the turn's one, glyphs drawn, the turn's ship outlines and track among the paths
+python3 - "$out/s175_turning_35_calm.svg" "$out/s175_zigzag_10_10.svg" <<'PY' || fail "svg"
+import sys, xml.etree.ElementTree as ET
+ns = "{http://www.w3.org/2000/svg}"
+sizes = []
+for path in sys.argv[1:]:
+    root = ET.parse(path).getroot()
+    assert root.tag == ns + "svg", root.tag
+    vb = [float(v) for v in root.get("viewBox").split()]
+    assert vb[:3] == [0, 0, 900] and vb[3] > 300, (path, vb)
+    assert float(root.get("width").removesuffix("px")) == vb[2] and float(root.get("height").removesuffix("px")) == vb[3]
+    assert len(root.findall(".//" + ns + "symbol")) > 20, "glyphs"
+    assert len(root.findall(".//" + ns + "use")) > 50, "text"
+    sizes.append((vb[3], len(root.findall(".//" + ns + "path"))))
+(turn_h, turn_paths), (zz_h, zz_paths) = sizes
+assert turn_paths > 30 + 20, turn_paths  # 30 ship outlines, the track, grid, frame
+assert zz_h > 0.3 * 810 + 0.55 * 810, zz_h  # two panels
+PY
 echo "cli tests passed"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# DDS end to end through the command line (issue #5), inside a private network namespace (only lo, multicast on;
+# DDS end to end through the command line, inside a private network namespace (only lo, multicast on;
 # the script re-executes itself under `unshare -n`, or `unshare -rn` without root): `shipsim run` on a calm
 # scenario publishes ShipState/ShipInfo/SimStatus/WaveField; `dds-echo` prints them as JSON lines; a late joiner
 # still gets ShipInfo; `instructor pause`/`resume` freeze and restart simulated time; out-of-range waves and rudder

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `shipsim panel mesh` end to end (issue #6): --json prints one object and nothing else on stdout while progress goes
+# `shipsim panel mesh` end to end: --json prints one object and nothing else on stdout while progress goes
 # to stderr; the hemisphere's and the cylinder's volumes against the exact ones; the S-175 from its ship file's
 # hull_geometry writes its VTK, PNG and JSON files with the volume within 0.5 % of 24 009 m^3; bad input exits 2 with
 # a message naming what is wrong.
@@ -119,6 +119,13 @@ for f in hemisphere_heave_radiation.csv hemisphere_heave_radiation.svg hemispher
          hemisphere_heave_ka1_fields.vtp hemisphere_heave_ka1_elevation.png; do
   [[ -s "$tmp/r/$f" ]] || fail "radiation --out: $f missing"
 done
+python3 - "$tmp/r/hemisphere_heave_radiation.svg" <<'PY' || fail "radiation svg"
+import sys, xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()  # well-formed; two panels (added mass, damping) of the SVG surface
+assert root.tag == "{http://www.w3.org/2000/svg}svg", root.tag
+vb = [float(v) for v in root.get("viewBox").split()]
+assert vb[:3] == [0, 0, 900] and vb[3] > 2 * 0.55 * 810, vb
+PY
 for field in elevation_m potential_m2ps velocity_mps pressure_pa; do
   grep -q "Name=\"$field\"" "$tmp/r/hemisphere_heave_ka1_fields.vtp" || fail "radiation fields: no $field"
 done

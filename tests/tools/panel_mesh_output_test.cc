@@ -1,6 +1,6 @@
-// The VTK files of tools/vtk_writer (parsed back: counts, coordinates, connectivity, triangles as 3-vertex polygons,
-// fields), the PNG renderings of tools/png_render (read back with cairo: signature, size, not blank) and the error
-// paths of `shipsim panel mesh` (tools/panel_mesh_command).
+// The VTK files of tools/output/vtk_writer (parsed back: counts, coordinates, connectivity, triangles as 3-vertex
+// polygons, fields), the PNG renderings of tools/output/png_render (read back with cairo: signature, size, not
+// blank) and the error paths of `shipsim panel mesh` (tools/panel_mesh_command).
 #include <cairo.h>
 #include <gtest/gtest.h>
 
@@ -14,9 +14,9 @@
 
 #include <unistd.h>
 
-#include "tools/panel_mesh_command.h"
-#include "tools/png_render.h"
-#include "tools/vtk_writer.h"
+#include "tools/commands/panel_mesh_command.h"
+#include "tools/output/png_render.h"
+#include "tools/output/vtk_writer.h"
 
 namespace shipsim::tools {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "config/config.h"
 #include "tests/rt_core/test_worker.h"
-#include "tools/run_command.h"
+#include "tools/session/run_session.h"
 
 namespace shipsim {
 namespace {

@@ -1,0 +1,26 @@
+// How a subcommand registers: `CommandHandler Add<Name>Command(CLI::App* parent)` adds the subcommand to `parent`
+// with its options and returns the handler that runs it once the command line is parsed (post-parse fix-ups such as
+// `run --speed max` included). shipsim.cc is a table of these; a group (`panel`) is one, with a table of its own.
+#pragma once
+
+#include <functional>
+#include <initializer_list>
+
+namespace CLI {
+class App;
+}
+
+namespace shipsim::tools {
+
+struct CommandHandler {
+  CLI::App* command = nullptr;  // the subcommand the Add function created
+  std::function<int()> run;     // its exit code
+};
+
+using AddCommandFn = CommandHandler (*)(CLI::App* parent);
+
+// Registers every command under `parent` and returns the handler that runs the one the command line chose (exit 2
+// when none was: the parser's require_subcommand normally rules that out).
+CommandHandler AddCommandTable(CLI::App* parent, std::initializer_list<AddCommandFn> commands);
+
+}  // namespace shipsim::tools

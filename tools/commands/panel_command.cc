@@ -1,0 +1,17 @@
+#include "tools/commands/panel_command.h"
+
+#include <CLI/CLI.hpp>
+
+#include "tools/commands/panel_radiation_command.h"
+#include "tools/commands/panel_mesh_command.h"
+
+namespace shipsim::tools {
+
+CommandHandler AddPanelCommand(CLI::App* parent) {
+  CLI::App* panel = parent->add_subcommand(
+      "panel", "Panel method: meshes and hydrostatics, radiation added mass and damping, convergence");
+  panel->require_subcommand(1);
+  return AddCommandTable(panel, {AddPanelMeshCommand, AddPanelRadiationCommand, AddPanelConvergenceCommand});
+}
+
+}  // namespace shipsim::tools

@@ -1,0 +1,140 @@
+#include "tools/commands/run_command.h"
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "rt_core/step.h"
+#include "tools/common/dds_common.h"
+#include "tools/common/load_scenario.h"
+#include "tools/common/stop_signal.h"
+
+namespace shipsim::tools {
+
+int RunMain(const RunOptions& opt) {
+  const auto loaded = LoadScenarioAndShip(opt.scenario_file);
+  if (!loaded) return 2;
+  const config::Scenario* sc = &loaded->scenario;
+  const ShipModel* model = &loaded->model;
+  if (opt.worker_jitter_ms > 0) {
+    RunWarning("this scenario needs no seakeeping worker (calm water, no seakeeping model yet): --worker-jitter-ms has "
+         "no effect");
+  }
+  if (!sc->rps_order && SelfPropulsionRps(*model, sc->approach_speed_mps) <= 0) {
+    std::fprintf(stderr, "%s: no self-propulsion point at %.3f m/s\n", sc->file.c_str(), sc->approach_speed_mps);
+    return 2;
+  }
+  InstallStopHandlers();
+
+  RunOptions o = opt;  // the scenario's `dds:` section under what the command line gave
+  if (sc->dds && !opt.dds_given.no_dds) {
+    o.dds = *sc->dds;
+    if (opt.dds_given.domain_id) o.dds.domain_id = opt.dds.domain_id;
+    if (opt.dds_given.config_file) o.dds.config_file = opt.dds.config_file;
+    if (opt.dds_given.ship_id) o.dds.ship_id = opt.dds.ship_id;
+    if (opt.dds_given.state_rate_hz) o.dds.state_rate_hz = opt.dds.state_rate_hz;
+  }
+  const auto run = RunSession(*sc, *model, o, nullptr, StopFlag());
+  if (!run) {
+    std::fprintf(stderr, "shipsim run: %s\n", run.error().c_str());
+    return 1;
+  }
+  const RunResult& r = *run;
+  nlohmann::json out = {{"final_state", FinalStateJson(r.final_record)},
+                        {"ticks", r.telemetry.ticks},
+                        {"overruns", r.telemetry.overruns},
+                        {"stopped_by_signal", r.stopped_by_signal}};
+  if (r.can) out["can"] = CanCountersJson(*r.can);
+  if (r.dds) out["dds"] = DdsCountersJson(*r.dds);
+  std::printf("%s\n", out.dump().c_str());
+  return 0;
+}
+
+CommandHandler AddRunCommand(CLI::App* parent) {
+  // what the options fill; the handler turns it into RunOptions
+  struct Parsed {
+    RunOptions run;
+    std::string speed = "1";
+    double duration = 0, rate = 0;
+    bool no_status = false, no_dds = false;
+    CLI::Option *dds_domain = nullptr, *dds_config = nullptr, *ship_id = nullptr, *dds_rate = nullptr;
+  };
+  auto p = std::make_shared<Parsed>();
+  RunOptions& run = p->run;
+  CLI::App* c = parent->add_subcommand(
+      "run", "Run a scenario in the fixed-rate loop (real time by default), with a live status line; SIGINT/SIGTERM "
+             "stop it at a tick boundary and write the final state, trace and telemetry");
+  c->add_option("SCENARIO", run.scenario_file, "scenario file (any, maneuver scenarios included)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_flag("--deterministic", run.deterministic,
+              "simulated clock: the worker result requested at tick k is applied at tick k + L exactly; "
+              "bit-identical state history whatever the worker's timing");
+  c->add_option("--speed", p->speed, "N x real time, or 'max' for as fast as possible")->capture_default_str();
+  c->add_option("--duration", p->duration, "simulated duration [s] (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--rate", p->rate, "loop rate [Hz] (default: the scenario's, 100 Hz)")
+      ->check(CLI::Range(0.001, 10000.0));
+  c->add_option("--trace", run.trace_file, "write the state at every tick as CSV");
+  c->add_option("--telemetry", run.telemetry_file,
+                "write timing telemetry as JSON (rewritten every second while running, final at exit)");
+  c->add_option("--worker-jitter-ms", run.worker_jitter_ms,
+                "(tests) the seakeeping worker sleeps a random 0..MAX ms before each result")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--rt-priority", run.rt_priority, "SCHED_FIFO priority of the loop thread (1-99)")
+      ->check(CLI::Range(1, 99));
+  c->add_flag("--mlockall", run.mlock, "lock all memory (mlockall)");
+  c->add_option("--cpu", run.cpu, "pin the loop thread to this CPU")->check(CLI::NonNegativeNumber);
+  c->add_option("--can", run.can_interface,
+                "SocketCAN interface (vcan0, can0): take rudder/telegraph orders, send sensor PGNs (NMEA 2000)");
+  c->add_option("--can-log", run.can_log_file,
+                "write all CAN traffic, both directions, in candump -l format (simulation time)");
+  c->add_option("--can-replay", run.can_replay_file,
+                "with --deterministic: feed a recorded log's inbound frames at their recorded times")
+      ->check(CLI::ExistingFile);
+  c->add_flag("--no-status", p->no_status, "no live status line on the terminal");
+  c->add_flag("--no-dds", p->no_dds, "do not start the DDS bridge (it is on by default)");
+  run.dds.enabled = true;
+  p->dds_domain = c->add_option("--dds-domain", run.dds.domain_id, "DDS domain id")
+                      ->check(CLI::Range(0, 229))
+                      ->capture_default_str();
+  const std::string default_dds_xml = DefaultDdsConfigFile();
+  p->dds_config = c->add_option("--dds-config", run.dds.config_file,
+                                "Cyclone DDS XML (default: config/dds/loopback.xml of the source tree, " +
+                                    (default_dds_xml.empty() ? std::string("not found") : default_dds_xml) + ")")
+                      ->check(CLI::ExistingFile);
+  p->ship_id = c->add_option("--ship-id", run.dds.ship_id, "the DDS key of this ship's samples")
+                   ->capture_default_str();
+  p->dds_rate = c->add_option("--dds-state-rate", run.dds.state_rate_hz, "ShipState publication rate [Hz]")
+                    ->check(CLI::Range(0.01, 10000.0))
+                    ->capture_default_str();
+  return {c, [p] {
+            RunOptions o = p->run;
+            if (p->speed == "max") {
+              o.speed = 0;
+            } else {
+              try {
+                size_t pos = 0;
+                o.speed = std::stod(p->speed, &pos);
+                if (pos != p->speed.size() || !(o.speed > 0)) throw std::invalid_argument(p->speed);
+              } catch (const std::exception&) {
+                std::fprintf(stderr, "shipsim run: --speed: expected a positive number or 'max', got '%s'\n",
+                             p->speed.c_str());
+                return 2;
+              }
+            }
+            if (p->duration > 0) o.duration_s = p->duration;
+            if (p->rate > 0) o.rate_hz = p->rate;
+            o.status = !p->no_status;
+            o.dds.enabled = !p->no_dds;
+            o.dds_given = {static_cast<bool>(*p->dds_domain), static_cast<bool>(*p->dds_config),
+                           static_cast<bool>(*p->ship_id), static_cast<bool>(*p->dds_rate), p->no_dds};
+            return RunMain(o);
+          }};
+}
+
+}  // namespace shipsim::tools

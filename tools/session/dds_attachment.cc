@@ -1,0 +1,60 @@
+#include "tools/session/dds_attachment.h"
+
+#include <fmt/format.h>
+
+#include "tools/common/dds_common.h"
+#include "tools/session/run_session.h"
+
+namespace shipsim::tools {
+
+DdsAttachment::DdsAttachment(bridge::DdsConfig cfg, const config::Scenario& sc, const ShipModel& model,
+                             const LoopConfig& lc, Loop& loop)
+    : cfg_(std::move(cfg)) {
+  if (!cfg_.enabled) return;
+  if (cfg_.config_file.empty()) cfg_.config_file = DefaultDdsConfigFile();
+  auto b = bridge::DdsBridge::Create(cfg_, StaticInfoFor(sc, model), lc.mode, lc.rate_hz, &inbox_, &state_,
+                                     &telemetry_);
+  if (!b) {
+    error_ = b.error();
+  } else if (!loop.AttachInbox(&inbox_) || !loop.AttachOutbox(&state_) || !loop.AttachTelemetryOut(&telemetry_)) {
+    error_ = "the loop has no free inbox/outbox left for it";
+  } else {
+    bridge_ = std::move(*b);
+    loop.AttachTickNotifier(bridge_->TickNotifier());  // the publisher sleeps until each tick instead of polling
+  }
+  if (!bridge_) {
+    RunWarning(fmt::format("DDS bridge not started ({}); running without DDS (domain {}, config {})", error_,
+                           cfg_.domain_id, cfg_.config_file.empty() ? "Cyclone default" : cfg_.config_file));
+  }
+}
+
+void DdsAttachment::Start() {
+  if (bridge_) bridge_->Start();
+}
+
+void DdsAttachment::Stop() {
+  if (bridge_) bridge_->Stop();
+}
+
+void DdsAttachment::SetCanSummary(const bridge::CanSummary& c) {
+  if (bridge_) bridge_->SetCanSummary(c);
+}
+
+std::optional<bridge::DdsCounters> DdsAttachment::counters() {
+  if (!bridge_) return std::nullopt;
+  return bridge_->counters();
+}
+
+void DdsAttachment::AddTelemetry(nlohmann::json* j) {
+  if (bridge_) {
+    nlohmann::json d = DdsCountersJson(bridge_->counters());
+    d["enabled"] = true;
+    d["domain_id"] = cfg_.domain_id;
+    d["ship_id"] = cfg_.ship_id;
+    (*j)["dds"] = d;
+  } else if (cfg_.enabled) {
+    (*j)["dds"] = {{"enabled", false}, {"error", error_}};
+  }
+}
+
+}  // namespace shipsim::tools
