@@ -84,8 +84,10 @@ if command -v dumpcap >/dev/null; then
   sleep 1
 fi
 
-step "simulator: shipsim run (secure: simulator.xml), 25 s, domain $domain"
-"$bin" run "$scenario" --duration 25 --dds-config "$pki/simulator.xml" --dds-domain $domain --no-status \
+# The simulator runs until the last DDS step is done and is then stopped with SIGTERM (a clean stop, exit 0): a
+# fixed run length raced the steps' fixed timeouts under ASan (the last step began 0.1 s after a 25 s run ended).
+step "simulator: shipsim run (secure: simulator.xml), until stopped (at most 100 s), domain $domain"
+"$bin" run "$scenario" --duration 100 --dds-config "$pki/simulator.xml" --dds-domain $domain --no-status \
   --telemetry "$tmp/tel.json" > "$tmp/run.json" 2> "$tmp/run.err" &
 sim_pid=$!
 sleep 1
@@ -185,7 +187,8 @@ echo "   accepted rejected: $acc"
 [[ $acc == "2 0" ]] && ok "exactly the console's pause and resume reached the simulator" \
   || bad "expected 2 accepted, 0 rejected; got $acc"
 
-step "simulator exit"
+step "simulator exit (SIGTERM)"
+kill -TERM "$sim_pid" 2>/dev/null
 wait $sim_pid
 rc=$?
 sim_pid=""
