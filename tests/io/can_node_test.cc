@@ -188,9 +188,11 @@ GTEST_TEST(CandumpLogTest, FormatAndParseRoundTrip) {
 
 // The rudder watchdog lives in the loop (so that a replay trips it at the same tick) and watches the inboxes
 // attached with watchdog = true, whatever transport fills them.
-GTEST_TEST(RudderWatchdogTest, PoliciesAndFlag) {
-  for (WatchdogPolicy policy : {WatchdogPolicy::kHoldLast, WatchdogPolicy::kMidships}) {
-    const ShipModel model = shipsim::testing::Build(shipsim::testing::Kvlcc2Params());
+// A deterministic loop with a 0.5 s rudder watchdog of the given policy.
+struct WatchdogRig {
+  const ShipModel model = shipsim::testing::Build(shipsim::testing::Kvlcc2Params());
+  std::unique_ptr<Loop> loop;
+  explicit WatchdogRig(WatchdogPolicy policy) {
     LoopConfig lc;
     lc.mode = LoopMode::kDeterministic;
     lc.rudder_watchdog_s = 0.5;
@@ -200,7 +202,14 @@ GTEST_TEST(RudderWatchdogTest, PoliciesAndFlag) {
     s0.rps = 2;
     StepInput in;
     in.rps_order = 2;
-    Loop loop(model, lc, s0, in, {});
+    loop = std::make_unique<Loop>(model, lc, s0, in, WaveEnvironment{});
+  }
+};
+
+GTEST_TEST(RudderWatchdogTest, PoliciesAndFlag) {
+  for (WatchdogPolicy policy : {WatchdogPolicy::kHoldLast, WatchdogPolicy::kMidships}) {
+    WatchdogRig rig(policy);
+    Loop& loop = *rig.loop;
     CommandInbox helm;
     ASSERT_TRUE(loop.AttachInbox(&helm, /*watchdog=*/true));
     helm.Push(TimedCommand{0.2, {CommandKind::kRudderOrder, CommandSource::kCan, 20 * kDeg, {}}});
@@ -224,17 +233,8 @@ GTEST_TEST(RudderWatchdogTest, PoliciesAndFlag) {
 // The watchdog knows inboxes, not transports: an order tagged CAN through an unwatched inbox does not feed it, an
 // order tagged DDS through a watched one does.
 GTEST_TEST(RudderWatchdogTest, WatchesInboxesNotSourceTags) {
-  const ShipModel model = shipsim::testing::Build(shipsim::testing::Kvlcc2Params());
-  LoopConfig lc;
-  lc.mode = LoopMode::kDeterministic;
-  lc.rudder_watchdog_s = 0.5;
-  lc.watchdog_policy = WatchdogPolicy::kMidships;
-  ShipState s0;
-  s0.u_mps = 7.9;
-  s0.rps = 2;
-  StepInput in;
-  in.rps_order = 2;
-  Loop loop(model, lc, s0, in, {});
+  WatchdogRig rig(WatchdogPolicy::kMidships);
+  Loop& loop = *rig.loop;
   CommandInbox watched, unwatched;
   ASSERT_TRUE(loop.AttachInbox(&watched, /*watchdog=*/true));
   ASSERT_TRUE(loop.AttachInbox(&unwatched));

@@ -3,12 +3,12 @@
 // `run --speed max` included). shipsim.cc is a table of these; a group (`panel`) is one, with a table of its own.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <initializer_list>
-
-namespace CLI {
-class App;
-}
+#include <memory>
+#include <string>
+#include <utility>
 
 namespace shipsim::tools {
 
@@ -18,6 +18,14 @@ struct CommandHandler {
 };
 
 using AddCommandFn = CommandHandler (*)(CLI::App* parent);
+
+// The start of every Add<Name>Command: the subcommand under `parent` and its options object, which the handler
+// shares (the options are filled while parsing, read when the handler runs).
+template <class Options>
+std::pair<CLI::App*, std::shared_ptr<Options>> NewCommand(CLI::App* parent, const std::string& name,
+                                                          const std::string& help) {
+  return {parent->add_subcommand(name, help), std::make_shared<Options>()};
+}
 
 // Registers every command under `parent` and returns the handler that runs the one the command line chose (exit 2
 // when none was: the parser's require_subcommand normally rules that out).

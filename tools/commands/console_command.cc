@@ -275,8 +275,7 @@ int ConsoleMain(const ConsoleOptions& opt) {
 }
 
 CommandHandler AddConsoleCommand(CLI::App* parent) {
-  auto opt = std::make_shared<ConsoleOptions>();
-  CLI::App* c = parent->add_subcommand(
+  auto [c, opt] = NewCommand<ConsoleOptions>(parent,
       "console", "A live conning display on DDS (heading, ROT, speed, rudder, engine, position, wave drift, roll, "
                  "loop timing, rejections) with keyboard instructor commands; without a terminal, one text "
                  "snapshot per second");

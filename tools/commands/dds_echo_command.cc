@@ -60,8 +60,7 @@ int DdsEchoMain(const DdsEchoOptions& opt) {
 }
 
 CommandHandler AddDdsEchoCommand(CLI::App* parent) {
-  auto opt = std::make_shared<DdsEchoOptions>();
-  CLI::App* c = parent->add_subcommand(
+  auto [c, opt] = NewCommand<DdsEchoOptions>(parent,
       "dds-echo", "Subscribe to shipsim's DDS topics and print every sample as one JSON line "
                   "{\"topic\": ..., \"data\": {...}} on stdout (line-buffered)");
   c->add_option("TOPIC", opt->topics, "ship_state, ship_info, sim_status, wave_field (default: all)");

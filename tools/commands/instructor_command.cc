@@ -135,8 +135,7 @@ int InstructorMain(const InstructorOptions& opt) {
 }
 
 CommandHandler AddInstructorCommand(CLI::App* parent) {
-  auto opt = std::make_shared<InstructorOptions>();
-  CLI::App* c = parent->add_subcommand(
+  auto [c, opt] = NewCommand<InstructorOptions>(parent,
       "instructor", "Send one instructor command over DDS and exit: pause, resume, reset, waves H_M T_S DIR_DEG, "
                     "rudder DEG, telegraph RPM. Values go out as given (the simulator validates them); exit 3 if no "
                     "simulator matched within --timeout");

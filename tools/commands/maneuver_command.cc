@@ -267,8 +267,7 @@ int ManeuverMain(const ManeuverOptions& opt) {
 }
 
 CommandHandler AddManeuverCommand(CLI::App* parent) {
-  auto opt = std::make_shared<ManeuverOptions>();
-  CLI::App* c = parent->add_subcommand(
+  auto [c, opt] = NewCommand<ManeuverOptions>(parent,
       "maneuver", "Run a standard maneuver (turning circle, zig-zag) from a scenario file; print its indices and the "
                   "IMO MSC.137(76) criteria; write CSV, JSON and an SVG trajectory plot");
   c->add_option("SCENARIO", opt->scenario_file, "scenario file (config/scenarios/*.yaml)")

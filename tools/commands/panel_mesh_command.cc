@@ -588,8 +588,7 @@ void AddPanelBodyOptions(CLI::App* c, PanelMeshOptions* opt) {
 }
 
 CommandHandler AddPanelMeshCommand(CLI::App* panel) {
-  auto opt = std::make_shared<PanelMeshOptions>();
-  CLI::App* c = panel->add_subcommand(
+  auto [c, opt] = NewCommand<PanelMeshOptions>(panel,
       "mesh", "Panel meshes of a body's mean wetted surface and of the free surface around it, their quality and the "
               "body's hydrostatics (volume, centre of buoyancy, waterplane, BM, GM, restoring C33/C35/C44/C55); "
               "writes DIR/<name>_body.vtp, <name>_fs.vtp (ParaView), <name>_mesh.png and <name>_hydrostatics.json. "

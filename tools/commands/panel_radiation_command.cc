@@ -385,8 +385,7 @@ int PanelConvergenceMain(const PanelRadiationOptions& base) {
 }
 
 CommandHandler AddPanelConvergenceCommand(CLI::App* panel) {
-  auto opt = std::make_shared<PanelRadiationOptions>();
-  CLI::App* c = panel->add_subcommand(
+  auto [c, opt] = NewCommand<PanelRadiationOptions>(panel,
       "convergence", "mesh, domain and time-step convergence of the hemisphere's added mass and damping at one ka");
   AddPanelBodyOptions(c, &opt->body);
   c->add_option("--mode", opt->mode, "surge | sway | heave | roll | pitch | yaw")->capture_default_str();
@@ -397,8 +396,7 @@ CommandHandler AddPanelConvergenceCommand(CLI::App* panel) {
 }
 
 CommandHandler AddPanelRadiationCommand(CLI::App* panel) {
-  auto opt = std::make_shared<PanelRadiationOptions>();
-  CLI::App* c = panel->add_subcommand(
+  auto [c, opt] = NewCommand<PanelRadiationOptions>(panel,
       "radiation", "added mass and damping from forced oscillation in the time-domain Rankine panel solver");
   AddPanelBodyOptions(c, &opt->body);
   c->add_option("--mode", opt->mode, "surge | sway | heave | roll | pitch | yaw")->capture_default_str();
