@@ -40,7 +40,7 @@ void BM_Tick(benchmark::State& state) {
   auto inbox = std::make_unique<shipsim::CommandInbox>();
   auto outbox = std::make_unique<shipsim::TripleBuffer<shipsim::TickRecord>>();
   if (can) {
-    loop->AttachInbox(inbox.get());
+    loop->AttachInbox(inbox.get(), /*watchdog=*/true);  // the bus's inbox: the watchdog runs
     loop->AttachOutbox(outbox.get());
   }
   auto dds_inbox = std::make_unique<shipsim::CommandInbox>();

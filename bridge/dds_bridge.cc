@@ -263,6 +263,7 @@ void DdsBridge::Impl::PublishStatus() {
   s.can_commands_accepted = can_latest.commands_accepted, s.can_rejected = can_latest.rejected;
   s.dds_commands_accepted = n_accepted.load(std::memory_order_relaxed);
   s.dds_commands_rejected = n_rejected.load(std::memory_order_relaxed);
+  s.rudder_watchdog_trips = tel.watchdog_trips, s.rudder_orders_overridden = tel.rudder_orders_overridden;
   shipsim_msgs_msg_dds__RejectedCommand_ rej[kMaxRejections];
   for (size_t i = 0; i < rejections.size(); ++i)
     rej[i] = {rejections[i].sim_time_s, const_cast<char*>("dds"), C(rejections[i].reason)};

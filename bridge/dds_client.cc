@@ -101,6 +101,8 @@ json ToJson(const shipsim_msgs_msg_dds__SimStatus_& s) {
               {"can_rejected", s.can_rejected},
               {"dds_commands_accepted", s.dds_commands_accepted},
               {"dds_commands_rejected", s.dds_commands_rejected},
+              {"rudder_watchdog_trips", s.rudder_watchdog_trips},
+              {"rudder_orders_overridden", s.rudder_orders_overridden},
               {"recent_rejections", rej}};
 }
 

@@ -146,7 +146,7 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
     r.iterations = converged ? it + 1 : it;
     r.converged = converged;
     if (!converged) lambda *= 1.05;
-    r.k_max_1_m = lambda;
+    r.k_max_1pm = lambda;
     r.omega_max_radps = std::sqrt(std::max(0.0, lambda) * o.g_mps2);
     // 5 % margin: the iteration converges from below, and eigenvalues next to the largest converge slowly
     r.dt_limit_s = r.omega_max_radps > 0 ? 1.9 / r.omega_max_radps : std::numeric_limits<double>::infinity();

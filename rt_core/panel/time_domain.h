@@ -93,7 +93,7 @@ std::expected<void, std::string> CheckStability(const Mesh& free_surface, double
 // omega_max = sqrt(g k_max); the scheme is stable iff omega_max dt <= 2 (and the beach's explicit damping
 // nu_max dt <= 1).
 struct StabilityReport {
-  double k_max_1_m = 0;
+  double k_max_1pm = 0;
   double omega_max_radps = 0;
   double dt_limit_s = 0;          // 1.9 / omega_max (5 % margin on the neutral limit 2 / omega_max)
   double dt_estimate_s = 0;       // CheckStability's panel-size estimate, for comparison

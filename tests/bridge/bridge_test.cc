@@ -263,6 +263,7 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   t.tick_compute_ns_p50 = 15'000, t.tick_compute_ns_p99 = 42'000;
   t.wake_latency_ns_p99 = 80'000, t.wake_latency_ns_max = 250'000;
   t.worker_results = 1234, t.worker_late = 3, t.worker_latency_ns_p99 = 9'500'000;
+  t.watchdog_trips = 2, t.rudder_orders_overridden = 11;
   rig.telemetry.Write(t);
   rig.state.Write(Record(12345, 0.005));
   rig.bridge->SetCanSummary({100, 200, 30, 4});
@@ -291,6 +292,8 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   EXPECT_EQ(j["can_rejected"], 4u);
   EXPECT_EQ(j["dds_commands_accepted"], 0u);
   EXPECT_EQ(j["dds_commands_rejected"], 0u);
+  EXPECT_EQ(j["rudder_watchdog_trips"], 2u);
+  EXPECT_EQ(j["rudder_orders_overridden"], 11u);
   EXPECT_TRUE(j["recent_rejections"].empty());
   EXPECT_GE(rig.bridge->counters().status_published, 1u);
 }

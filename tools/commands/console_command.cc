@@ -94,6 +94,11 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
                          Str(v.info, "scenario"));
   }
   if (paused) title += "   [PAUSED]";
+  if (s && (Count(s, "status_flags") & (1u << 0)) != 0) title += "   [RUDDER WATCHDOG]";
+  if (s && (Count(s, "status_flags") & (1u << 4)) != 0) {  // a zig-zag program owns the rudder
+    const uint64_t n = v.status ? Count(v.status, "rudder_orders_overridden") : 0;
+    title += fmt::format("   [PROGRAM owns the rudder: {} order{} overridden]", n, n == 1 ? "" : "s");
+  }
   out.push_back(title);
   if (!s) {
     out.push_back(v.matched ? "waiting for ShipState..." : "no simulator on this domain yet (waiting)");
