@@ -156,15 +156,16 @@ std::string ReportText(const ManeuverReport& r) {
 }
 
 std::expected<void, std::string> WriteCsv(const std::string& path, const ManeuverReport& r, double interval_s) {
-  auto f = OpenCsv(path, kStateCsvColumns);
+  auto f = OpenCsv(path, StateCsvHeader());
   if (!f) return std::unexpected(f.error());
+  constexpr std::array<int, 11> kDecimals = {3, 4, 4, 5, 6, 6, 6, 6, 5, 5, 6};  // per column of kStateColumnNames
   double next = 0;
   for (const auto& q : r.samples) {
     if (q.t_s + 1e-9 < next) continue;
     next += interval_s;
-    *f << fmt::format("{:.3f},{:.4f},{:.4f},{:.5f},{:.6f},{:.6f},{:.6f},{:.6f},{:.5f},{:.5f},{:.6f}\n", q.t_s, q.x_m,
-                      q.y_m, q.psi_rad / kDeg, q.u_mps, q.v_mps, q.r_radps / kDeg, q.p_radps / kDeg, q.phi_rad / kDeg,
-                      q.rudder_rad / kDeg, q.rps);
+    const std::array<double, 11> v = StateColumnValues(q);
+    for (size_t i = 0; i < v.size(); ++i)
+      *f << fmt::format("{:.{}f}", v[i], kDecimals[i]) << (i + 1 < v.size() ? ',' : '\n');
   }
   if (!*f) return std::unexpected(path + ": cannot write");
   return {};

@@ -38,7 +38,7 @@ std::expected<ManeuverReport, std::string> RunManeuverScenario(const config::Sce
 
 nlohmann::json ReportJson(const ManeuverReport& r);
 std::string ReportText(const ManeuverReport& r);
-// The samples at `interval_s`, kStateCsvColumns (tools/output/csv.h); the error names the file.
+// The samples at `interval_s`, kStateColumnNames (tools/output/csv.h); the error names the file.
 std::expected<void, std::string> WriteCsv(const std::string& path, const ManeuverReport& r, double interval_s);
 // The trajectory (with the ship outline at intervals) and, for a zig-zag, the heading and rudder history.
 std::vector<PlotPanel> ManeuverPlot(const ManeuverReport& r);

@@ -1,6 +1,23 @@
 #include "tools/output/csv.h"
 
+#include <numbers>
+
 namespace shipsim::tools {
+
+std::array<double, 11> StateColumnValues(const Kinematics& k) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  return {k.t_s,           k.x_m,           k.y_m,           k.psi_rad / kDeg,    k.u_mps, k.v_mps,
+          k.r_radps / kDeg, k.p_radps / kDeg, k.phi_rad / kDeg, k.rudder_rad / kDeg, k.rps};
+}
+
+std::string StateCsvHeader() {
+  std::string h;
+  for (const char* n : kStateColumnNames) {
+    if (!h.empty()) h.push_back(',');
+    h.append(n);
+  }
+  return h;
+}
 
 std::expected<std::ofstream, std::string> OpenCsv(const std::string& path, const std::string& header) {
   std::ofstream f(path);

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "rt_core/step.h"
+#include "tools/output/csv.h"
 #include "tools/session/can_attachment.h"
 #include "tools/session/command_feeder.h"
 #include "tools/session/dds_attachment.h"
@@ -91,13 +92,10 @@ nlohmann::json TelemetryJson(const LoopTelemetry& t, const LoopConfig& c) {
 }
 
 nlohmann::json FinalStateJson(const TickRecord& r) {
-  return {{"tick", r.tick},         {"t_s", r.t_s},
-          {"x_m", r.x_m},           {"y_m", r.y_m},
-          {"psi_deg", r.psi_rad / kDeg}, {"u_mps", r.u_mps},
-          {"v_mps", r.v_mps},       {"r_degps", r.r_radps / kDeg},
-          {"p_degps", r.p_radps / kDeg}, {"phi_deg", r.phi_rad / kDeg},
-          {"rudder_deg", r.rudder_rad / kDeg}, {"n_rps", r.rps},
-          {"rudder_order_deg", r.rudder_order_rad / kDeg}, {"rps_order", r.rps_order}};
+  nlohmann::json j = {{"tick", r.tick}, {"rudder_order_deg", r.rudder_order_rad / kDeg}, {"rps_order", r.rps_order}};
+  const std::array<double, 11> v = StateColumnValues(r);
+  for (size_t i = 0; i < v.size(); ++i) j[kStateColumnNames[i]] = v[i];
+  return j;
 }
 
 void RunWarning(const std::string& msg) { std::fprintf(stderr, "shipsim run: warning: %s\n", msg.c_str()); }
