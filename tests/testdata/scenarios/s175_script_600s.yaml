@@ -2,7 +2,7 @@
 # and a seakeeping worker every second. Changing anything here changes the golden hash.
 scenario:
   name: S-175 600 s scripted run (golden hash)
-  ship: ../../../config/ships/s175.yaml
+  ship: ../ships/s175_golden.yaml
   dt: 0.01 s
   duration: 600 s
 loop:
