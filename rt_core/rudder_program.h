@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace shipsim {
@@ -17,7 +18,12 @@ struct ManeuverSpec {
   int direction = +1;               // +1: first rudder order to starboard, -1: to port
   double approach_speed_mps = 0;    // initial surge speed (straight, steady)
   double rps_order = 0;             // propeller order held during the maneuver
-  double execute_time_s = 0;        // time of the first rudder order (straight running before it)
+  double execute_time_s = 0;        // time of the first rudder order (straight running before it); with
+                                    // kWaveTroughMidship: the earliest time (the approach), the order then waits
+                                    // for the next wave trough at midship
+  // When the first rudder order is given: at execute_time_s, or at the first passage of a wave trough at midship
+  // after it (the source paper's execute in regular waves; needs a regular sea).
+  enum class Execute : uint8_t { kAtTime = 0, kWaveTroughMidship = 1 } execute = Execute::kAtTime;
   double duration_s = 0;            // total simulated time
   double dt_s = 0.01;               // RK4 step
 };

@@ -11,17 +11,33 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "rt_core/det_math.h"
 
 namespace shipsim {
 
-// Regular waves as a scenario, the instructor or a console gives them; zero height or period = calm water.
+// The spectrum of an irregular sea (rt_core/sea_state.h builds its components).
+enum class WaveSpectrum : uint8_t {
+  kRegular = 0,            // one regular wave: height_m = H, period_s = T
+  kJonswap = 1,            // height_m = Hs, period_s = Tp, peak enhancement gamma
+  kPiersonMoskowitz = 2,   // height_m = Hs, period_s = Tp (JONSWAP with gamma = 1)
+};
+
+// A sea state as a scenario, the instructor or a console gives it; zero height or period = calm water. Plain,
+// fixed-size data (it travels in commands, records and DDS samples).
 struct WaveEnvironment {
-  double height_m = 0;        // wave height H (crest to trough)
-  double period_s = 0;        // wave period T
-  double direction_rad = 0;   // direction the waves come FROM, clockwise from north
+  double height_m = 0;        // regular: wave height H (crest to trough); irregular: significant height Hs
+  double period_s = 0;        // regular: wave period T; irregular: peak period Tp
+  double direction_rad = 0;   // direction the waves come FROM, clockwise from north (irregular: the mean direction)
+  WaveSpectrum spectrum = WaveSpectrum::kRegular;
+  double gamma = 3.3;         // JONSWAP peak enhancement factor (ignored otherwise)
+  double spreading_s = 0;     // cos-2s directional spreading exponent s; 0 = long-crested
+  uint16_t n_frequencies = 0; // irregular: number of frequency components (0: the sea-state builder's default)
+  uint16_t n_directions = 1;  // irregular, short-crested: number of directions
+  uint64_t seed = 1;          // irregular: the random phases' seed (the same seed, the same sea, bit for bit)
+  bool regular() const noexcept { return spectrum == WaveSpectrum::kRegular; }
 };
 
 namespace waves {
