@@ -1,6 +1,8 @@
 #include "rt_core/det_math.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 // This file must be compiled with -ffp-contract=off (rt_core/CMakeLists.txt): a fused multiply-add changes the bits.
@@ -73,8 +75,16 @@ double CosKernel(double r) {
   return w + (((1.0 - w) - h) + z * z * Horner(kC, z));
 }
 
+// Below this |x| the reduction's k is 0 and r = x exactly (x * 2/pi + 0.5 < 0.9966 rounds below 1, and
+// x - (+0 * part) = x): heel and rudder angles skip the multiplications and floor of the general path.
+constexpr double kNoReductionLimit = 0.78;
+
 // x = k pi/2 + r; returns k mod 4
-int Reduce(double x, double* r) {
+inline int Reduce(double x, double* r) {
+  if (std::fabs(x) < kNoReductionLimit) {
+    *r = x;
+    return 0;
+  }
   if (std::fabs(x) >= kLongReductionLimit) x = std::fmod(x, kTwoPi);  // fmod is exact; kTwoPi is not 2 pi
   const double k = std::floor(x * kTwoOverPi + 0.5);
   if (std::fabs(x) < kReductionLimit) {
@@ -96,7 +106,7 @@ double Atan01(double t) {
 }
 
 // sin(q pi/2 + r): the quadrant picks the kernel and the sign; cos(x) = sin(x + pi/2) is quadrant q + 1
-double SinOfQuadrant(int q, double r) {
+[[gnu::always_inline]] inline double SinOfQuadrant(int q, double r) {
   switch (q & 3) {
     case 0: return SinKernel(r);
     case 1: return CosKernel(r);
@@ -119,8 +129,14 @@ void SinCos(double x, double* sin_out, double* cos_out) noexcept {
   }
   double r;
   const int q = Reduce(x, &r);
-  *sin_out = SinOfQuadrant(q, r);
-  *cos_out = SinOfQuadrant(q + 1, r);
+  // each kernel once, then the quadrant's choice and signs: the same values as SinOfQuadrant(q), (q + 1)
+  const double s = SinKernel(r), c = CosKernel(r);
+  switch (q) {
+    case 0: *sin_out = s, *cos_out = c; break;
+    case 1: *sin_out = c, *cos_out = -s; break;
+    case 2: *sin_out = -s, *cos_out = -c; break;
+    default: *sin_out = -c, *cos_out = s; break;
+  }
 }
 
 double Sin(double x) noexcept {
@@ -147,7 +163,11 @@ double Exp(double x) noexcept {
   const double k = std::floor(x * kInvLn2 + 0.5);
   const double r = (x - k * kLn2Hi) - k * kLn2Lo;  // |r| <= ln2/2 (a little more after rounding)
   const double p = r + r * r * Horner(kE, r);       // exp(r) - 1
-  return std::ldexp(1.0 + p, static_cast<int>(k));
+  const int n = static_cast<int>(k);
+  // 1 + p is in [0.70, 1.42]: times 2^n it is a normal double for these n, so the product by 2^n (built from its
+  // bits) is exact, the same value ldexp gives without ldexp's call; ldexp keeps the overflow and subnormal ends
+  if (n >= -1021 && n <= 1023) return (1.0 + p) * std::bit_cast<double>(static_cast<uint64_t>(n + 1023) << 52);
+  return std::ldexp(1.0 + p, n);
 }
 
 double Atan2(double y, double x) noexcept {

@@ -16,13 +16,29 @@
 // longer replay bit-identical against the new build. The test pins a checksum of the outputs for that reason.
 #include <limits>
 
+#ifdef SHIPSIM_DMATH_IS_GLIBC
+// Benchmark-only switch (bench/step_glibc.cc): the same code compiled a second time with glibc's functions behind
+// the dmath names, so that bench_step measures the step on both in one run. Never defined in the simulator.
+#include <cmath>
+namespace shipsim::dmath_glibc {
+inline double Sin(double x) noexcept { return std::sin(x); }
+inline double Cos(double x) noexcept { return std::cos(x); }
+inline void SinCos(double x, double* sin_out, double* cos_out) noexcept { ::sincos(x, sin_out, cos_out); }
+inline double Exp(double x) noexcept { return std::exp(x); }
+inline double Atan2(double y, double x) noexcept { return std::atan2(y, x); }
+}  // namespace shipsim::dmath_glibc
+namespace shipsim::dmath {
+using namespace shipsim::dmath_glibc;
+#else
 namespace shipsim::dmath {
 
 double Sin(double x) noexcept;
 double Cos(double x) noexcept;
+// exactly Sin(x) and Cos(x), bit for bit (Step() relies on it to share one call; det_math_test checks it)
 void SinCos(double x, double* sin_out, double* cos_out) noexcept;
 double Exp(double x) noexcept;
 double Atan2(double y, double x) noexcept;
+#endif
 
 // x^n by repeated squaring, n >= 0 (NaN for n < 0): multiplications only, in a fixed order
 constexpr double IntPow(double x, int n) noexcept {

@@ -10,6 +10,11 @@ namespace shipsim {
 
 void MmgForces(const ShipModel& model, const MmgHull& h, const BodyMotion& k, double rudder_rad, double rps,
                ForceBreakdown* out, bool details) noexcept {
+  MmgForces(model, h, k, rudder_rad, AngleTrigOf(k.phi_rad, rudder_rad), rps, out, details);
+}
+
+void MmgForces(const ShipModel& model, const MmgHull& h, const BodyMotion& k, double rudder_rad,
+               const AngleTrig& trig, double rps, ForceBreakdown* out, bool details) noexcept {
   const Particulars& pt = model.params.particulars;
   const double rho = model.params.env.rho_kgpm3;
   const double L = pt.lpp_m;
@@ -70,8 +75,7 @@ void MmgForces(const ShipModel& model, const MmgHull& h, const BodyMotion& k, do
   const double gamma_r = beta_r < 0 ? h.gamma_r_neg : h.gamma_r_pos;
   const double v_r = U * gamma_r * beta_r;
   // alpha_R = delta - atan(v_R/u_R); U_R^2 sin(alpha_R) = U_R (u_R sin(delta) - v_R cos(delta)), no atan needed
-  double sd, cd;
-  dmath::SinCos(rudder_rad, &sd, &cd);
+  const double sd = trig.sin_rudder, cd = trig.cos_rudder;
   const double u_r2 = u_r * u_r + v_r * v_r;
   const double u_r_abs = std::sqrt(u_r2);
   const double f_n = 0.5 * rho * h.rudder_area_m2 * h.f_alpha * u_r_abs * (u_r * sd - v_r * cd);
@@ -82,7 +86,7 @@ void MmgForces(const ShipModel& model, const MmgHull& h, const BodyMotion& k, do
   // roll extension: lateral forces act at their vertical levers; linear damping; restoring from GM
   double k_h = 0, k_r = 0;
   if (h.has_roll) {
-    k_h = -h.z_h_m * y_h - model.roll_damping_Nms * k.p_radps - model.weight_N * pt.gm_m * dmath::Sin(k.phi_rad);
+    k_h = -h.z_h_m * y_h - model.roll_damping_Nms * k.p_radps - model.weight_N * pt.gm_m * trig.sin_phi;
     k_r = -h.z_r_m * y_r;
   }
 

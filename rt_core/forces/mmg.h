@@ -12,6 +12,9 @@ namespace shipsim {
 // With details = false the diagnostic-only fields (rudder angle of attack) are skipped.
 void MmgForces(const ShipModel& model, const MmgHull& hull, const BodyMotion& k, double rudder_rad, double rps,
                ForceBreakdown* out, bool details = true) noexcept;
+// The same with the angles' sines and cosines given (trig must be AngleTrigOf(k.phi_rad, rudder_rad), step.h).
+void MmgForces(const ShipModel& model, const MmgHull& hull, const BodyMotion& k, double rudder_rad,
+               const AngleTrig& trig, double rps, ForceBreakdown* out, bool details) noexcept;
 
 // Speed floor of the nondimensionalisation (the MMG polynomials divide by U).
 inline constexpr double kMmgMinSpeedMps = 1e-3;

@@ -20,6 +20,11 @@ double Poly12(const double (&c)[12], double v, double r, double p, double phi) n
 
 Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& h, const BodyMotion& k, double rudder_rad,
                          double rps, ForceBreakdown* out, bool details) noexcept {
+  return SonNomotoForces(model, h, k, rudder_rad, AngleTrigOf(k.phi_rad, rudder_rad), rps, out, details);
+}
+
+Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& h, const BodyMotion& k, double rudder_rad,
+                         const AngleTrig& trig, double rps, ForceBreakdown* out, bool details) noexcept {
   const Particulars& pt = model.params.particulars;
   const double rho = model.params.env.rho_kgpm3;
   const double g = model.params.env.g_mps2;
@@ -47,8 +52,7 @@ Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& h, const B
     t_nd = 2.0 * rho * D * D * D * D / (U * U * L * L * rho) * k_t * n * std::abs(n);
   }
   // alpha_R = delta + atan(v_R/u_R); U_R^2 sin(alpha_R) = U_R (u_R sin(delta) + v_R cos(delta)), no atan needed
-  double sd, cd;
-  dmath::SinCos(delta, &sd, &cd);
+  const double sd = trig.sin_rudder, cd = trig.cos_rudder;  // of delta
   const double u_r_abs = std::sqrt(u_r * u_r + v_r * v_r);
   const double lam = h.rudder_aspect_ratio;
   const double f_n = -((6.13 * lam) / (lam + 2.25)) * (h.rudder_area_m2 / (L * L)) * u_r_abs * (u_r * sd + v_r * cd);

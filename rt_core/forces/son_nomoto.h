@@ -11,6 +11,9 @@ namespace shipsim {
 // Coriolis/centripetal terms ((m + m_y) v r, -(m + m_x) u r, m_x l_x u r, 0), dimensional, separately.
 Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& hull, const BodyMotion& k, double rudder_rad,
                          double rps, ForceBreakdown* out, bool details = true) noexcept;
+// The same with the angles' sines and cosines given (trig must be AngleTrigOf(k.phi_rad, rudder_rad), step.h).
+Vector4d SonNomotoForces(const ShipModel& model, const SonNomotoHull& hull, const BodyMotion& k, double rudder_rad,
+                         const AngleTrig& trig, double rps, ForceBreakdown* out, bool details) noexcept;
 
 inline constexpr double kSonNomotoMinSpeedMps = 1e-3;
 

@@ -201,6 +201,30 @@ TEST(DetMathTest, IntPowIsRepeatedSquaring) {
 // The bits themselves: a change here (a coefficient, the evaluation order, FP contraction switched on by a
 // compiler flag) changes every trajectory, so recorded sessions stop replaying against the new build. If the change
 // is intended, take the new value and say so in the commit (tools_run_golden_test needs a new hash too).
+// Step() computes the heel's sine and cosine with one SinCos where the kinematics used Cos and the restoring moment
+// Sin: the values must be the same bits, on every path (no reduction below 0.78 rad, Cody-Waite, the long and the
+// fmod reductions, tiny and special arguments).
+TEST(DetMathTest, SinCosIsSinAndCosBitForBit) {
+  long differ = 0;
+  auto check = [&](double x) {
+    double s, c;
+    SinCos(x, &s, &c);
+    const bool same = std::bit_cast<uint64_t>(s) == std::bit_cast<uint64_t>(Sin(x)) &&
+                      std::bit_cast<uint64_t>(c) == std::bit_cast<uint64_t>(Cos(x));
+    if (!same && differ++ < 5) ADD_FAILURE() << std::hexfloat << "SinCos differs from Sin, Cos at " << x;
+  };
+  for (const auto& [lo, hi] : {std::pair{-0.8, 0.8}, {-10.0, 10.0}, {-1e6, 1e6}, {8.4e8, 8.5e8}, {-1e-7, 1e-7}}) {
+    Sweep(lo, hi, 20000, check);
+  }
+  for (double x : {0.78, 0.7853981633974483, 1.5707963267948966, 3.141592653589793, 0x1p-27}) {
+    double y = x;
+    for (int i = 0; i < 200; ++i) y = std::nextafter(y, 0.0);
+    for (int i = 0; i < 400; ++i, y = std::nextafter(y, kInf)) check(y), check(-y);
+  }
+  for (double x : {0.0, -0.0, kInf, -kInf, kNan, 1e300, 5e-324}) check(x);
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(DetMathTest, OutputBitsArePinned) {
   uint64_t h = 0xcbf29ce484222325ull;
   auto mix = [&](double v) {
