@@ -120,6 +120,7 @@ void ReadMmg(Reporter& rep, const Entry& entry, MmgHull* h) {
       s.Number("t_p", &h->t_p, kFraction);
       s.Number("w_p0", &h->w_p0, kFraction);
       s.NumberList("k_t", 3, "[k0, k1, k2]", h->k_t);
+      if (s.Has("k_q")) s.NumberList("k_q", 3, "[q0, q1, q2]", h->k_q);  // optional: for an engine model
       s.Number("x_p", &h->x_p_nd, kPosition);
       if (const auto w = s.Require("wake", "map with model: yasukawa_2015 or son_nomoto_1981")) {
         Section wake(rep, *w);
@@ -175,6 +176,7 @@ void ReadMmg(Reporter& rep, const Entry& entry, MmgHull* h) {
       s.RequireSource();
       s.Quantity("j_xx", Dim::kInertia, &h->j_xx_kgm2, kNonNegative);
       s.Number("damping_ratio", &h->roll_damping_ratio, kNonNegative);
+      s.OptionalNumber("viscous_damping_ratio", &h->roll_viscous_damping_ratio, kNonNegative);
       s.Quantity("z_h", Dim::kLength, &h->z_h_m);
       s.Quantity("z_r", Dim::kLength, &h->z_r_m);
       s.Quantity("z_added_mass", Dim::kLength, &h->z_added_mass_m);
@@ -373,6 +375,7 @@ void ReadShipDocument(Reporter& rep, const YAML::Node& root, ShipParams* p,
       s.RequireSource();
       s.Quantity("max_angle", Dim::kAngle, &p->steering.max_angle_rad, kRudderLimit);
       s.Quantity("max_rate", Dim::kAngularRate, &p->steering.max_rate_radps, kPositive);
+      s.OptionalQuantity("time_constant", Dim::kTime, &p->steering.time_constant_s, kNonNegative);
       s.Finish();
     }
   }

@@ -74,7 +74,8 @@ std::expected<ShipModel, std::string> BuildShipModel(const ShipParams& params) {
     model.has_roll = mmg->has_roll;
     if (mmg->has_roll) {
       if (pt.gm_m <= 0) return std::unexpected("roll model needs GM > 0, got " + std::to_string(pt.gm_m) + " m");
-      model.roll_damping_Nms = 2.0 * mmg->roll_damping_ratio * std::sqrt(j_xx_total * model.weight_N * pt.gm_m);
+      const double zeta = mmg->roll_damping_ratio + mmg->roll_viscous_damping_ratio;
+      model.roll_damping_Nms = 2.0 * zeta * std::sqrt(j_xx_total * model.weight_N * pt.gm_m);
     }
     if (mmg->rudder_span_m <= 0) return std::unexpected("rudder span must be > 0");
     if (mmg->prop_diameter_m <= 0) return std::unexpected("propeller diameter must be > 0");

@@ -39,10 +39,14 @@ struct Particulars {
   double k_zz_m = 0;          // yaw radius of gyration about G
 };
 
-// Steering gear: the rudder follows its order at a bounded rate and never passes its limit.
+// Steering gear: the rudder follows its order at a bounded rate and never passes its limit. With a time constant
+// T > 0 it approaches the (limited) order through a first-order lag, delta_dot = (order - delta) / T, and the rate
+// limit still caps |delta_dot| (hydraulic gears; MSS container.m models delta_dot = order - delta, T = 1 s).
+// T = 0: the rudder moves at the full rate limit until it reaches its order (pure rate limit).
 struct SteeringGear {
   double max_angle_rad = 0.0;     // mechanical limit (|delta| <= this)
   double max_rate_radps = 0.0;    // slew-rate limit
+  double time_constant_s = 0.0;   // first-order lag towards the order; 0 = none
 };
 
 // Engine and shaft: ordered propeller rate (telegraph order) -> actual rate through a first-order lag.
@@ -71,6 +75,8 @@ struct MmgHull {
   double t_p = 0;                 // thrust deduction factor
   double w_p0 = 0;                // wake fraction in straight running
   double k_t[3] = {0, 0, 0};      // K_T(J) = k0 + k1 J + k2 J^2
+  double k_q[3] = {0, 0, 0};      // K_Q(J) = q0 + q1 J + q2 J^2 (open-water torque; optional, not yet used by the
+                                  // forces: kept for an engine model; all zero when the ship file has none)
   double x_p_nd = 0;              // propeller position x'_P
   // Wake change with drift and yaw, one of two published forms:
   //  kYasukawa2015:  1 - w_P = (1 - w_P0) (1 + (1 - exp(-C_1 |beta_P|)) (C_2 - 1)),  beta_P = beta - x'_P r'
@@ -96,6 +102,8 @@ struct MmgHull {
   bool has_roll = false;
   double j_xx_kgm2 = 0;           // roll added inertia
   double roll_damping_ratio = 0;  // linear roll damping as a fraction of critical
+  double roll_viscous_damping_ratio = 0;  // an additional viscous part (friction, eddy, bilge keels), same basis;
+                                          // the model damps with the sum
   double z_h_m = 0;               // vertical lever of the hull lateral force, + below the waterline
   double z_r_m = 0;               // vertical lever of the rudder lateral force, + below the waterline
   double z_added_mass_m = 0;      // vertical lever of the sway/surge added-mass forces, + below the waterline

@@ -1,7 +1,9 @@
 #include "rt_core/step.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "rt_core/det_math.h"
 #include "rt_core/forces/mmg.h"
@@ -14,13 +16,31 @@ namespace {
 // RK4 state: u, v, p, r, x, y, psi, phi
 using Vector8d = Eigen::Matrix<double, 8, 1>;
 
-Vector8d Derivative(const ShipModel& model, const Vector8d& s, double rudder_rad, double rps,
+// The rudder angle of a stage and its sine and cosine (dmath::SinCos)
+struct RudderTrig {
+  double rad = 0, sin = 0, cos = 1;
+};
+RudderTrig RudderTrigOf(double rad) noexcept {
+  RudderTrig t{rad};
+  dmath::SinCos(rad, &t.sin, &t.cos);
+  return t;
+}
+// `same` if rad has its bits (then SinCos would give its values again: +0 and -0 differ), else computed
+RudderTrig RudderTrigOf(double rad, const RudderTrig& same) noexcept {
+  return std::bit_cast<uint64_t>(rad) == std::bit_cast<uint64_t>(same.rad) ? same : RudderTrigOf(rad);
+}
+
+Vector8d Derivative(const ShipModel& model, const Vector8d& s, const RudderTrig& rudder, double rps,
                     const Vector4d& wave, ForceBreakdown* breakdown) noexcept {
   const BodyMotion k{s[0], s[1], s[2], s[3], s[7]};
-  const Vector4d tau = ComputeForces(model, k, rudder_rad, rps, wave, breakdown);
+  AngleTrig trig;
+  dmath::SinCos(s[7], &trig.sin_phi, &trig.cos_phi);  // the heel's sine for the restoring moment, cosine below
+  trig.sin_rudder = rudder.sin;
+  trig.cos_rudder = rudder.cos;
+  const Vector4d tau = ComputeForces(model, k, rudder.rad, trig, rps, wave, breakdown);
   Vector4d nu_dot = model.mass_matrix_inv * tau;
   if (!model.has_roll) nu_dot[kRoll] = 0;
-  const double cphi = dmath::Cos(s[7]);
+  const double cphi = trig.cos_phi;
   const PlaneVelocity xy = PlaneVelocityFrom(s[0], s[1], s[6], cphi);
   Vector8d ds;
   ds << nu_dot, xy.x_mps, xy.y_mps, s[3] * cphi, s[2];
@@ -29,13 +49,25 @@ Vector8d Derivative(const ShipModel& model, const Vector8d& s, double rudder_rad
 
 }  // namespace
 
+AngleTrig AngleTrigOf(double phi_rad, double rudder_rad) noexcept {
+  AngleTrig t;
+  dmath::SinCos(phi_rad, &t.sin_phi, &t.cos_phi);
+  dmath::SinCos(rudder_rad, &t.sin_rudder, &t.cos_rudder);
+  return t;
+}
+
 Vector4d ComputeForces(const ShipModel& model, const BodyMotion& k, double rudder_rad, double rps,
                        const Vector4d& wave_forces, ForceBreakdown* breakdown) noexcept {
+  return ComputeForces(model, k, rudder_rad, AngleTrigOf(k.phi_rad, rudder_rad), rps, wave_forces, breakdown);
+}
+
+Vector4d ComputeForces(const ShipModel& model, const BodyMotion& k, double rudder_rad, const AngleTrig& trig,
+                       double rps, const Vector4d& wave_forces, ForceBreakdown* breakdown) noexcept {
   ForceBreakdown local;
   ForceBreakdown* b = breakdown ? breakdown : &local;
   Vector4d coriolis;
   if (const auto* mmg = std::get_if<MmgHull>(&model.params.hull)) {
-    MmgForces(model, *mmg, k, rudder_rad, rps, b, breakdown != nullptr);
+    MmgForces(model, *mmg, k, rudder_rad, trig, rps, b, breakdown != nullptr);
     // rigid-body and added-mass terms moved to the right-hand side (Yasukawa & Yoshimura 2015 eq. 4, with roll)
     const Particulars& pt = model.params.particulars;
     const double m = pt.mass_kg;
@@ -46,7 +78,7 @@ Vector4d ComputeForces(const ShipModel& model, const BodyMotion& k, double rudde
                         mmg->has_roll ? (m * pt.z_g_m + m_x * mmg->z_added_mass_m) * u * r : 0.0,
                         -m * pt.x_g_m * u * r);
   } else {
-    coriolis = SonNomotoForces(model, std::get<SonNomotoHull>(model.params.hull), k, rudder_rad, rps, b,
+    coriolis = SonNomotoForces(model, std::get<SonNomotoHull>(model.params.hull), k, rudder_rad, trig, rps, b,
                                breakdown != nullptr);
   }
   b->wave = wave_forces;
@@ -56,7 +88,21 @@ Vector4d ComputeForces(const ShipModel& model, const BodyMotion& k, double rudde
 double AdvanceRudder(const SteeringGear& gear, double rudder_rad, double order_rad, double dt_s) noexcept {
   const double target = std::clamp(order_rad, -gear.max_angle_rad, gear.max_angle_rad);
   const double max_move = gear.max_rate_radps * dt_s;
-  return rudder_rad + std::clamp(target - rudder_rad, -max_move, max_move);
+  if (gear.time_constant_s <= 0) return rudder_rad + std::clamp(target - rudder_rad, -max_move, max_move);
+  // First-order lag delta_dot = (target - delta) / T with |delta_dot| <= max_rate, solved exactly over the step:
+  // the rate limit binds while |target - delta| > T * max_rate (the error then shrinks linearly), after which the
+  // error decays as exp(-t / T). Exact for any dt, so stable for dt comparable to or larger than T.
+  const double T = gear.time_constant_s;
+  const double e0 = target - rudder_rad;
+  const double e_abs = std::abs(e0);
+  const double e_lin = T * gear.max_rate_radps;  // |error| below which the lag, not the rate limit, governs
+  const double sign = e0 < 0 ? -1.0 : 1.0;
+  if (e_abs > e_lin) {
+    if (e_abs - max_move >= e_lin) return rudder_rad + sign * max_move;  // rate-limited for the whole step
+    const double t_lin = (e_abs - e_lin) / gear.max_rate_radps;      // time spent rate-limited
+    return target - sign * e_lin * dmath::Exp(-(dt_s - t_lin) / T);
+  }
+  return target - e0 * dmath::Exp(-dt_s / T);
 }
 
 double AdvanceShaft(const Engine& engine, double rps, double order_rps, double dt_s) noexcept {
@@ -66,7 +112,11 @@ double AdvanceShaft(const Engine& engine, double rps, double order_rps, double d
     tc = engine.inverse_rps_coefficient / std::abs(rps);
   }
   if (tc <= 0) return target;
-  return target + (rps - target) * dmath::Exp(-dt_s / tc);
+  const double x = -dt_s / tc;
+  // A settled shaft (rps == target, the usual case under a steady order) skips the Exp with the same result: then
+  // rps - target is a signed zero, Exp(x <= 0) is finite and >= +0, so the product is that same zero.
+  if (rps == target && x <= 0) return target + (rps - target);
+  return target + (rps - target) * dmath::Exp(x);
 }
 
 StepStatus Step(const ShipModel& model, const StepInput& in, double dt_s, ShipState* st) noexcept {
@@ -83,11 +133,14 @@ StepStatus Step(const ShipModel& model, const StepInput& in, double dt_s, ShipSt
 
   Vector8d s;
   s << st->u_mps, st->v_mps, st->p_radps, st->r_radps, st->x_m, st->y_m, st->psi_rad, st->phi_rad;
+  // the rudder's sine and cosine once per distinct angle: stages 2 and 3 share dh, and a rudder at rest (d0 = d1,
+  // so dh = d0 too) needs one SinCos for all four stages
+  const RudderTrig t0 = RudderTrigOf(d0), th = RudderTrigOf(dh, t0), t1 = RudderTrigOf(d1, th);
   ForceBreakdown b0;
-  const Vector8d k1 = Derivative(model, s, d0, n0, in.wave_forces, &b0);
-  const Vector8d k2 = Derivative(model, s + 0.5 * dt_s * k1, dh, nh, in.wave_forces, nullptr);
-  const Vector8d k3 = Derivative(model, s + 0.5 * dt_s * k2, dh, nh, in.wave_forces, nullptr);
-  const Vector8d k4 = Derivative(model, s + dt_s * k3, d1, n1, in.wave_forces, nullptr);
+  const Vector8d k1 = Derivative(model, s, t0, n0, in.wave_forces, &b0);
+  const Vector8d k2 = Derivative(model, s + 0.5 * dt_s * k1, th, nh, in.wave_forces, nullptr);
+  const Vector8d k3 = Derivative(model, s + 0.5 * dt_s * k2, th, nh, in.wave_forces, nullptr);
+  const Vector8d k4 = Derivative(model, s + dt_s * k3, t1, n1, in.wave_forces, nullptr);
   const Vector8d s1 = s + (dt_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 
   ++c.steps;

@@ -1,4 +1,5 @@
-# S-175 container ship, condition A (MMG + roll, S1-derived estimated coefficients; ../ships/s175.yaml).
+# S-175 container ship, condition A (MMG + roll; ../ships/s175.yaml: Table 1 propeller and rudder, Kijima-estimated
+# hull derivatives). s175_sr108_derived_*.yaml run the same manoeuvre on the SR108-derived second coefficient set.
 # Duration: long enough for at least 5 rudder executes (first order + 4 reversals) and the period.
 scenario:
   name: s175_zigzag_20_20   # S-175 condition A, Fn 0.15: 20/20 zig-zag, first rudder to starboard
@@ -8,9 +9,10 @@ scenario:
 
 initial:
   froude_number: 0.15   # U = 0.15 sqrt(g L) = 6.215 m/s (Yasukawa / Seo & Kim validation speed)
-  # The paper's 1.42 rps (Seo & Kim 2011; S5 model 10.05 rps at 1/50) belongs to a P/D 0.73 propeller whose K_T curve
-  # is not public. With S1's K_T = 0.527 - 0.455 J (in s175.yaml) the self-propulsion rate at 6.215 m/s is about
-  # 1.0 rps (0.995 rps, J = 0.78), so the rate is found from the model's own surge balance instead.
+  # The paper states 1.42 rps (Seo & Kim 2011; S5 model 10.05 rps at 1/50). s175.yaml carries its Table 1 propeller
+  # (D 6.507 m, P/D 0.73, Wageningen B-series K_T), with which the self-propulsion rate at 6.215 m/s is 1.312 rps
+  # (J = 0.59; the 1/50 model self-propels against a higher, model-scale friction: docs/ship_data.md 1.3). The rate is
+  # found from the model's own surge balance, not set to 1.42 rps.
   propeller: self_propulsion
 
 maneuver:

@@ -121,6 +121,7 @@ steering:
   source: "S1 rudder: rate clipped to 5 deg/s [V]. S1 clips |delta_c| at 10 deg (delta_max = 10) and the model was NOT identified beyond that; 35 deg is set here only so that the standard 35 deg turn can run (the usual mechanical limit, SOLAS II-1 reg. 29). Results above 10 deg are an extrapolation of the Son & Nomoto model"
   max_angle: 35 deg
   max_rate: 5 deg/s
+  time_constant: {value: 1 s, source: "S1 container.m rudder: delta_dot = delta_c - delta (rad/s per rad), i.e. a first-order lag with T = 1 s inside the 5 deg/s clip [V]"}
 
 engine:
   source: "S1 shaft: n_max 160 rpm; T_m = 5.65/n s for n > 0.3 rps, else 18.83 s; n_dot = (n_c - n)/T_m [V]"

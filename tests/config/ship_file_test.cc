@@ -52,14 +52,17 @@ TEST(ShipFile, S175LoadsInSi) {
   EXPECT_DOUBLE_EQ(h.j_z_nd, 0.007718);
   EXPECT_DOUBLE_EQ(h.r0_nd, 0.007785);
   EXPECT_DOUBLE_EQ(h.x_vvvv, 0.0);
-  EXPECT_DOUBLE_EQ(h.y_v, -0.213684);
-  EXPECT_DOUBLE_EQ(h.n_rrr, -0.042184);
+  EXPECT_DOUBLE_EQ(h.y_v, -0.28677);   // Kijima et al. (1990) estimate (tools/scripts/s175_coefficients.py)
+  EXPECT_DOUBLE_EQ(h.n_rrr, -0.07071);
   EXPECT_DOUBLE_EQ(h.prop_diameter_m, 6.507);
   EXPECT_DOUBLE_EQ(h.t_p, 0.175);
   EXPECT_DOUBLE_EQ(h.w_p0, 0.184);
-  EXPECT_DOUBLE_EQ(h.k_t[0], 0.527);
-  EXPECT_DOUBLE_EQ(h.k_t[1], -0.455);
-  EXPECT_DOUBLE_EQ(h.k_t[2], 0.0);
+  EXPECT_DOUBLE_EQ(h.k_t[0], 0.32940);  // Wageningen B-series P/D 0.73 quadratic fit
+  EXPECT_DOUBLE_EQ(h.k_t[1], -0.28780);
+  EXPECT_DOUBLE_EQ(h.k_t[2], -0.17059);
+  EXPECT_DOUBLE_EQ(h.k_q[0], 0.036923);
+  EXPECT_DOUBLE_EQ(h.k_q[2], -0.020708);
+  EXPECT_DOUBLE_EQ(ship->steering.time_constant_s, 0.0);  // no steering lag key: pure rate limit
   EXPECT_DOUBLE_EQ(h.x_p_nd, -0.526);
   EXPECT_EQ(h.wake_model, MmgHull::WakeModel::kSonNomoto1981);
   EXPECT_DOUBLE_EQ(h.wake_tau, 1.09);
@@ -74,6 +77,7 @@ TEST(ShipFile, S175LoadsInSi) {
   EXPECT_TRUE(h.has_roll);
   EXPECT_DOUBLE_EQ(h.j_xx_kgm2, 3.2997e8);
   EXPECT_DOUBLE_EQ(h.roll_damping_ratio, 0.016);
+  EXPECT_DOUBLE_EQ(h.roll_viscous_damping_ratio, 0.0156);
   EXPECT_DOUBLE_EQ(h.z_h_m, 4.515);
   EXPECT_DOUBLE_EQ(h.z_r_m, 5.725);
   EXPECT_DOUBLE_EQ(h.z_added_mass_m, 5.4275);
@@ -272,6 +276,47 @@ TEST_F(ShipFileRule, RudderLimitOf90DegIsAccepted) {
 
 TEST_F(ShipFileRule, SteeringRateZero) {
   ExpectOne("max_rate: 2.32 deg/s", "max_rate: 0 deg/s", "steering.max_rate", "must be > 0");
+}
+
+TEST_F(ShipFileRule, SteeringTimeConstantIsOptional) {
+  EXPECT_DOUBLE_EQ(Load(base_).steering.time_constant_s, 0.0);
+  const ShipParams ship = Load(Replace(base_, "max_rate: 2.32 deg/s", "max_rate: 2.32 deg/s\n  time_constant: 1.5 s"));
+  EXPECT_DOUBLE_EQ(ship.steering.time_constant_s, 1.5);
+  const ShipParams ms = Load(Replace(base_, "max_rate: 2.32 deg/s", "max_rate: 2.32 deg/s\n  time_constant: 0.01 min"));
+  EXPECT_DOUBLE_EQ(ms.steering.time_constant_s, 0.6);
+}
+
+TEST_F(ShipFileRule, SteeringTimeConstantNegative) {
+  ExpectOne("max_rate: 2.32 deg/s", "max_rate: 2.32 deg/s\n  time_constant: -1 s", "steering.time_constant",
+            "must be >= 0", "time_constant: -1 s");
+}
+
+TEST_F(ShipFileRule, SteeringTimeConstantNeedsATimeUnit) {
+  ExpectOne("max_rate: 2.32 deg/s", "max_rate: 2.32 deg/s\n  time_constant: 1 m", "steering.time_constant",
+            "'m' is a length unit, expected a time", "time_constant: 1 m");
+  ExpectOne("max_rate: 2.32 deg/s", "max_rate: 2.32 deg/s\n  time_constant: 1", "steering.time_constant",
+            "missing unit, expected a time", "time_constant: 1");
+}
+
+TEST_F(ShipFileRule, TorqueCurveIsOptionalAndNeedsThreeNumbers) {
+  EXPECT_EQ(std::get<MmgHull>(Load(base_).hull).k_q[0], 0.0);
+  const ShipParams ship = Load(Replace(base_, "k_t: [0.527, -0.455, 0.0]",
+                                       "k_t: [0.527, -0.455, 0.0]\n    k_q: [0.0369, -0.0241, -0.0207]"));
+  EXPECT_DOUBLE_EQ(std::get<MmgHull>(ship.hull).k_q[1], -0.0241);
+  ExpectOne("k_t: [0.527, -0.455, 0.0]", "k_t: [0.527, -0.455, 0.0]\n    k_q: [0.0369, -0.0241]",
+            "mmg.propeller.k_q", "expected exactly 3 numbers [q0, q1, q2], got 2", "k_q: [0.0369, -0.0241]");
+}
+
+TEST_F(ShipFileRule, ViscousRollDampingIsOptionalAndNonNegative) {
+  EXPECT_EQ(std::get<MmgHull>(Load(base_).hull).roll_viscous_damping_ratio, 0.0);
+  const std::string line = "    viscous_damping_ratio: {value: 0.0156, source: \"Ikeda (test)\"}\n";
+  const size_t at = base_.find("    z_h:");
+  ASSERT_NE(at, std::string::npos);
+  const ShipParams ship = Load(base_.substr(0, at) + line + base_.substr(at));
+  EXPECT_DOUBLE_EQ(std::get<MmgHull>(ship.hull).roll_viscous_damping_ratio, 0.0156);
+  const std::string bad = base_.substr(0, at) + "    viscous_damping_ratio: -0.01\n" + base_.substr(at);
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(bad), path_, LineOf(bad, "viscous_damping_ratio: -0.01"),
+                                 "mmg.roll.viscous_damping_ratio", "must be >= 0"));
 }
 
 TEST_F(ShipFileRule, EngineRateZero) {
