@@ -9,6 +9,7 @@ add_library(shipsim_tools_lib STATIC
   commands/console_command.cc
   commands/dds_echo_command.cc
   commands/helm_command.cc
+  commands/hydro_command.cc
   commands/instructor_command.cc
   commands/maneuver_command.cc
   commands/panel_command.cc

@@ -7,6 +7,7 @@
 #include "tools/commands/console_command.h"
 #include "tools/commands/dds_echo_command.h"
 #include "tools/commands/helm_command.h"
+#include "tools/commands/hydro_command.h"
 #include "tools/commands/instructor_command.h"
 #include "tools/commands/maneuver_command.h"
 #include "tools/commands/panel_command.h"
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
   // in this order in --help
   const t::CommandHandler command = t::AddCommandTable(
       &app, {t::AddManeuverCommand, t::AddCheckConfigCommand, t::AddRunCommand, t::AddDdsEchoCommand,
-             t::AddInstructorCommand, t::AddConsoleCommand, t::AddHelmCommand, t::AddPanelCommand});
+             t::AddInstructorCommand, t::AddConsoleCommand, t::AddHelmCommand, t::AddPanelCommand, t::AddHydroCommand});
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

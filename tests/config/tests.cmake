@@ -9,3 +9,11 @@ shipsim_test(config_test
   LIBS shipsim_config
   LABELS config
 )
+# the hydrodynamic database file (NetCDF-4) and the VERES importer's conventions
+shipsim_test(config_hydro_db_test
+  ${CMAKE_CURRENT_LIST_DIR}/hydro_db_test.cc
+  LIBS shipsim_config PkgConfig::NETCDF
+  LABELS config
+)
+add_test(NAME config_hydro_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/config/hydro_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(config_hydro_cli PROPERTIES LABELS "config")
