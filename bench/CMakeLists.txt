@@ -1,7 +1,13 @@
 find_package(benchmark REQUIRED)
-add_executable(bench_step bench_step.cc)
+# step_glibc.cc: the same step compiled with glibc's functions, for the side-by-side figures (docs/maneuvering.md)
+add_executable(bench_step bench_step.cc step_glibc.cc)
 target_link_libraries(bench_step PRIVATE shipsim_config shipsim_analysis benchmark::benchmark)
 target_compile_definitions(bench_step PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The reduced-order seakeeping's tick cost against the bare MMG step (docs/seakeeping.md). Not a test.
+add_executable(bench_seakeeping bench_seakeeping.cc)
+target_link_libraries(bench_seakeeping PRIVATE shipsim_config shipsim_rt_core benchmark::benchmark)
+target_compile_definitions(bench_seakeeping PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_n2k bench_n2k.cc)
 target_link_libraries(bench_n2k PRIVATE shipsim_io benchmark::benchmark)

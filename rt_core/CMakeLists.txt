@@ -10,6 +10,8 @@ add_library(shipsim_rt_core
   det_math.cc
   geodesy.cc
   rudder_program.cc
+  sea_state.cc
+  seakeeping/reduced_order.cc
   ship_model.cc
   step.cc
   forces/mmg.cc

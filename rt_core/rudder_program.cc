@@ -17,10 +17,11 @@ void RudderProgram::RecordExecute(double t_s) noexcept {
   if (execute_times_s_.size() < kMaxRecordedExecutes) execute_times_s_.push_back(t_s);
 }
 
-double RudderProgram::Order(double t_s, double psi_rad) noexcept {
+double RudderProgram::Order(double t_s, double psi_rad, bool wave_trough) noexcept {
   if (t_s < spec_.execute_time_s) return 0.0;
   const double dir = spec_.direction;
   if (execute_times_s_.empty()) {
+    if (spec_.execute == ManeuverSpec::Execute::kWaveTroughMidship && !wave_trough) return 0.0;
     order_ = dir * spec_.rudder_angle_rad;
     RecordExecute(t_s);
     return order_;

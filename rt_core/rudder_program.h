@@ -33,7 +33,9 @@ struct ManeuverSpec {
 class RudderProgram {
  public:
   RudderProgram(const ManeuverSpec& spec, double initial_heading_rad);
-  double Order(double t_s, double psi_rad) noexcept;
+  // `wave_trough`: a wave trough passed midship since the previous call (only kWaveTroughMidship reads it: the
+  // first order is given at the first call with t >= execute_time_s and wave_trough).
+  double Order(double t_s, double psi_rad, bool wave_trough = false) noexcept;
   // Back to the start (an instructor's reset), from this heading; keeps the recorded executes' storage.
   void Restart(double initial_heading_rad) noexcept;
   // times at which the rudder order changed (first execute, then every reversal; the first 256 are kept)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 
 #include "rt_core/step.h"
@@ -49,25 +50,78 @@ std::optional<double> FitCircleDiameter(const std::vector<ManeuverSample>& s, si
 }  // namespace
 
 std::vector<ManeuverSample> RunManeuver(const ShipModel& model, const ManeuverSpec& spec,
-                                        std::vector<double>* execute_times_s, StepCounters* counters) {
+                                        std::vector<double>* execute_times_s, StepCounters* counters,
+                                        const ManeuverSea& sea, std::vector<ManeuverWaveSample>* wave_samples) {
   ShipState st;
   st.u_mps = spec.approach_speed_mps;
   st.rps = spec.rps_order;
-  RudderProgram program(spec, st.psi_rad);
   const auto steps = static_cast<size_t>(std::llround(spec.duration_s / spec.dt_s));
   std::vector<ManeuverSample> out;
   out.reserve(steps + 1);
-  auto record = [&] {
-    out.push_back(static_cast<const Kinematics&>(st));
-  };
-  record();
+  if (wave_samples) {
+    wave_samples->clear();
+    wave_samples->reserve(steps + 1);
+  }
+
+  // the sea: there from t = 0, unramped
+  std::unique_ptr<SeaState> sea_state;
+  seakeeping::PreparedSea prepared;
+  if (sea.rom) {
+    sea_state = std::make_unique<SeaState>();
+    BuildSeaState(sea.waves, sea.g_mps2, sea_state.get());
+    prepared = seakeeping::PreparedSea(*sea.rom);
+    sea.rom->Prepare(*sea_state, &prepared);
+  }
+  const bool wavy = sea_state && !sea_state->calm();
+  const bool trough_execute = spec.execute == ManeuverSpec::Execute::kWaveTroughMidship && wavy;
+  ManeuverSpec run_spec = spec;
+  if (!trough_execute) run_spec.execute = ManeuverSpec::Execute::kAtTime;  // calm water: at the time
+  RudderProgram program(run_spec, st.psi_rad);
+
   StepInput in;
   in.rps_order = spec.rps_order;
+  seakeeping::SeakeepingOutput wave;
+  double eta_prev2 = 0, eta_prev = 0, phase_prev = 0;
+  bool trough = false;
+  size_t evaluations = 0;
+  auto evaluate = [&] {
+    if (!wavy) return;
+    wave = sea.rom->Evaluate(*sea_state, prepared, st);
+    in.wave_forces = wave.drift;
+    const double eta = wave.elevation_m;  // at the body origin, from the same phasors as the motions
+    trough = false;
+    if (sea_state->n == 1) {  // regular: the phase at the origin crossed pi
+      const double th = -waves::Phase(sea_state->waves[0], st.x_m, st.y_m, st.t_s);
+      if (evaluations > 0)
+        trough = std::floor((th - std::numbers::pi) / waves::kTwoPi) !=
+                 std::floor((phase_prev - std::numbers::pi) / waves::kTwoPi);
+      phase_prev = th;
+    } else {  // irregular: a local minimum of the elevation at the origin (one step late), as the loop does
+      if (evaluations >= 2) trough = eta_prev < eta_prev2 && eta_prev <= eta;
+      eta_prev2 = eta_prev;
+      eta_prev = eta;
+    }
+    ++evaluations;
+    if (wave_samples) {
+      ManeuverWaveSample w;
+      w.drift = wave.drift;
+      for (int i = 0; i < 6; ++i) w.motions[static_cast<size_t>(i)] = wave.motions(i);
+      w.elevation_m = eta;
+      wave_samples->back() = w;
+    }
+  };
+  auto record = [&] {
+    out.push_back(static_cast<const Kinematics&>(st));
+    if (wave_samples) wave_samples->emplace_back();
+  };
+  record();
+  evaluate();
   for (size_t i = 0; i < steps; ++i) {
-    in.rudder_order_rad = program.Order(st.t_s, st.psi_rad);
+    in.rudder_order_rad = program.Order(st.t_s, st.psi_rad, trough);
     Step(model, in, spec.dt_s, &st);
     st.t_s = static_cast<double>(i + 1) * spec.dt_s;  // no accumulated round-off in time
     record();
+    evaluate();
   }
   if (execute_times_s) *execute_times_s = program.execute_times_s();
   if (counters) *counters = st.counters;
@@ -75,13 +129,14 @@ std::vector<ManeuverSample> RunManeuver(const ShipModel& model, const ManeuverSp
 }
 
 std::optional<TurningIndices> AnalyzeTurning(const std::vector<ManeuverSample>& s, const ManeuverSpec& spec,
-                                             std::string* why) {
+                                             std::string* why, std::optional<double> execute_time_s) {
   auto fail = [&](std::string msg) -> std::optional<TurningIndices> {
     if (why) *why = std::move(msg);
     return std::nullopt;
   };
   size_t i0 = 0;
-  while (i0 < s.size() && s[i0].t_s < spec.execute_time_s) ++i0;
+  const double t_execute = execute_time_s.value_or(spec.execute_time_s);
+  while (i0 < s.size() && s[i0].t_s < t_execute) ++i0;
   if (i0 >= s.size()) return fail("the run ends before the rudder execute");
   const ManeuverSample e = s[i0];
   const double dir = spec.direction;
@@ -124,6 +179,19 @@ std::optional<TurningIndices> AnalyzeTurning(const std::vector<ManeuverSample>& 
     t.steady_heel_deg = sp / n / kDeg;
     t.steady_rate_degps = sr / n / kDeg;
     t.steady_diameter_m = FitCircleDiameter(s, j0, j1);
+    // drift per turn: from the position at 360 deg of heading change to that at 720 deg
+    auto x = [](const ManeuverSample& q) { return q.x_m; };
+    auto y = [](const ManeuverSample& q) { return q.y_m; };
+    const auto x1 = AtFirstCrossing(s, i0, dpsi, 360 * kDeg, x), y1 = AtFirstCrossing(s, i0, dpsi, 360 * kDeg, y);
+    const auto x2 = AtFirstCrossing(s, i0, dpsi, 720 * kDeg, x), y2 = AtFirstCrossing(s, i0, dpsi, 720 * kDeg, y);
+    if (x1 && y1 && x2 && y2) {
+      const double dx = *x2 - *x1, dy = *y2 - *y1;
+      t.drift_distance_m = std::hypot(dx, dy);
+      double dir = std::atan2(dy, dx) / kDeg;  // x north, y east: clockwise from north
+      if (dir < 0) dir += 360;
+      if (dir >= 360) dir -= 360;
+      t.drift_direction_deg = dir;
+    }
   }
   return t;
 }

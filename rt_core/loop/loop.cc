@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <thread>
 #include <ctime>
 
@@ -107,11 +108,90 @@ void Loop::PublishTelemetry() noexcept {
   for (size_t i = 0; i < n_telemetry_outs_; ++i) telemetry_outs_[i]->Write(t);
 }
 
+void Loop::AttachSeakeeping(const seakeeping::ReducedOrderSeakeeping* rom) {
+  rom_ = rom;
+  if (!rom_) return;
+  for (int i = 0; i < 2; ++i) {
+    if (!sea_[i]) sea_[i] = std::make_unique<SeaState>();
+    prepared_[i] = seakeeping::PreparedSea(*rom_);
+  }
+  worker_forces_ = input_.wave_forces;
+  SetSea(waves_, false);
+}
+
+// The sea state the ship is in from now: [1]. Ramped: the current one becomes [0] and ramps out while [1] ramps
+// in (a command during a ramp: the sea ramping out then is dropped, the one ramping in goes out from its current
+// amplitude). Allocation-free (BuildSeaState, Prepare).
+void Loop::SetSea(const WaveEnvironment& w, bool ramp) noexcept {
+  if (!rom_) return;
+  const double g = model_.params.env.g_mps2;
+  if (ramp) {
+    out_scale_ = ramp_;  // what [1] has now
+    std::swap(sea_[0], sea_[1]);
+    std::swap(prepared_[0], prepared_[1]);
+    BuildSeaState(w, g, sea_[1].get());
+    rom_->Prepare(*sea_[1], &prepared_[1]);
+    ramp_t0_s_ = state_.t_s;
+    ramp_duration_s_ = RampDuration(*sea_[0], *sea_[1]);
+  } else {
+    BuildSeaState(w, g, sea_[1].get());
+    rom_->Prepare(*sea_[1], &prepared_[1]);
+    BuildSeaState(WaveEnvironment{}, g, sea_[0].get());  // calm
+    rom_->Prepare(*sea_[0], &prepared_[0]);
+    out_scale_ = 0;
+    ramp_t0_s_ = state_.t_s;
+    ramp_duration_s_ = 0;
+  }
+  frequency_clamps_ += prepared_[1].frequency_clamps();
+  trough_evaluations_ = 0;
+  EvaluateSeakeeping();
+}
+
+// The reduced-order seakeeping at the current state: the drift for the next step, the motions for the record.
+void Loop::EvaluateSeakeeping() noexcept {
+  if (!rom_) return;
+  ramp_ = RampFactor(state_.t_s, ramp_t0_s_, ramp_duration_s_);
+  const seakeeping::SeakeepingOutput in = rom_->Evaluate(*sea_[1], prepared_[1], state_, ramp_);
+  Vector4d drift = in.drift;
+  seakeeping::Vector6d motions = in.motions;
+  if (in.speed_clamped) ++speed_clamps_;
+  const double out_scale = out_scale_ * (1 - ramp_);
+  if (out_scale > 0 && !sea_[0]->calm()) {
+    const seakeeping::SeakeepingOutput o = rom_->Evaluate(*sea_[0], prepared_[0], state_, out_scale);
+    drift += o.drift;
+    motions += o.motions;
+  }
+  rom_drift_ = drift;
+  for (int i = 0; i < 6; ++i) wave_motions_[static_cast<size_t>(i)] = motions(i);
+  input_.wave_forces = worker_forces_ + rom_drift_;
+  // the maneuver program's wave-trough execute (as RunManeuver): regular sea, the phase at the body origin crossed
+  // pi; irregular, a local minimum of the elevation there (seen one tick late)
+  wave_trough_ = false;
+  if (sea_[1]->n == 1) {
+    const double th = -waves::Phase(sea_[1]->waves[0], state_.x_m, state_.y_m, state_.t_s);
+    if (trough_evaluations_ > 0) {
+      wave_trough_ = std::floor((th - std::numbers::pi) / waves::kTwoPi) !=
+                     std::floor((trough_phase_prev_ - std::numbers::pi) / waves::kTwoPi);
+    }
+    trough_phase_prev_ = th;
+  } else if (sea_[1]->n > 1) {
+    const double eta = in.elevation_m;
+    if (trough_evaluations_ >= 2) wave_trough_ = eta_prev_ < eta_prev2_ && eta_prev_ <= eta;
+    eta_prev2_ = eta_prev_;
+    eta_prev_ = eta;
+  }
+  ++trough_evaluations_;
+}
+
 void Loop::Reset() noexcept {
   state_ = initial_state_;
   state_.counters = {};
   input_ = initial_input_;
   waves_ = initial_waves_;
+  if (rom_) {
+    worker_forces_ = input_.wave_forces;
+    SetSea(waves_, false);
+  }
   sim_ticks_ = 0;
   if (program_spec_) program_->Restart(state_.psi_rad);
   if (pending_) discard_pending_ = true;
@@ -128,7 +208,10 @@ void Loop::Apply(const Command& c) noexcept {
       if (program_) ++rudder_overridden_;  // the maneuver program sets the order again this tick
       break;
     case CommandKind::kRpsOrder: input_.rps_order = c.value; break;
-    case CommandKind::kWaves: waves_ = c.waves; break;
+    case CommandKind::kWaves:
+      waves_ = c.waves;
+      SetSea(waves_, true);
+      break;
     case CommandKind::kPause: paused_ = true; break;
     case CommandKind::kResume: paused_ = false; break;
     case CommandKind::kReset: Reset(); break;
@@ -149,8 +232,13 @@ void Loop::ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept {
     ++worker_late_;
     lateness_max_ = std::max(lateness_max_, sim_ticks_ - due);
   }
-  // zero-order hold of the wave forces between results
-  input_.wave_forces = r.wave_forces;
+  // zero-order hold of the wave forces between results (with the reduced-order drift on top, if attached)
+  if (rom_) {
+    worker_forces_ = r.wave_forces;
+    input_.wave_forces = worker_forces_ + rom_drift_;
+  } else {
+    input_.wave_forces = r.wave_forces;
+  }
 }
 
 TickRecord Loop::Record() const noexcept {
@@ -160,6 +248,8 @@ TickRecord Loop::Record() const noexcept {
   t.rudder_order_rad = input_.rudder_order_rad, t.rps_order = input_.rps_order;
   t.wave_forces = input_.wave_forces;
   t.waves = waves_;
+  t.wave_motions = wave_motions_;
+  t.wave_ramp = rom_ ? ramp_ : 1.0;
   t.flags = (last_result_late_ ? kFlagWorkerLate : 0u) | (watchdog_tripped_ ? kFlagRudderWatchdog : 0u) |
             (paused_ ? kFlagPaused : 0u) | (program_ ? kFlagRudderProgram : 0u);
   timespec ts;
@@ -172,7 +262,11 @@ void Loop::Tick(int64_t now_ns) noexcept {
   const int64_t t0 = wall_.NowNs();
   // 1. inputs: the due commands of every inbox (script, CAN, DDS, tests), then the maneuver program
   TakeCommands();
-  if (program_) input_.rudder_order_rad = program_->Order(state_.t_s, state_.psi_rad);
+  // the wave-trough execute needs waves: without the seakeeping or in calm water the program executes at its time
+  if (program_) {
+    const bool trough = wave_trough_ || !rom_ || sea_[1]->calm();
+    input_.rudder_order_rad = program_->Order(state_.t_s, state_.psi_rad, trough);
+  }
 
   StepStatus status = StepStatus::kOk;
   if (!paused_) {
@@ -193,6 +287,7 @@ void Loop::Tick(int64_t now_ns) noexcept {
     status = Step(model_, input_, dt_s_, &state_);
     ++sim_ticks_;
     state_.t_s = static_cast<double>(sim_ticks_) * dt_s_;
+    EvaluateSeakeeping();  // at the new state: the next step's drift, this record's motions
 
     // 4. a new request every M simulated steps
     if (worker_ && sim_ticks_ % static_cast<uint64_t>(config_.worker_period_ticks) == 0) {
@@ -300,6 +395,8 @@ LoopTelemetry Loop::Telemetry() const noexcept {
   t.worker_latency_ns_p50 = worker_latency_.QuantileNs(0.5), t.worker_latency_ns_p99 = worker_latency_.QuantileNs(0.99);
   t.worker_latency_ns_max = worker_latency_.max_ns();
   t.worker_lateness_ticks_max = lateness_max_;
+  t.seakeeping_speed_clamps = speed_clamps_;
+  t.seakeeping_frequency_clamps = frequency_clamps_;
   t.step = state_.counters;
   return t;
 }

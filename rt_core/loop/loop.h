@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -22,6 +23,8 @@
 #include "rt_core/loop/records.h"
 #include "rt_core/loop/worker.h"
 #include "rt_core/rudder_program.h"
+#include "rt_core/sea_state.h"
+#include "rt_core/seakeeping/reduced_order.h"
 #include "rt_core/ship_model.h"
 #include "rt_core/ship_state.h"
 
@@ -45,6 +48,13 @@ class Loop {
   void SetManeuverProgram(const ManeuverSpec& spec);    // zig-zag or turn driven from the heading each tick
   void AttachWorker(WorkerThread* worker) { worker_ = worker; }
   void AttachTrace(TraceQueue* trace) { trace_ = trace; }
+  // The reduced-order seakeeping (rt_core/seakeeping/reduced_order.h) of the ship, built from its database; it must
+  // outlive the loop. Attached, every tick adds its mean drift of the current sea state to the wave forces fed to
+  // Step (on top of the worker's zero-order-held result) and reports the first-order motions (TickRecord::
+  // wave_motions). nullptr (the default) is the loop without a database, bit for bit. A sea state set live (kWaves)
+  // ramps in over RampDuration (3 periods; raised cosine, the old sea ramping out); the initial sea (the
+  // constructor's, and after a reset) is there from t = 0, unramped. Allocates (the prepared tables).
+  void AttachSeakeeping(const seakeeping::ReducedOrderSeakeeping* rom);
   bool AttachOutbox(TripleBuffer<TickRecord>* out);    // a further state consumer (CAN, DDS): one reader each
   bool AttachTelemetryOut(TripleBuffer<LoopTelemetry>* out);  // a further telemetry consumer (DDS)
   // Incremented and notified after every tick, so that a publisher thread can sleep on it (std::atomic::wait)
@@ -76,6 +86,8 @@ class Loop {
   void PublishTelemetry() noexcept;
   void ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept;
   TickRecord Record() const noexcept;
+  void SetSea(const WaveEnvironment& w, bool ramp) noexcept;
+  void EvaluateSeakeeping() noexcept;
 
   const ShipModel& model_;
   LoopConfig config_;
@@ -120,6 +132,22 @@ class Loop {
   int64_t pending_sent_ns_ = 0;
   bool last_result_late_ = false;
   TraceQueue* trace_ = nullptr;
+
+  // reduced-order seakeeping: the sea going out [0] and the current one [1] (both components and prepared tables)
+  const seakeeping::ReducedOrderSeakeeping* rom_ = nullptr;
+  std::unique_ptr<SeaState> sea_[2];
+  seakeeping::PreparedSea prepared_[2];
+  double ramp_t0_s_ = 0, ramp_duration_s_ = 0;
+  double ramp_ = 1;                    // amplitude factor of sea_[1] this tick
+  double out_scale_ = 0;               // amplitude of sea_[0] when its ramp-out began (it goes as out_scale_ (1 - ramp_))
+  bool wave_trough_ = false;           // a wave trough passed the body origin in the last step
+  Vector4d rom_drift_ = Vector4d::Zero();
+  Vector4d worker_forces_ = Vector4d::Zero();  // the worker's last result (zero-order hold)
+  std::array<double, 6> wave_motions_{};
+  double trough_phase_prev_ = 0;       // the maneuver program's wave-trough execute: the last midship phase
+  double eta_prev_ = 0, eta_prev2_ = 0; // ... irregular: the last two elevations at the body origin
+  uint64_t trough_evaluations_ = 0;
+  uint64_t speed_clamps_ = 0, frequency_clamps_ = 0;
 
   CommandInbox inbox_;
   TripleBuffer<TickRecord> outbox_;

@@ -2,6 +2,7 @@
 // consumers (CAN node, DDS bridge, trace writer, status line) include this header, not loop.h.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "rt_core/kinematics.h"
@@ -25,8 +26,13 @@ enum TickFlags : uint32_t {
 struct TickRecord : Kinematics {
   uint64_t tick = 0;                // ticks completed; t_s = tick * dt
   double rudder_order_rad = 0, rps_order = 0;
-  Vector4d wave_forces = Vector4d::Zero();
-  WaveEnvironment waves;
+  Vector4d wave_forces = Vector4d::Zero();  // fed to Step: the reduced-order drift (if attached) + the worker's
+  // first-order wave motions of the reduced-order seakeeping at the body origin, maneuvering body axes (reported,
+  // not fed back): surge, sway (+ stbd), heave (+ down) [m], roll (+ stbd down), pitch (+ bow up), yaw (+ bow to
+  // stbd) [rad]; zero without a database attached
+  std::array<double, 6> wave_motions{};
+  WaveEnvironment waves;            // the sea state last set (during a ramp: the new one)
+  double wave_ramp = 1;             // the amplitude factor of `waves` (ramping in: 0 -> 1)
   uint32_t flags = 0;
   double wall_utc_s = 0;            // CLOCK_REALTIME when the tick ended: not part of the simulation (end-to-end
                                     // latency measurements); the trace does not contain it
@@ -48,6 +54,9 @@ struct LoopTelemetry {
   int64_t wake_latency_ns_p50 = 0, wake_latency_ns_p99 = 0, wake_latency_ns_p999 = 0, wake_latency_ns_max = 0;
   int64_t worker_latency_ns_p50 = 0, worker_latency_ns_p99 = 0, worker_latency_ns_max = 0;  // request -> applied
   uint64_t worker_lateness_ticks_max = 0;
+  // reduced-order seakeeping: ticks whose forward speed was outside the database's (clamped), sea-state
+  // frequencies outside its frequency range (clamped; counted once per sea state set)
+  uint64_t seakeeping_speed_clamps = 0, seakeeping_frequency_clamps = 0;
   StepCounters step;
 };
 

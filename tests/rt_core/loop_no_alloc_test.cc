@@ -11,6 +11,7 @@
 #include "rt_core/loop/loop.h"
 #include "rt_core/step.h"
 #include "tests/rt_core/counting_allocator.h"
+#include "tests/rt_core/synthetic_hydro_db.h"
 #include "tests/rt_core/test_ships.h"
 #include "tests/rt_core/test_worker.h"
 
@@ -32,7 +33,7 @@ GTEST_TEST(LoopNoAllocationTest, CounterCountsOnlyWhileArmed) {
   EXPECT_EQ(n, 1);
 }
 
-void ExpectTicksAllocateNothing(LoopMode mode) {
+void ExpectTicksAllocateNothing(LoopMode mode, bool seakeeping = false) {
   ShipParams params = testing::Kvlcc2Params();
   const ShipModel model = testing::Build(params);
   ShipState init;
@@ -44,7 +45,25 @@ void ExpectTicksAllocateNothing(LoopMode mode) {
   c.mode = mode;
   c.worker_period_ticks = 5;
   c.worker_latency_ticks = 2;
-  Loop loop(model, c, init, in, {});
+  // the reduced-order seakeeping in a short-crested sea, a live `waves` command (rebuilt in the tick) and a reset
+  auto drift = [](double u, double b, double w, int d) { return 1e4 * (d + 1) * (1 + u) * std::cos(b) * w; };
+  auto rao = [](double, double b, double w, int d) { return std::polar(0.01 * (d + 1), b - w); };
+  const auto rom = *seakeeping::ReducedOrderSeakeeping::Build(testing::SyntheticDb({0, 4, 8}, 15, 0.2, 0.05, 2.5,
+                                                                                   drift, rao));
+  WaveEnvironment sea0;
+  if (seakeeping) {
+    sea0.spectrum = WaveSpectrum::kJonswap, sea0.height_m = 3, sea0.period_s = 9, sea0.spreading_s = 2;
+    sea0.n_frequencies = 200, sea0.n_directions = 20;
+  }
+  WaveEnvironment sea1 = sea0;
+  sea1.height_m = 4, sea1.seed = 9, sea1.direction_rad = 1.0;
+  Loop loop(model, c, init, in, sea0);
+  if (seakeeping) {
+    loop.AttachSeakeeping(&rom);
+    Command wc{CommandKind::kWaves, CommandSource::kTest, 0, sea1};
+    loop.inbox().Push(TimedCommand{25.0, wc});
+    loop.inbox().Push(TimedCommand{45.0, Command{CommandKind::kReset, CommandSource::kTest, 0, {}}});
+  }
   loop.inbox().Push(TimedCommand{1.0, {CommandKind::kRudderOrder, CommandSource::kScript, 0.5, {}}});
   loop.inbox().Push(TimedCommand{30.0, {CommandKind::kRudderOrder, CommandSource::kScript, -0.5, {}}});
   ManeuverSpec zz;
@@ -81,6 +100,10 @@ GTEST_TEST(LoopNoAllocationTest, RealTimeTicksWithWorkerAllocateNothing) { Expec
 
 GTEST_TEST(LoopNoAllocationTest, DeterministicTicksWithWorkerAllocateNothing) {
   ExpectTicksAllocateNothing(LoopMode::kDeterministic);
+}
+
+GTEST_TEST(LoopNoAllocationTest, TicksWithSeakeepingAndALiveWavesCommandAllocateNothing) {
+  ExpectTicksAllocateNothing(LoopMode::kDeterministic, true);
 }
 
 }  // namespace

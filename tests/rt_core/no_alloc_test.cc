@@ -1,8 +1,13 @@
 // Proves the real-time rule for Step(): no heap allocation (counting operator new: counting_allocator.h).
 #include <gtest/gtest.h>
 
+#include <memory>
+
+#include "rt_core/sea_state.h"
+#include "rt_core/seakeeping/reduced_order.h"
 #include "rt_core/step.h"
 #include "tests/rt_core/counting_allocator.h"
+#include "tests/rt_core/synthetic_hydro_db.h"
 #include "tests/rt_core/test_ships.h"
 
 namespace shipsim {
@@ -40,6 +45,38 @@ GTEST_TEST(NoAllocationTest, MmgStepAllocatesNothing) {
 
 GTEST_TEST(NoAllocationTest, SonNomotoStepAllocatesNothing) {
   ExpectNoAllocation(testing::Build(testing::Sr108Params()), 7.3, 70.0 / 60);
+}
+
+// The reduced-order seakeeping's per-tick work and its per-sea-state preparation (what a live `waves` command
+// does inside the loop's tick): a short-crested JONSWAP sea of 200 x 20 components, drift and RAOs.
+GTEST_TEST(NoAllocationTest, SeaStateAndReducedOrderSeakeepingAllocateNothing) {
+  auto drift = [](double u, double b, double w, int d) { return (d + 1) * (1 + u) * std::cos(b) * w; };
+  auto rao = [](double, double b, double w, int d) { return std::polar(0.1 * (d + 1), b - w); };
+  const auto rom = *seakeeping::ReducedOrderSeakeeping::Build(testing::SyntheticDb({0, 4, 8}, 15, 0.2, 0.05, 2.5,
+                                                                                   drift, rao));
+  auto sea = std::make_unique<SeaState>();
+  seakeeping::PreparedSea prep(rom);
+  WaveEnvironment e;
+  e.spectrum = WaveSpectrum::kJonswap, e.height_m = 4, e.period_s = 10, e.spreading_s = 2;
+  e.n_frequencies = 200, e.n_directions = 20, e.seed = 3;
+  Kinematics k;
+  k.u_mps = 5, k.psi_rad = 0.4;
+  double sum = 0;
+  testing::AllocationCounter counter;
+  for (int i = 0; i < 3; ++i) {
+    e.seed = static_cast<uint64_t>(i + 1);
+    e.spectrum = i == 1 ? WaveSpectrum::kRegular : WaveSpectrum::kJonswap;
+    BuildSeaState(e, 9.81, sea.get());
+    rom.Prepare(*sea, &prep);
+    for (int j = 0; j < 50; ++j) {
+      k.t_s = 0.1 * j, k.x_m = 0.5 * j;
+      const auto o = rom.Evaluate(*sea, prep, k, 0.7);
+      sum += o.drift(0) + o.motions(2) + SeaElevation(*sea, k.x_m, 3.0, k.t_s);
+    }
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(std::isfinite(sum));
+  EXPECT_NE(sum, 0.0);
 }
 
 }  // namespace
