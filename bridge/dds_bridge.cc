@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "bridge/validation.h"
 #include "rt_core/geodesy.h"
 #include "rt_core/kinematics.h"
+#include "rt_core/sea_state.h"
 #include "shipsim_msgs.h"
 
 namespace shipsim::bridge {
@@ -22,6 +24,12 @@ constexpr size_t kMaxRejections = 16;
 constexpr int kMaxWaveGrid = 64;  // 64 x 64 = 4096, the IDL's bound
 
 char* C(const std::string& s) { return const_cast<char*>(s.c_str()); }  // the C types take char*; never written
+
+bool SameSea(const WaveEnvironment& a, const WaveEnvironment& b) {
+  return a.height_m == b.height_m && a.period_s == b.period_s && a.direction_rad == b.direction_rad &&
+         a.spectrum == b.spectrum && a.gamma == b.gamma && a.spreading_s == b.spreading_s &&
+         a.n_frequencies == b.n_frequencies && a.n_directions == b.n_directions && a.seed == b.seed;
+}
 }  // namespace
 
 struct DdsBridge::Impl {
@@ -62,6 +70,8 @@ struct DdsBridge::Impl {
   };
   std::vector<Rejection> rejections;  // the last kMaxRejections, oldest first
   std::vector<float> wave_buf;
+  std::unique_ptr<SeaState> sea = std::make_unique<SeaState>();  // the wave field's sea (large: on the heap)
+  bool sea_valid = false;
 
   ~Impl() {
     Stop();
@@ -235,6 +245,8 @@ void DdsBridge::Impl::PublishState(const TickRecord& r) {
   s.rps_ordered = r.rps_order, s.rps_actual = r.rps;
   s.wave_x_n = r.wave_forces[0], s.wave_y_n = r.wave_forces[1];
   s.wave_k_nm = r.wave_forces[2], s.wave_n_nm = r.wave_forces[3];
+  s.wave_surge_m = r.wave_motions[0], s.wave_sway_m = r.wave_motions[1], s.wave_heave_m = r.wave_motions[2];
+  s.wave_roll_rad = r.wave_motions[3], s.wave_pitch_rad = r.wave_motions[4], s.wave_yaw_rad = r.wave_motions[5];
   uint32_t f = 0;
   if (r.flags & kFlagRudderWatchdog) f |= 1u << 0;
   if (r.flags & kFlagWorkerLate) f |= 1u << 1;
@@ -276,12 +288,17 @@ void DdsBridge::Impl::PublishStatus() {
 void DdsBridge::Impl::PublishWaveField() {
   const int n = cfg.wavefield_n;
   const double d = cfg.wavefield_spacing_m, half = 0.5 * (n - 1);
-  const waves::PlaneWave w = waves::EarthWave(rec.waves, info.g_mps2);  // inactive in calm water: zeros
+  // the sea state's components from rt_core/sea_state.h, the tick's own code: rebuilt when the sea changes
+  if (!sea_valid || !SameSea(sea->env, rec.waves)) {
+    BuildSeaState(rec.waves, info.g_mps2, sea.get());  // calm water: no components, zeros
+    sea_valid = true;
+  }
+  const double scale = rec.wave_ramp;  // a new sea ramping in
   for (int i = 0; i < n; ++i) {
     const double x = rec.x_m + (i - half) * d;
     for (int j = 0; j < n; ++j) {
       const double y = rec.y_m + (j - half) * d;
-      wave_buf[static_cast<size_t>(i * n + j)] = static_cast<float>(waves::Elevation(w, x, y, rec.t_s));
+      wave_buf[static_cast<size_t>(i * n + j)] = static_cast<float>(SeaElevation(*sea, x, y, rec.t_s, scale));
     }
   }
   shipsim_msgs_msg_dds__WaveField_ s{};
@@ -292,6 +309,13 @@ void DdsBridge::Impl::PublishWaveField() {
   s.elevation_m._maximum = s.elevation_m._length = static_cast<uint32_t>(wave_buf.size());
   s.elevation_m._buffer = wave_buf.data();
   s.elevation_m._release = false;
+  const WaveEnvironment& e = rec.waves;
+  s.spectrum = static_cast<uint16_t>(e.spectrum);
+  s.height_m = e.height_m, s.period_s = e.period_s, s.direction_rad = e.direction_rad;
+  s.gamma = e.gamma, s.spreading_s = e.spreading_s;
+  s.n_frequencies = e.n_frequencies, s.n_directions = e.n_directions;
+  s.seed = e.seed;
+  s.ramp = rec.wave_ramp;
   Write(w_wave, &s, &n_wave);
 }
 
@@ -316,6 +340,8 @@ void DdsBridge::Impl::TakeCommands() {
       f.action = static_cast<int64_t>(c->action);
       f.wave_height_m = c->wave_height_m, f.wave_period_s = c->wave_period_s;
       f.wave_direction_rad = c->wave_direction_rad, f.rudder_rad = c->rudder_rad, f.rps = c->rps;
+      f.wave_spectrum = c->wave_spectrum, f.wave_gamma = c->wave_gamma, f.wave_spreading_s = c->wave_spreading_s;
+      f.wave_components = c->wave_components, f.wave_directions = c->wave_directions, f.wave_seed = c->wave_seed;
       auto cmd = ValidateInstructorCommand(f, limits);
       if (!cmd) {
         Reject(cmd.error());

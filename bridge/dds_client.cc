@@ -1,5 +1,6 @@
 #include "bridge/dds_client.h"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -53,7 +54,13 @@ json ToJson(const shipsim_msgs_msg_dds__ShipState_& s) {
               {"wave_y_n", s.wave_y_n},
               {"wave_k_nm", s.wave_k_nm},
               {"wave_n_nm", s.wave_n_nm},
-              {"status_flags", s.status_flags}};
+              {"status_flags", s.status_flags},
+              {"wave_surge_m", s.wave_surge_m},
+              {"wave_sway_m", s.wave_sway_m},
+              {"wave_heave_m", s.wave_heave_m},
+              {"wave_roll_rad", s.wave_roll_rad},
+              {"wave_pitch_rad", s.wave_pitch_rad},
+              {"wave_yaw_rad", s.wave_yaw_rad}};
 }
 
 json ToJson(const shipsim_msgs_msg_dds__ShipInfo_& s) {
@@ -111,7 +118,11 @@ json ToJson(const shipsim_msgs_msg_dds__WaveField_& s) {
   for (uint32_t i = 0; i < s.elevation_m._length; ++i) e.push_back(s.elevation_m._buffer[i]);
   return json{{"ship_id", Str(s.ship_id)}, {"sim_time_s", s.sim_time_s}, {"center_x_m", s.center_x_m},
               {"center_y_m", s.center_y_m}, {"spacing_m", s.spacing_m},   {"nx", s.nx},
-              {"ny", s.ny},                 {"elevation_m", e}};
+              {"ny", s.ny},                 {"elevation_m", e},
+              {"spectrum", s.spectrum},     {"height_m", s.height_m},     {"period_s", s.period_s},
+              {"direction_rad", s.direction_rad}, {"gamma", s.gamma},     {"spreading_s", s.spreading_s},
+              {"n_frequencies", s.n_frequencies}, {"n_directions", s.n_directions}, {"seed", s.seed},
+              {"ramp", s.ramp}};
 }
 
 json ToJson(TopicKind k, const void* p) {
@@ -230,6 +241,12 @@ std::expected<void, std::string> DdsClient::Send(const InstructorRequest& r) {
   c.action = static_cast<shipsim_msgs_msg_dds__InstructorAction_>(static_cast<int>(r.action));
   c.wave_height_m = r.wave_height_m, c.wave_period_s = r.wave_period_s, c.wave_direction_rad = r.wave_direction_rad;
   c.rudder_rad = r.rudder_rad, c.rps = r.rps;
+  // as given (the simulator validates): out-of-range integers are clamped into the IDL's types, not wrapped
+  auto u16 = [](int v) { return static_cast<uint16_t>(std::clamp(v, 0, 65535)); };
+  c.wave_spectrum = u16(r.wave_spectrum);
+  c.wave_gamma = r.wave_gamma, c.wave_spreading_s = r.wave_spreading_s;
+  c.wave_components = u16(r.wave_components), c.wave_directions = u16(r.wave_directions);
+  c.wave_seed = r.wave_seed;
   if (const dds_return_t rc = dds_write(impl_->cmd_writer, &c); rc < 0)
     return std::unexpected(DdsError(std::string("dds_write(") + kTopicInstructorCommand + ")", rc));
   return {};

@@ -2,6 +2,7 @@
 // `shipsim dds-echo`, `shipsim console` and `shipsim instructor`, and by tests. Not real-time.
 #pragma once
 
+#include <cstdint>
 #include <expected>
 #include <memory>
 #include <string>
@@ -29,6 +30,13 @@ struct InstructorRequest {
   double wave_height_m = 0, wave_period_s = 0, wave_direction_rad = 0;
   double rudder_rad = 0;
   double rps = 0;
+  // SET_WAVES of an irregular sea (InstructorCommand_'s appended fields): spectrum 0 regular, 1 JONSWAP, 2
+  // Pierson-Moskowitz (height = Hs, period = Tp); gamma; cos-2s spreading exponent; components (0: default);
+  // directions; seed
+  int wave_spectrum = 0;
+  double wave_gamma = 3.3, wave_spreading_s = 0;
+  int wave_components = 0, wave_directions = 1;
+  uint64_t wave_seed = 1;
 };
 
 class DdsClient {

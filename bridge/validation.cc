@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "rt_core/kinematics.h"
+#include "rt_core/sea_state.h"
 #include "rt_core/waves.h"
 
 namespace shipsim::bridge {
@@ -36,7 +37,8 @@ std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFi
     const char* n;
     double v;
   } doubles[] = {{"wave_height_m", f.wave_height_m}, {"wave_period_s", f.wave_period_s},
-                 {"wave_direction_rad", f.wave_direction_rad}, {"rudder_rad", f.rudder_rad}, {"rps", f.rps}};
+                 {"wave_direction_rad", f.wave_direction_rad}, {"rudder_rad", f.rudder_rad}, {"rps", f.rps},
+                 {"wave_gamma", f.wave_gamma}, {"wave_spreading_s", f.wave_spreading_s}};
   for (const auto& d : doubles)
     if (!std::isfinite(d.v)) return std::unexpected(Fmt("%s: %s is not finite (%g)", name, d.n, d.v));
 
@@ -47,18 +49,62 @@ std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFi
     case 1: c.kind = CommandKind::kResume; break;
     case 2: c.kind = CommandKind::kReset; break;
     case 3: {
+      if (f.wave_spectrum < 0 || f.wave_spectrum > 2)
+        return std::unexpected(Fmt("%s: spectrum %lld out of range 0..2 (0 regular, 1 JONSWAP, 2 Pierson-Moskowitz)",
+                                   name, static_cast<long long>(f.wave_spectrum)));
+      const bool regular = f.wave_spectrum == 0;
+      const char* hn = regular ? "height" : "significant height";
+      const char* tn = regular ? "period" : "peak period";
       const double h = f.wave_height_m, t = f.wave_period_s;
-      if (h < 0) return std::unexpected(Fmt("%s: height %g m below 0 m", name, h));
-      if (h > kMaxWaveHeightM) return std::unexpected(Fmt("%s: height %g m above %g m", name, h, kMaxWaveHeightM));
-      if (t < kMinWavePeriodS) return std::unexpected(Fmt("%s: period %g s below %g s", name, t, kMinWavePeriodS));
-      if (t > kMaxWavePeriodS) return std::unexpected(Fmt("%s: period %g s above %g s", name, t, kMaxWavePeriodS));
+      if (h < 0) return std::unexpected(Fmt("%s: %s %g m below 0 m", name, hn, h));
+      if (h > kMaxWaveHeightM) return std::unexpected(Fmt("%s: %s %g m above %g m", name, hn, h, kMaxWaveHeightM));
+      if (t < kMinWavePeriodS) return std::unexpected(Fmt("%s: %s %g s below %g s", name, tn, t, kMinWavePeriodS));
+      if (t > kMaxWavePeriodS) return std::unexpected(Fmt("%s: %s %g s above %g s", name, tn, t, kMaxWavePeriodS));
       const double lambda = waves::DeepWaterWavelength(t, lim.g_mps2), steep = h / lambda;
       if (steep > kMaxSteepness)
-        return std::unexpected(Fmt("%s: too steep: H/lambda = %.3f above 1/7 (height %g m, period %g s, wavelength "
-                                   "%.1f m): such a wave breaks",
-                                   name, steep, h, t, lambda));
+        return std::unexpected(Fmt("%s: too steep: %s = %.3f above 1/7 (%s %g m, %s %g s, wavelength %.1f m): %s",
+                                   name, regular ? "H/lambda" : "Hs/lambda_p", steep, hn, h, tn, t, lambda,
+                                   regular ? "such a wave breaks" : "such a sea breaks"));
       c.kind = CommandKind::kWaves;
-      c.waves = WaveEnvironment{h, t, WrapTwoPi(f.wave_direction_rad)};
+      c.waves = WaveEnvironment{};
+      c.waves.height_m = h, c.waves.period_s = t, c.waves.direction_rad = WrapTwoPi(f.wave_direction_rad);
+      if (regular) break;  // the irregular fields are ignored
+      c.waves.spectrum = static_cast<WaveSpectrum>(f.wave_spectrum);
+      if (c.waves.spectrum == WaveSpectrum::kJonswap) {
+        if (f.wave_gamma < kMinGamma || f.wave_gamma > kMaxGamma)
+          return std::unexpected(
+              Fmt("%s: JONSWAP gamma %g outside [%g, %g]", name, f.wave_gamma, kMinGamma, kMaxGamma));
+        c.waves.gamma = f.wave_gamma;
+      } else {
+        c.waves.gamma = 1;  // Pierson-Moskowitz
+      }
+      if (f.wave_spreading_s < 0 || f.wave_spreading_s > kMaxSpreading)
+        return std::unexpected(Fmt("%s: spreading exponent s = %g outside [0, %g] (0: long-crested)", name,
+                                   f.wave_spreading_s, kMaxSpreading));
+      if (f.wave_components < 0 || f.wave_components > static_cast<int64_t>(kMaxWaveFrequencies))
+        return std::unexpected(Fmt("%s: %lld frequency components outside [0, %zu] (0: the default %u)", name,
+                                   static_cast<long long>(f.wave_components), kMaxWaveFrequencies,
+                                   static_cast<unsigned>(kDefaultWaveFrequencies)));
+      const int64_t dirs = f.wave_directions == 0 ? 1 : f.wave_directions;
+      if (dirs < 1 || dirs > static_cast<int64_t>(kMaxWaveDirections))
+        return std::unexpected(Fmt("%s: %lld directions outside [1, %zu]", name, static_cast<long long>(dirs),
+                                   kMaxWaveDirections));
+      if (dirs > 1 && !(f.wave_spreading_s > 0))
+        return std::unexpected(Fmt("%s: %lld directions need a directional spreading (spreading > 0); a long-crested "
+                                   "sea has one direction",
+                                   name, static_cast<long long>(dirs)));
+      if (f.wave_spreading_s > 0 && dirs < 2)
+        return std::unexpected(Fmt("%s: a short-crested sea (spreading %g) needs 2 or more directions", name,
+                                   f.wave_spreading_s));
+      const int64_t freqs = f.wave_components == 0 ? kDefaultWaveFrequencies : f.wave_components;
+      if (freqs * dirs > static_cast<int64_t>(kMaxWaveComponents))
+        return std::unexpected(Fmt("%s: %lld components x %lld directions exceed the %zu components a sea state holds",
+                                   name, static_cast<long long>(freqs), static_cast<long long>(dirs),
+                                   kMaxWaveComponents));
+      c.waves.spreading_s = f.wave_spreading_s;
+      c.waves.n_frequencies = static_cast<uint16_t>(f.wave_components);
+      c.waves.n_directions = static_cast<uint16_t>(dirs);
+      c.waves.seed = f.wave_seed;
       break;
     }
     case 4: {

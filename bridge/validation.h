@@ -18,6 +18,12 @@ struct InstructorFields {
   double wave_height_m = 0, wave_period_s = 0, wave_direction_rad = 0;
   double rudder_rad = 0;
   double rps = 0;
+  // SET_WAVES of an irregular sea: spectrum 0 regular (the other fields below ignored), 1 JONSWAP, 2
+  // Pierson-Moskowitz (wave_height_m = Hs, wave_period_s = Tp)
+  int64_t wave_spectrum = 0;
+  double wave_gamma = 3.3, wave_spreading_s = 0;
+  int64_t wave_components = 0, wave_directions = 1;
+  uint64_t wave_seed = 1;
 };
 
 struct CommandLimitsDds {
@@ -29,12 +35,15 @@ struct CommandLimitsDds {
 
 inline constexpr double kRudderTolerance = 1e-6;  // rad; half of it is allowed beyond the limit
 inline constexpr double kMaxWaveHeightM = 30, kMinWavePeriodS = 1, kMaxWavePeriodS = 30;
-inline constexpr double kMaxSteepness = 1.0 / 7.0;  // H / lambda, the breaking limit
+inline constexpr double kMaxSteepness = 1.0 / 7.0;  // H / lambda, the breaking limit (irregular: Hs / lambda_p)
+inline constexpr double kMinGamma = 1, kMaxGamma = 20, kMaxSpreading = 1000;  // as a scenario's initial.waves
 
 const char* ActionName(int64_t action);  // "PAUSE" ... "SET_TELEGRAPH", "action?" out of range
 
 // The Command for the loop (source kDds), or the reason for the rejection (e.g. "SET_WAVES: period 0.5 s below
-// 1 s"). SET_WAVES directions are normalised to [0, 2 pi).
+// 1 s"). SET_WAVES directions are normalised to [0, 2 pi). An irregular SET_WAVES is checked field by field
+// (spectrum 0..2, gamma in [1, 20] for JONSWAP, spreading in [0, 1000], components and directions within
+// rt_core/sea_state.h's capacity, more than one direction only with spreading > 0).
 std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFields& f, const CommandLimitsDds& lim);
 
 }  // namespace shipsim::bridge

@@ -51,6 +51,10 @@ struct Scenario {
   // watchdog of the `can:` section. Mode and pacing (real time, speed) are the command line's.
   LoopConfig loop;
   WaveEnvironment initial_waves;       // `initial.waves` (optional): calm water when absent
+  // `seakeeping.database` (optional): the hydrodynamic database file (config/hydro_db_file.h) the reduced-order
+  // seakeeping (rt_core/seakeeping/reduced_order.h) is built from; absolute, normalised. Empty: none (`database:
+  // none`, or no `seakeeping:` section): the waves then exert no force and the ship has no first-order motions.
+  std::string hydro_database;
   // `script:` (optional): timed commands, sorted by time
   std::vector<TimedCommand> script;
   // `can:` (optional): the NMEA 2000 node; nullopt when the section is absent. `interface` stays empty (it comes

@@ -21,6 +21,8 @@
 #include "config/ship_file.h"
 #include "config/units.h"
 #include "config/yaml_section.h"
+#include "rt_core/sea_state.h"
+#include "rt_core/waves.h"
 
 namespace shipsim::config {
 
@@ -38,13 +40,122 @@ constexpr std::string_view kManeuverTypes[] = {"turning", "zigzag"};
 constexpr std::string_view kDirections[] = {"starboard", "port"};
 constexpr std::string_view kScriptCommands[] = {"rudder", "telegraph", "waves"};
 
-// {height, period, direction}: `initial.waves` and a script event's `waves`. All three keys are required.
-bool ReadWaves(Reporter& rep, const Entry& entry, WaveEnvironment* w) {
+constexpr std::string_view kSpectra[] = {"regular", "jonswap", "pierson_moskowitz"};
+constexpr std::string_view kExecutes[] = {"time", "wave_trough_midship"};
+constexpr std::string_view kRegularOnlyKeys[] = {"height", "period", "wavelength_ratio"};
+constexpr std::string_view kIrregularOnlyKeys[] = {"significant_height", "peak_period", "gamma", "spreading",
+                                                   "components", "directions", "seed"};
+constexpr Bound kGamma{1, 20, false, false, "must be in [1, 20] (JONSWAP's usual range; 1 = Pierson-Moskowitz)"};
+constexpr Bound kSpreading{0, 1000, false, false, "must be in [0, 1000] (0 = long-crested)"};
+constexpr Bound kWavelengthRatio{0, 100, true, false, "must be > 0 and <= 100"};
+constexpr Bound kComponents{1, static_cast<double>(kMaxWaveFrequencies), false, false,
+                            "must be in [1, 4096] (rt_core/sea_state.h's kMaxWaveFrequencies)"};
+constexpr Bound kWaveDirections{1, static_cast<double>(kMaxWaveDirections), false, false,
+                            "must be in [1, 64] (rt_core/sea_state.h's kMaxWaveDirections)"};
+constexpr Bound kSeed{0, kInf, false, false, "must be >= 0"};
+constexpr double kMaxSteepness = 1.0 / 7.0;  // H / lambda, the breaking limit (as bridge/validation.h)
+
+// A sea state: `initial.waves` and a script event's `waves`. Regular (the default `spectrum: regular`): height,
+// one of period and wavelength_ratio (lambda / Lpp; the period from deep-water dispersion with the ship's g), and
+// direction. Irregular (`spectrum: jonswap | pierson_moskowitz`): significant_height, peak_period and direction,
+// optionally gamma (JONSWAP only), spreading (cos-2s exponent s), components, directions and seed. `ship` is null
+// when the ship file is invalid (then wavelength_ratio and the steepness are not checked).
+bool ReadWaves(Reporter& rep, const Entry& entry, const ShipParams* ship, WaveEnvironment* w) {
   Section s(rep, entry);
   if (!s.valid()) return false;
   const size_t before = rep.count();
-  s.Quantity("height", Dim::kLength, &w->height_m, kNonNegative);
-  s.Quantity("period", Dim::kTime, &w->period_s, kPositive);
+  *w = WaveEnvironment{};
+  if (const auto sp = s.Has("spectrum") ? s.Enum("spectrum", kSpectra) : std::optional<size_t>(0))
+    w->spectrum = static_cast<WaveSpectrum>(*sp);
+  const bool spectrum_ok = rep.count() == before;
+  const std::string_view spectrum_name = kSpectra[static_cast<size_t>(w->spectrum)];
+  if (w->regular()) {
+    for (const auto key : kIrregularOnlyKeys) {
+      if (const auto e = s.Find(key)) {
+        rep.Error(e->line, e->path,
+                  fmt::format("applies to irregular seas only (spectrum: jonswap or pierson_moskowitz); a regular "
+                              "wave{} takes height, period or wavelength_ratio, and direction",
+                              spectrum_ok ? "" : " (spectrum invalid, read as regular)"));
+      }
+    }
+    s.Quantity("height", Dim::kLength, &w->height_m, kNonNegative);
+    const auto period = s.Find("period");
+    const auto ratio = s.Find("wavelength_ratio");
+    if (period && ratio) {
+      rep.Error(ratio->line, ratio->path, "give either period or wavelength_ratio (lambda/L), not both");
+    } else if (period) {
+      s.Quantity("period", Dim::kTime, &w->period_s, kPositive);
+    } else if (ratio) {
+      double r = 0;
+      if (s.Number("wavelength_ratio", &r, kWavelengthRatio) && ship) {
+        w->period_s = waves::DeepWaterPeriod(r * ship->particulars.lpp_m, ship->env.g_mps2);
+      }
+    } else {
+      rep.Error(s.line(), JoinPath(s.path(), "period"),
+                "missing required key 'period' (a time such as '8 s'), or give wavelength_ratio (lambda/L) "
+                "instead");
+    }
+    if (ship && w->height_m > 0 && w->period_s > 0 && rep.count() == before) {
+      const double lambda = waves::DeepWaterWavelength(w->period_s, ship->env.g_mps2);
+      if (w->height_m / lambda > kMaxSteepness) {
+        const auto h = s.Find("height");
+        rep.Error(h->line, h->path,
+                  fmt::format("too steep: H/lambda = {:.3f} above 1/7 (height {:g} m, wavelength {:.1f} m): such a "
+                              "wave breaks",
+                              w->height_m / lambda, w->height_m, lambda));
+      }
+    }
+  } else {
+    for (const auto key : kRegularOnlyKeys) {
+      if (const auto e = s.Find(key)) {
+        rep.Error(e->line, e->path,
+                  fmt::format("applies to regular waves only; spectrum: {} takes significant_height and peak_period",
+                              spectrum_name));
+      }
+    }
+    s.Quantity("significant_height", Dim::kLength, &w->height_m, kNonNegative);
+    s.Quantity("peak_period", Dim::kTime, &w->period_s, kPositive);
+    if (w->spectrum == WaveSpectrum::kJonswap) {
+      s.OptionalNumber("gamma", &w->gamma, kGamma);
+    } else {
+      w->gamma = 1.0;
+      if (const auto g = s.Find("gamma")) {
+        rep.Error(g->line, g->path,
+                  "pierson_moskowitz has no peak enhancement (gamma = 1); use spectrum: jonswap with gamma");
+      }
+    }
+    s.OptionalNumber("spreading", &w->spreading_s, kSpreading);
+    int n = 0;
+    if (s.Has("components") && s.OptionalInteger("components", &n, kComponents))
+      w->n_frequencies = static_cast<uint16_t>(n);
+    n = 0;
+    if (s.Has("directions") && s.OptionalInteger("directions", &n, kWaveDirections)) {
+      w->n_directions = static_cast<uint16_t>(n);
+      if (n > 1 && !(w->spreading_s > 0)) {
+        const auto d = s.Find("directions");
+        rep.Error(d->line, d->path,
+                  fmt::format("{} directions need a directional spreading (spreading > 0); a long-crested sea has "
+                              "one direction",
+                              n));
+      }
+    }
+    if (w->spreading_s > 0 && w->n_directions < 2) {
+      const auto e = s.Find("spreading");
+      rep.Error(e->line, e->path,
+                "a short-crested sea (spreading > 0) needs directions >= 2 (e.g. 'directions: 16'); a long-crested "
+                "one has spreading 0");
+    }
+    const size_t freqs = w->n_frequencies == 0 ? kDefaultWaveFrequencies : w->n_frequencies;
+    if (freqs * w->n_directions > kMaxWaveComponents) {
+      const auto e = s.Find("directions") ? s.Find("directions") : s.Find("components");
+      rep.Error(e->line, e->path,
+                fmt::format("{} frequencies x {} directions exceed the {} components a sea state holds "
+                            "(rt_core/sea_state.h)",
+                            freqs, w->n_directions, kMaxWaveComponents));
+    }
+    n = 0;
+    if (s.Has("seed") && s.OptionalInteger("seed", &n, kSeed)) w->seed = static_cast<uint64_t>(n);
+  }
   double dir = 0;
   if (s.Quantity("direction", Dim::kAngle, &dir)) {
     // the direction the waves come from, clockwise from north, in [0, 2 pi)
@@ -55,6 +166,31 @@ bool ReadWaves(Reporter& rep, const Entry& entry, WaveEnvironment* w) {
   }
   s.Finish();
   return rep.count() == before;
+}
+
+// `seakeeping:` (optional): `database: <file relative to the scenario>` or `database: none`.
+void ReadSeakeeping(Reporter& rep, const Entry& entry, const std::string& scenario_file, std::string* database) {
+  Section s(rep, entry);
+  if (!s.valid()) return;
+  std::string db;
+  if (s.String("database", &db)) {
+    if (db != "none") {
+      fs::path p(db);
+      if (p.is_relative()) p = fs::path(scenario_file).parent_path() / p;
+      const std::string resolved = p.lexically_normal().string();
+      std::error_code ec;
+      const auto e = s.Find("database");
+      if (!fs::is_regular_file(resolved, ec)) {
+        rep.Error(e->line, e->path,
+                  fmt::format("hydrodynamic database '{}' (resolved against the scenario's directory) does not exist "
+                              "or is not a file; give a NetCDF file (config/hydro/*.nc) or 'none'",
+                              resolved));
+      } else {
+        *database = resolved;
+      }
+    }
+  }
+  s.Finish();
 }
 
 // `loop:` (optional): tick rate and the seakeeping worker's period and latency. Settles dt and rate_hz: without
@@ -167,7 +303,7 @@ void ReadScript(Reporter& rep, const Entry& entry, const Scenario& sc, bool ship
       }
     } else {
       tc.command.kind = CommandKind::kWaves;
-      ReadWaves(rep, c, &tc.command.waves);
+      ReadWaves(rep, c, ship_ok ? &sc.ship : nullptr, &tc.command.waves);
     }
     ev.Finish();
     script->push_back(tc);
@@ -183,6 +319,7 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
   }
   bool duration_ok = false, dt_ok = false, dt_given = false;
   bool ship_ok = false;
+  bool waves_ok = true;  // initial.waves absent or valid
   if (const auto e = top.Require("scenario", "section with name, ship, dt and duration")) {
     Section s(rep, *e);
     if (s.valid()) {
@@ -253,7 +390,8 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
           }
         }
       }
-      if (const auto w = s.Find("waves")) ReadWaves(rep, *w, &sc->initial_waves);
+      if (const auto w = s.Find("waves"))
+        waves_ok = ReadWaves(rep, *w, ship_ok ? &sc->ship : nullptr, &sc->initial_waves);
       s.Finish();
     }
   }
@@ -267,6 +405,7 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
   if (duration_ok && sc->loop.rate_hz > 0)
     sc->loop.max_ticks = static_cast<uint64_t>(std::llround(sc->duration_s * sc->loop.rate_hz));
   if (const auto e = top.Find("dds")) ReadDds(rep, *e, sc->file, &sc->dds);
+  if (const auto e = top.Find("seakeeping")) ReadSeakeeping(rep, *e, sc->file, &sc->hydro_database);
   if (const auto e = top.Find("maneuver")) {
     Section s(rep, *e);
     if (s.valid()) {
@@ -291,6 +430,18 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
           m.execute_time_s >= sc->duration_s && s.Has("execute_time")) {
         const auto et = s.Find("execute_time");
         rep.Error(et->line, et->path, "must be before the end of the run (scenario.duration)");
+      }
+      if (s.Has("execute")) {
+        if (const auto ex = s.Enum("execute", kExecutes); ex == 1u) {
+          m.execute = ManeuverSpec::Execute::kWaveTroughMidship;
+          const WaveEnvironment& w = sc->initial_waves;
+          if (waves_ok && (!w.regular() || !(w.height_m > 0) || !(w.period_s > 0))) {
+            const auto e = s.Find("execute");
+            rep.Error(e->line, e->path,
+                      "wave_trough_midship needs regular waves from the start: an initial.waves with height > 0 "
+                      "and spectrum: regular");
+          }
+        }
       }
       m.approach_speed_mps = sc->approach_speed_mps;
       m.duration_s = sc->duration_s;

@@ -17,6 +17,7 @@ add_library(shipsim_tools_lib STATIC
   commands/run_command.cc
   common/dds_common.cc
   common/load_scenario.cc
+  common/load_seakeeping.cc
   common/raw_terminal.cc
   common/stop_signal.cc
   output/cairo_util.cc

@@ -21,6 +21,7 @@
 #include "bridge/dds_client.h"
 #include "bridge/validation.h"
 #include "rt_core/geodesy.h"
+#include "rt_core/sea_state.h"
 
 using namespace shipsim;
 using namespace shipsim::bridge;
@@ -94,6 +95,7 @@ TickRecord Record(uint64_t tick, double dt) {
   r.u_mps = 7.5, r.v_mps = -0.4, r.r_radps = 0.01, r.p_radps = 0.002, r.phi_rad = 0.05;
   r.rudder_rad = 0.1, r.rps = 1.5, r.rudder_order_rad = 0.2, r.rps_order = 1.6;
   r.wave_forces = Vector4d(1e4, -2e4, 3e5, -4e5);
+  r.wave_motions = {0.11, -0.22, 0.33, 0.044, -0.055, 0.0066};  // first-order surge ... yaw
   r.flags = kFlagRudderWatchdog | kFlagNonFinite | kFlagRudderProgram;
   return r;
 }
@@ -196,6 +198,13 @@ TEST(DdsBridge, ShipStateRoundTrip) {
     EXPECT_DOUBLE_EQ(j["wave_k_nm"].get<double>(), 3e5);
     EXPECT_DOUBLE_EQ(j["wave_n_nm"].get<double>(), -4e5);
     EXPECT_EQ(j["status_flags"].get<uint32_t>(), (1u << 0) | (1u << 3) | (1u << 4));  // watchdog, non-finite, program
+    // the first-order wave motions, appended at the struct's end
+    EXPECT_DOUBLE_EQ(j["wave_surge_m"].get<double>(), 0.11);
+    EXPECT_DOUBLE_EQ(j["wave_sway_m"].get<double>(), -0.22);
+    EXPECT_DOUBLE_EQ(j["wave_heave_m"].get<double>(), 0.33);
+    EXPECT_DOUBLE_EQ(j["wave_roll_rad"].get<double>(), 0.044);
+    EXPECT_DOUBLE_EQ(j["wave_pitch_rad"].get<double>(), -0.055);
+    EXPECT_DOUBLE_EQ(j["wave_yaw_rad"].get<double>(), 0.0066);
   }
   // the counter follows dds_write's return, the in-process delivery may be quicker
   for (int i = 0; i < 100 && rig.bridge->counters().state_published < got.size(); ++i)
@@ -564,6 +573,101 @@ TEST(DdsBridge, ValidatorRejectsBadActionsAndChecksLimits) {
   EXPECT_FALSE(ValidateInstructorCommand(f, lim));
   f.wave_period_s = 10, f.wave_height_m = -0.1;
   EXPECT_FALSE(ValidateInstructorCommand(f, lim));
+}
+
+TEST(DdsBridge, ValidatorChecksIrregularSeas) {
+  const CommandLimitsDds lim{"ship1", 0.6, 2.0, 9.81};
+  InstructorFields f;
+  f.ship_id = "ship1";
+  f.action = 3;  // SET_WAVES
+  f.wave_height_m = 4, f.wave_period_s = 10, f.wave_direction_rad = 0.5;
+  f.wave_spectrum = 1, f.wave_gamma = 2.5, f.wave_spreading_s = 4, f.wave_directions = 9, f.wave_components = 60;
+  f.wave_seed = 42;
+  auto w = ValidateInstructorCommand(f, lim);
+  ASSERT_TRUE(w) << w.error();
+  EXPECT_EQ(w->waves.spectrum, WaveSpectrum::kJonswap);
+  EXPECT_DOUBLE_EQ(w->waves.height_m, 4);
+  EXPECT_DOUBLE_EQ(w->waves.period_s, 10);
+  EXPECT_DOUBLE_EQ(w->waves.gamma, 2.5);
+  EXPECT_DOUBLE_EQ(w->waves.spreading_s, 4);
+  EXPECT_EQ(w->waves.n_directions, 9);
+  EXPECT_EQ(w->waves.n_frequencies, 60);
+  EXPECT_EQ(w->waves.seed, 42u);
+  f.wave_spectrum = 2;  // Pierson-Moskowitz: gamma 1 whatever was sent
+  w = ValidateInstructorCommand(f, lim);
+  ASSERT_TRUE(w) << w.error();
+  EXPECT_DOUBLE_EQ(w->waves.gamma, 1.0);
+  f.wave_spectrum = 0;  // regular: the irregular fields are ignored, the old three-field command
+  w = ValidateInstructorCommand(f, lim);
+  ASSERT_TRUE(w) << w.error();
+  EXPECT_TRUE(w->waves.regular());
+  EXPECT_DOUBLE_EQ(w->waves.spreading_s, 0);
+  EXPECT_EQ(w->waves.n_directions, 1);
+  struct Case {
+    std::function<void(InstructorFields*)> set;
+    std::string reason;
+  };
+  const Case cases[] = {
+      {[](InstructorFields* g) { g->wave_spectrum = 3; }, "SET_WAVES: spectrum 3 out of range 0..2"},
+      {[](InstructorFields* g) { g->wave_gamma = 0.5; }, "SET_WAVES: JONSWAP gamma 0.5 outside [1, 20]"},
+      {[](InstructorFields* g) { g->wave_gamma = NAN; }, "SET_WAVES: wave_gamma is not finite"},
+      {[](InstructorFields* g) { g->wave_spreading_s = -1; }, "SET_WAVES: spreading exponent s = -1 outside"},
+      {[](InstructorFields* g) { g->wave_spreading_s = 0; }, "9 directions need a directional spreading"},
+      {[](InstructorFields* g) { g->wave_directions = 1; }, "needs 2 or more directions"},
+      {[](InstructorFields* g) { g->wave_directions = 65; }, "65 directions outside [1, 64]"},
+      {[](InstructorFields* g) { g->wave_components = 5000; }, "5000 frequency components outside [0, 4096]"},
+      {[](InstructorFields* g) { g->wave_components = 500; }, "500 components x 9 directions exceed"},
+      {[](InstructorFields* g) { g->wave_period_s = 3; }, "too steep: Hs/lambda_p"},
+  };
+  for (const Case& c : cases) {
+    InstructorFields g = f;
+    g.wave_spectrum = 1;
+    c.set(&g);
+    const auto r = ValidateInstructorCommand(g, lim);
+    ASSERT_FALSE(r) << c.reason;
+    EXPECT_NE(r.error().find(c.reason), std::string::npos) << r.error();
+  }
+}
+
+TEST(DdsBridge, WaveFieldOfAnIrregularSeaIsTheTicksSeaState) {
+  const DdsConfig cfg = Cfg(21);
+  Rig rig(cfg);
+  ASSERT_TRUE(rig.bridge);
+  TickRecord r = Record(1000, 0.01);
+  r.waves.height_m = 4, r.waves.period_s = 10, r.waves.direction_rad = 0.3;
+  r.waves.spectrum = WaveSpectrum::kJonswap, r.waves.gamma = 3.3, r.waves.spreading_s = 2;
+  r.waves.n_directions = 5, r.waves.n_frequencies = 40, r.waves.seed = 9;
+  r.wave_ramp = 0.5;  // half way through the ramp of a new sea
+  rig.state.Write(r);
+  rig.bridge->Start();
+  auto client = Client(cfg, {Topic::kWaveField});
+  ASSERT_TRUE(client);
+  auto w = PollFor(*client, Topic::kWaveField, 5, [](const json&) { return true; });
+  ASSERT_TRUE(w);
+  const json& j = *w;
+  EXPECT_EQ(j["spectrum"], 1);
+  EXPECT_DOUBLE_EQ(j["height_m"].get<double>(), 4);
+  EXPECT_DOUBLE_EQ(j["period_s"].get<double>(), 10);
+  EXPECT_DOUBLE_EQ(j["direction_rad"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(j["gamma"].get<double>(), 3.3);
+  EXPECT_DOUBLE_EQ(j["spreading_s"].get<double>(), 2);
+  EXPECT_EQ(j["n_frequencies"], 40);
+  EXPECT_EQ(j["n_directions"], 5);
+  EXPECT_EQ(j["seed"], 9);
+  EXPECT_DOUBLE_EQ(j["ramp"].get<double>(), 0.5);
+  // the elevation is rt_core/sea_state.h's, the tick's own code, scaled by the ramp
+  auto sea = std::make_unique<SeaState>();
+  BuildSeaState(r.waves, Info().g_mps2, sea.get());
+  ASSERT_EQ(sea->n, 200u);
+  double largest = 0;
+  for (int i = 0; i < 5; ++i)
+    for (int jj = 0; jj < 5; ++jj) {
+      const double x = r.x_m + (i - 2) * 10.0, y = r.y_m + (jj - 2) * 10.0;
+      const double eta = SeaElevation(*sea, x, y, r.t_s, 0.5);
+      EXPECT_NEAR(j["elevation_m"][i * 5 + jj].get<double>(), eta, 1e-5) << i << "," << jj;
+      largest = std::max(largest, std::abs(eta));
+    }
+  EXPECT_GT(largest, 0.05);  // a sea, not zeros
 }
 
 // ---- a second process: the client over the loopback of the namespace, not in-process delivery ----------------

@@ -34,7 +34,8 @@ out="$tmp/out"
 for f in s175_turning_35_calm.csv s175_turning_35_calm.json s175_turning_35_calm.svg; do
   [[ -s "$out/$f" ]] || fail "missing $f"
 done
-head -1 "$out/s175_turning_35_calm.csv" | grep -q '^t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,p_degps,phi_deg,rudder_deg,n_rps$' \
+# the 11 state columns first (readers of the older CSV keep working), the first-order wave motions appended
+head -1 "$out/s175_turning_35_calm.csv" | grep -q '^t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,p_degps,phi_deg,rudder_deg,n_rps,wave_surge_m,wave_sway_m,wave_heave_m,wave_roll_deg,wave_pitch_deg,wave_yaw_deg$' \
   || fail "csv header"
 python3 - "$tmp/turn.json" <<'PY'
 import json, sys

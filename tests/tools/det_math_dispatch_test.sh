@@ -46,8 +46,14 @@ compare() {  # NAME ARGS...: runs shipsim twice, compares the traces
     fail=1
   fi
 }
+# the scenarios in waves (a `seakeeping:` database: the reduced-order seakeeping in every tick) for 700 s each, which
+# covers their approach and the wave-trough execute, to keep the test's time in bounds
 for s in "$repo"/config/scenarios/*.yaml "$repo"/tests/testdata/scenarios/s175_script_600s.yaml; do
-  compare "$(basename "$s")" "$s"
+  if grep -q '^seakeeping:' "$s"; then
+    compare "$(basename "$s") (first 700 s)" "$s" --duration 700
+  else
+    compare "$(basename "$s")" "$s"
+  fi
 done
 compare "s175_helm_session.log (CAN replay)" "$repo/tests/testdata/scenarios/s175_can.yaml" --duration 28 \
   --can-replay "$repo/tests/testdata/can/s175_helm_session.log"

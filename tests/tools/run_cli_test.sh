@@ -21,7 +21,7 @@ done
 sc="$root/config/scenarios/s175_zigzag_10_10.yaml"
 "$bin" run "$sc" --no-dds --deterministic --speed max --duration 200 --trace "$tmp/a.csv" --telemetry "$tmp/a.json" >/dev/null
 "$bin" run "$sc" --no-dds --deterministic --speed max --duration 200 --trace "$tmp/b.csv" >/dev/null
-head -1 "$tmp/a.csv" | grep -q '^tick,t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,p_degps,phi_deg,rudder_deg,n_rps$' \
+head -1 "$tmp/a.csv" | grep -q '^tick,t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,p_degps,phi_deg,rudder_deg,n_rps,wave_surge_m,wave_sway_m,wave_heave_m,wave_roll_deg,wave_pitch_deg,wave_yaw_deg$' \
   || fail "trace header"
 [[ $(wc -l < "$tmp/a.csv") -eq 20002 ]] || fail "trace rows: $(wc -l < "$tmp/a.csv")"
 cmp -s "$tmp/a.csv" "$tmp/b.csv" || fail "deterministic traces differ"
@@ -57,7 +57,7 @@ tel = json.load(open(sys.argv[1]))
 assert tel["stopped_by_signal"] is True
 rows = open(sys.argv[2]).read().splitlines()
 last = rows[-1].split(",")
-assert len(last) == 12, "last trace row complete"
+assert len(last) == 18, "last trace row complete"  # tick, 11 state columns, 6 wave-motion columns
 assert int(last[0]) == tel["final_state"]["tick"] == tel["ticks"], (last[0], tel["ticks"])
 assert 0 < tel["ticks"] < 100 * 30, tel["ticks"]   # it ran, then stopped long before its end
 out = json.loads(open(sys.argv[3]).read())

@@ -19,7 +19,11 @@
 namespace shipsim {
 namespace {
 
-constexpr uint64_t kGoldenTraceHash = 0x8aa6245f965b423eull;  // FNV-1a 64 of the trace file
+// FNV-1a 64 of the trace file's first 12 columns (tick and the 11 kinematic columns; tools/output/csv.h appended
+// the first-order wave motions after them, which are zero in this run without a hydrodynamic database and are
+// checked to be so): the value from before the columns were appended, so the state history is unchanged bit for bit.
+constexpr uint64_t kGoldenTraceHash = 0x8aa6245f965b423eull;
+constexpr size_t kHashedColumns = 12;
 
 uint64_t Fnv1a(const std::string& bytes) {
   uint64_t h = 0xcbf29ce484222325ull;
@@ -32,6 +36,31 @@ std::string ReadFile(const std::string& path) {
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
+}
+
+// Each line cut after its first `n` comma-separated columns; the columns after them must read "0" (else *nonzero).
+std::string FirstColumns(const std::string& text, size_t n, size_t* nonzero) {
+  std::string out;
+  std::istringstream in(text);
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    size_t pos = std::string::npos, from = 0;  // the n-th comma
+    for (size_t c = 0; c < n; ++c) {
+      pos = line.find(',', from);
+      if (pos == std::string::npos) break;
+      from = pos + 1;
+    }
+    out.append(line, 0, pos == std::string::npos ? line.size() : pos);
+    out.push_back('\n');
+    if (!header && pos != std::string::npos) {
+      std::istringstream rest(line.substr(pos + 1));
+      std::string v;
+      while (std::getline(rest, v, ',')) *nonzero += v != "0" ? 1 : 0;
+    }
+    header = false;
+  }
+  return out;
 }
 
 struct GoldenRun {
@@ -56,7 +85,9 @@ GoldenRun RunOnce(double jitter_ms, const std::string& tag) {
   auto res = tools::RunSession(*sc, *model, opt, &worker, stop);
   EXPECT_TRUE(res.has_value()) << (res ? "" : res.error());
   if (res) r.result = *res;
-  r.hash = Fnv1a(ReadFile(opt.trace_file));
+  size_t nonzero = 0;
+  r.hash = Fnv1a(FirstColumns(ReadFile(opt.trace_file), kHashedColumns, &nonzero));
+  EXPECT_EQ(nonzero, 0u) << "wave-motion columns without a database";
   std::remove(opt.trace_file.c_str());
   return r;
 }

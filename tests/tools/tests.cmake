@@ -21,3 +21,6 @@ add_test(NAME tools_panel_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_cl
 # trajectories independent of glibc's CPU dispatch (rt_core/det_math.h): every scenario with FMA/AVX2 variants off
 add_test(NAME tools_det_math_dispatch COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/det_math_dispatch_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_det_math_dispatch PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# the S-175 turn in head waves beside the calm one (tools/run's job): drift keys, down-wave drift, the comparison
+# plot, the run trace's first-order motions
+add_test(NAME tools_waves_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/waves_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})

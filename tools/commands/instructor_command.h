@@ -11,7 +11,9 @@ namespace shipsim::tools {
 
 struct InstructorOptions {
   std::string action;               // pause, resume, reset, waves, rudder, telegraph
-  std::vector<double> args;         // waves H_M T_S DIR_DEG | rudder DEG | telegraph RPM
+  // waves H_M T_S DIR_DEG | waves jonswap|pm HS_M TP_S DIR_DEG [gamma G] [spreading S] [directions M]
+  // [components N] [seed K] | rudder DEG | telegraph RPM
+  std::vector<std::string> args;
   std::string ship_id = "ship1";
   uint32_t domain_id = 0;
   std::string config_file;

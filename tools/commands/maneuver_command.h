@@ -1,5 +1,7 @@
-// `shipsim maneuver SCENARIO`: run a standard maneuver, compute its indices and the IMO criteria, write
-// CSV, JSON and an SVG plot (tools/output/plot.h).
+// `shipsim maneuver SCENARIO...`: run a standard maneuver, compute its indices and the IMO criteria, write
+// CSV, JSON and an SVG plot (tools/output/plot.h). In waves (the scenario's `initial.waves` with a `seakeeping.
+// database`) the reduced-order seakeeping feeds the drift into every step and the drift per turn is reported; with
+// several scenarios, `--compare-plot FILE` draws all their trajectories on one figure.
 #pragma once
 
 #include <expected>
@@ -13,6 +15,7 @@
 #include "rt_core/analysis/maneuver.h"
 #include "rt_core/ship_model.h"
 #include "tools/commands/command.h"
+#include "tools/common/load_seakeeping.h"
 #include "tools/output/plot.h"
 
 namespace shipsim::tools {
@@ -24,17 +27,23 @@ struct ManeuverReport {
   double g_mps2 = 0;  // the ship file's gravity (the Froude number)
   bool rps_from_self_propulsion = false;
   std::vector<ManeuverSample> samples;
+  std::vector<ManeuverWaveSample> wave_samples;  // one per sample when a database is used, else empty
   std::vector<double> execute_times_s;
+  double execute_time_s = 0;        // when the first rudder order was given (the wave trough's time, if so)
+  size_t execute_index = 0;         // the first sample at or after it
+  WaveEnvironment waves;            // the scenario's initial.waves (calm: height 0)
+  std::string database, database_provenance;  // the hydrodynamic database used; empty: none
   std::optional<TurningIndices> turning;
   std::optional<ZigzagIndices> zigzag;
   std::vector<ImoCriterion> criteria;
   StepCounters counters;
 };
 
-// Runs the scenario's maneuver. Errors (no maneuver section, no self-propulsion point, maneuver incomplete) are
-// returned as text.
+// Runs the scenario's maneuver, in the scenario's sea when `seakeeping` holds a model (LoadSeakeeping). Errors (no
+// maneuver section, no self-propulsion point, maneuver incomplete) are returned as text.
 std::expected<ManeuverReport, std::string> RunManeuverScenario(const config::Scenario& scenario,
-                                                               const ShipModel& model);
+                                                               const ShipModel& model,
+                                                               const LoadedSeakeeping* seakeeping = nullptr);
 
 nlohmann::json ReportJson(const ManeuverReport& r);
 std::string ReportText(const ManeuverReport& r);
@@ -42,11 +51,17 @@ std::string ReportText(const ManeuverReport& r);
 std::expected<void, std::string> WriteCsv(const std::string& path, const ManeuverReport& r, double interval_s);
 // The trajectory (with the ship outline at intervals) and, for a zig-zag, the heading and rudder history.
 std::vector<PlotPanel> ManeuverPlot(const ManeuverReport& r);
+// Several turns' trajectories on one panel, each from its execute, relative to the position there (x/L north,
+// y/L east), with a legend naming each scenario and its sea; the first is drawn in the first colour.
+std::vector<PlotPanel> ComparisonPlot(const std::vector<const ManeuverReport*>& reports);
+// The legend text of a report's sea: "calm water", "regular waves H 3.5 m, lambda/L 0.70, from 0 deg", ...
+std::string SeaLabel(const ManeuverReport& r);
 
 struct ManeuverOptions {
-  std::string scenario_file;
+  std::vector<std::string> scenario_files;
   std::string out_dir = "out";
   bool json = false;
+  std::string compare_plot;  // --compare-plot FILE: every scenario's trajectory on one figure
 };
 // The subcommand: exit code 0 ok, 2 bad input (config), 1 the run failed.
 int ManeuverMain(const ManeuverOptions& opt);

@@ -209,16 +209,19 @@ void Draw(cairo_t* cr, const std::vector<PlotPanel>& panels, const std::vector<P
 
     // legend and notes
     double ly = l.top + 18;
+    size_t longest = 0;  // the legend's text column: wide enough for the longest label (about 7 px a character)
+    for (const PlotSeries& s : p.series) longest = std::max(longest, s.label.size());
+    const double text_w = std::max(155.0, 7.0 * static_cast<double>(longest));
     for (size_t si = 0; si < p.series.size(); ++si) {
       const PlotSeries& s = p.series[si];
       if (s.label.empty()) continue;
       SetColour(cr, colours[k][si]);
       cairo_set_line_width(cr, 2);
       SetDash(cr, s.dashed);
-      Line(cr, kMarginL + l.plot_w - 190, ly, kMarginL + l.plot_w - 165, ly);
+      Line(cr, kMarginL + l.plot_w - text_w - 35, ly, kMarginL + l.plot_w - text_w - 10, ly);
       SetDash(cr, false);
       SetColour(cr, kInk);
-      Text(cr, kMarginL + l.plot_w - 160, ly + 4, s.label, 12, Anchor::kStart);
+      Text(cr, kMarginL + l.plot_w - text_w - 5, ly + 4, s.label, 12, Anchor::kStart);
       ly += 16;
     }
     double ny = l.top + 18;

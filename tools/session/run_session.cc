@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "rt_core/step.h"
+#include "tools/common/load_seakeeping.h"
 #include "tools/output/csv.h"
 #include "tools/session/can_attachment.h"
 #include "tools/session/command_feeder.h"
@@ -83,6 +84,8 @@ nlohmann::json TelemetryJson(const LoopTelemetry& t, const LoopConfig& c) {
       {"rudder_watchdog_trips", t.watchdog_trips},
       {"rudder_orders_overridden", t.rudder_orders_overridden},
       {"trace_dropped", t.trace_dropped},
+      {"seakeeping_speed_clamps", t.seakeeping_speed_clamps},
+      {"seakeeping_frequency_clamps", t.seakeeping_frequency_clamps},
       {"step_non_finite", t.step.non_finite},
       {"step_low_speed", t.step.low_speed},
       {"step_astern", t.step.astern},
@@ -93,7 +96,7 @@ nlohmann::json TelemetryJson(const LoopTelemetry& t, const LoopConfig& c) {
 
 nlohmann::json FinalStateJson(const TickRecord& r) {
   nlohmann::json j = {{"tick", r.tick}, {"rudder_order_deg", r.rudder_order_rad / kDeg}, {"rps_order", r.rps_order}};
-  const std::array<double, 11> v = StateColumnValues(r);
+  const std::array<double, kStateColumns> v = StateColumnValues(r, r.wave_motions);
   for (size_t i = 0; i < v.size(); ++i) j[kStateColumnNames[i]] = v[i];
   return j;
 }
@@ -121,10 +124,16 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   StepInput input;
   input.rps_order = initial.rps;
 
+  // the reduced-order seakeeping of the scenario's database (drift forces and first-order motions every tick)
+  auto seakeeping = LoadSeakeeping(sc);
+  if (!seakeeping) return std::unexpected(seakeeping.error() + "\n" + sc.file + ": cannot use its seakeeping.database");
+
   Loop loop(model, lc, initial, input, sc.initial_waves);
+  if (seakeeping->rom) loop.AttachSeakeeping(seakeeping->rom.get());
   std::vector<TimedCommand> script = sc.script;
   if (sc.maneuver) {
-    if (sc.maneuver->type == ManeuverType::kTurning) {
+    if (sc.maneuver->type == ManeuverType::kTurning &&
+        sc.maneuver->execute == ManeuverSpec::Execute::kAtTime) {
       // a turning circle's rudder program is one timed order
       TimedCommand tc;
       tc.t_s = sc.maneuver->execute_time_s;
@@ -132,7 +141,8 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
                     sc.maneuver->direction * sc.maneuver->rudder_angle_rad, {}};
       script.push_back(tc);
     } else {
-      loop.SetManeuverProgram(*sc.maneuver);  // a zig-zag's orders follow the heading
+      // a zig-zag's orders follow the heading; a turn at a wave trough waits for the trough at midship
+      loop.SetManeuverProgram(*sc.maneuver);
     }
   }
   // the script enters through the loop's inbox, as CAN and DDS commands do, fed ahead of time

@@ -10,7 +10,7 @@ std::string TraceHeader() { return "tick," + StateCsvHeader(); }
 
 std::string TraceLine(const TickRecord& r) {
   // shortest round-trip decimals: a trace is as exact as the state
-  return fmt::format("{},{}\n", r.tick, fmt::join(StateColumnValues(r), ","));
+  return fmt::format("{},{}\n", r.tick, fmt::join(StateColumnValues(r, r.wave_motions), ","));
 }
 
 std::expected<std::unique_ptr<TraceWriter>, std::string> TraceWriter::Attach(const std::string& path, Loop& loop) {
