@@ -40,7 +40,9 @@ Vector4d ComputeForces(const ShipModel& model, const BodyMotion& k, double rudde
 // (0, max_rps]. Returns a negative value if no such rate exists in that range.
 double SelfPropulsionRps(const ShipModel& model, double u_mps) noexcept;
 
-// Steering gear: the rudder angle after dt_s, moving towards the (limited) order at the limited rate.
+// Steering gear: the rudder angle after dt_s, moving towards the (limited) order at the limited rate; with a time
+// constant (SteeringGear::time_constant_s > 0) through a first-order lag capped by that rate, solved exactly over
+// the step.
 double AdvanceRudder(const SteeringGear& gear, double rudder_rad, double order_rad, double dt_s) noexcept;
 
 // Engine: the propeller rate after dt_s through the first-order lag.
