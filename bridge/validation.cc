@@ -81,9 +81,11 @@ std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFi
       if (f.wave_spreading_s < 0 || f.wave_spreading_s > kMaxSpreading)
         return std::unexpected(Fmt("%s: spreading exponent s = %g outside [0, %g] (0: long-crested)", name,
                                    f.wave_spreading_s, kMaxSpreading));
-      if (f.wave_components < 0 || f.wave_components > static_cast<int64_t>(kMaxWaveFrequencies))
-        return std::unexpected(Fmt("%s: %lld frequency components outside [0, %zu] (0: the default %u)", name,
-                                   static_cast<long long>(f.wave_components), kMaxWaveFrequencies,
+      // a live sea is built inside one tick (rt_core/sea_state.h kMaxLiveWaveFrequencies)
+      if (f.wave_components < 0 || f.wave_components > static_cast<int64_t>(kMaxLiveWaveFrequencies))
+        return std::unexpected(Fmt("%s: %lld frequency components outside [0, %zu] (0: the default %u; a sea set "
+                                   "live is built inside one tick)",
+                                   name, static_cast<long long>(f.wave_components), kMaxLiveWaveFrequencies,
                                    static_cast<unsigned>(kDefaultWaveFrequencies)));
       const int64_t dirs = f.wave_directions == 0 ? 1 : f.wave_directions;
       if (dirs < 1 || dirs > static_cast<int64_t>(kMaxWaveDirections))
@@ -93,9 +95,10 @@ std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFi
         return std::unexpected(Fmt("%s: %lld directions need a directional spreading (spreading > 0); a long-crested "
                                    "sea has one direction",
                                    name, static_cast<long long>(dirs)));
-      if (f.wave_spreading_s > 0 && dirs < 2)
-        return std::unexpected(Fmt("%s: a short-crested sea (spreading %g) needs 2 or more directions", name,
-                                   f.wave_spreading_s));
+      if (f.wave_spreading_s > 0 && dirs < 5)  // spread evenly over the circle: 2 would be +-90 deg, none ahead
+        return std::unexpected(Fmt("%s: a short-crested sea (spreading %g) needs 5 or more directions (they are "
+                                   "spread evenly around the circle)",
+                                   name, f.wave_spreading_s));
       const int64_t freqs = f.wave_components == 0 ? kDefaultWaveFrequencies : f.wave_components;
       if (freqs * dirs > static_cast<int64_t>(kMaxWaveComponents))
         return std::unexpected(Fmt("%s: %lld components x %lld directions exceed the %zu components a sea state holds",

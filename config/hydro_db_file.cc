@@ -104,6 +104,9 @@ std::vector<double> FromComplex(const std::vector<Complex>& c) {
 // ---------------------------------------------------------------------------------------------------------------
 // Reading
 
+// The most values one variable of a database file may hold (10^8 doubles = 800 MB): far above any real table.
+constexpr size_t kMaxValues = 100000000;
+
 class Reader {
  public:
   Reader(std::string path, int ncid) : path_(std::move(path)), nc_(ncid) {}
@@ -161,6 +164,11 @@ class Reader {
     for (int d : dimids) {
       size_t len = 0;
       nc_inq_dimlen(nc_, d, &len);
+      // a crafted file may declare huge (unwritten) dimensions: no product may wrap or exceed what a database needs
+      if (len != 0 && total > kMaxValues / len) {
+        Error(name, fmt::format("has more than {} values: not a hydrodynamic database", kMaxValues));
+        return std::nullopt;
+      }
       total *= len;
     }
     std::vector<double> v(total);
@@ -676,7 +684,11 @@ std::expected<void, std::string> WriteHydroDatabase(const HydroDatabase& db, con
         "and rad/m about motion_reference_m; drift_force per amplitude squared, NaN where unknown";
     w.Check(nc_put_att_text(nc, NC_GLOBAL, "Conventions_shipsim", conventions.size(), conventions.c_str()),
             "Conventions_shipsim");
-    if (!w.error().empty()) return std::unexpected(w.error());
+    if (!w.error().empty()) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);  // unlinking the still-open file is fine; its handle closes after
+      return std::unexpected(w.error());
+    }
     w.Check(nc_enddef(nc), "enddef");
     // data
     w.Check(nc_put_var_double(nc, v_speed, db.forward_speed_mps.data()), "forward_speed");

@@ -139,10 +139,11 @@ bool ReadWaves(Reporter& rep, const Entry& entry, const ShipParams* ship, WaveEn
                               n));
       }
     }
-    if (w->spreading_s > 0 && w->n_directions < 2) {
+    if (w->spreading_s > 0 && w->n_directions < 5) {  // spread evenly over the circle: 2 would be +-90 deg
       const auto e = s.Find("spreading");
       rep.Error(e->line, e->path,
-                "a short-crested sea (spreading > 0) needs directions >= 2 (e.g. 'directions: 16'); a long-crested "
+                "a short-crested sea (spreading > 0) needs directions >= 5, spread evenly around the circle (e.g. "
+                "'directions: 21'; an odd count puts one at the mean direction); a long-crested "
                 "one has spreading 0");
     }
     const size_t freqs = w->n_frequencies == 0 ? kDefaultWaveFrequencies : w->n_frequencies;
@@ -304,6 +305,12 @@ void ReadScript(Reporter& rep, const Entry& entry, const Scenario& sc, bool ship
     } else {
       tc.command.kind = CommandKind::kWaves;
       ReadWaves(rep, c, ship_ok ? &sc.ship : nullptr, &tc.command.waves);
+      const WaveEnvironment& w = tc.command.waves;
+      if (!w.regular() && (w.n_frequencies == 0 ? kDefaultWaveFrequencies : w.n_frequencies) > kMaxLiveWaveFrequencies)
+        rep.Error(c.line, c.path,
+                  fmt::format("a sea state set during the run is built inside one tick: at most {} frequency "
+                              "components (initial.waves may have more)",
+                              kMaxLiveWaveFrequencies));
     }
     ev.Finish();
     script->push_back(tc);

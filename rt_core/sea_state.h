@@ -38,6 +38,10 @@ namespace shipsim {
 inline constexpr size_t kMaxWaveComponents = 4096;   // frequencies × directions
 inline constexpr size_t kMaxWaveFrequencies = 4096;
 inline constexpr size_t kMaxWaveDirections = 64;
+// A sea state set live (a script event, the instructor, a console) is built and prepared inside one tick; its cost
+// grows with the frequency count (Prepare: speeds x directions x frequencies; with the S-175 VERES tables 144 us at
+// 200 frequencies, 15 ms at 4096, measured 2026-12-17). The validators keep live seas at or below this.
+inline constexpr size_t kMaxLiveWaveFrequencies = 400;
 inline constexpr uint16_t kDefaultWaveFrequencies = 200;  // WaveEnvironment::n_frequencies = 0
 inline constexpr size_t kSeaStatePad = 4;
 inline constexpr double kSpectrumLowFactor = 0.5;    // lowest frequency / wp

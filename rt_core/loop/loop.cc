@@ -165,7 +165,7 @@ void Loop::EvaluateSeakeeping() noexcept {
   for (int i = 0; i < 6; ++i) wave_motions_[static_cast<size_t>(i)] = motions(i);
   input_.wave_forces = worker_forces_ + rom_drift_;
   // the maneuver program's wave-trough execute (as RunManeuver): regular sea, the phase at the body origin crossed
-  // pi; irregular, a local minimum of the elevation there (seen one tick late)
+  // pi; irregular, a local minimum of the elevation there below the calm surface (seen one tick late)
   wave_trough_ = false;
   if (sea_[1]->n == 1) {
     const double th = -waves::Phase(sea_[1]->waves[0], state_.x_m, state_.y_m, state_.t_s);
@@ -176,7 +176,7 @@ void Loop::EvaluateSeakeeping() noexcept {
     trough_phase_prev_ = th;
   } else if (sea_[1]->n > 1) {
     const double eta = in.elevation_m;
-    if (trough_evaluations_ >= 2) wave_trough_ = eta_prev_ < eta_prev2_ && eta_prev_ <= eta;
+    if (trough_evaluations_ >= 2) wave_trough_ = eta_prev_ < 0 && eta_prev_ < eta_prev2_ && eta_prev_ <= eta;
     eta_prev2_ = eta_prev_;
     eta_prev_ = eta;
   }
@@ -265,7 +265,7 @@ void Loop::Tick(int64_t now_ns) noexcept {
   // the wave-trough execute needs waves: without the seakeeping or in calm water the program executes at its time
   if (program_) {
     const bool trough = wave_trough_ || !rom_ || sea_[1]->calm();
-    input_.rudder_order_rad = program_->Order(state_.t_s, state_.psi_rad, trough);
+    input_.rudder_order_rad = program_->Order(state_.t_s, state_.psi_rad, trough, state_.r_radps);
   }
 
   StepStatus status = StepStatus::kOk;

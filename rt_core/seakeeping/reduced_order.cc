@@ -157,6 +157,14 @@ std::expected<ReducedOrderSeakeeping, std::string> ReducedOrderSeakeeping::Build
   if (!Ascending(db.wave_direction_rad)) return std::unexpected("wave_direction: empty, not finite or not ascending");
   if (db.wave_direction_rad.front() < 0 || db.wave_direction_rad.back() >= kTwoPi)
     return std::unexpected("wave_direction: outside [0, 2 pi)");
+  {  // the tick interpolates around the whole circle: a table that covers one side only would be read across the gap
+    double gap = db.wave_direction_rad.front() + kTwoPi - db.wave_direction_rad.back();
+    for (size_t i = 1; i < db.nb(); ++i) gap = std::max(gap, db.wave_direction_rad[i] - db.wave_direction_rad[i - 1]);
+    if (gap > kMaxDirectionGapRad * (1 + 1e-12))
+      return std::unexpected("wave_direction: a gap of " + std::to_string(gap * 180 / std::numbers::pi) +
+                             " deg between directions (at most 90 deg around the whole circle): the database "
+                             "does not cover every relative heading a turning ship meets");
+  }
   if (!Ascending(db.omega_radps)) return std::unexpected("omega: empty, not finite or not ascending");
   if (!(db.omega_radps.front() > 0)) return std::unexpected("omega: not positive");
   const size_t n = db.ns() * db.nb() * db.nw() * kHydroDof;
@@ -244,7 +252,7 @@ ReducedOrderSeakeeping::Bracket ReducedOrderSeakeeping::HeadingBracket(double be
   if (nb == 1) return b;
   double x = std::fmod(beta, kTwoPi);  // exact
   if (x < 0) x += kTwoPi;
-  if (x >= kTwoPi) x = 0;
+  if (!(x >= 0) || x >= kTwoPi) x = 0;  // also NaN (a diverged heading): no out-of-range cast below
   size_t bin = static_cast<size_t>(x * beta_lookup_scale_);
   if (bin >= kBetaLookupBins) bin = kBetaLookupBins - 1;
   int32_t i = beta_lookup_[bin];

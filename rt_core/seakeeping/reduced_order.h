@@ -89,7 +89,9 @@ class ReducedOrderSeakeeping {
  public:
   // From a database with drift and/or RAOs (at least one); checks the axes (ascending, the direction axis within
   // [0, 2 pi)) and the array sizes; the error says what is wrong. Allocates.
+  // Refuses a database whose directions leave a gap wider than kMaxDirectionGapRad anywhere around the circle.
   static std::expected<ReducedOrderSeakeeping, std::string> Build(const HydroDatabase& db);
+  static constexpr double kMaxDirectionGapRad = 0.5 * 3.14159265358979323846;  // 90 deg
 
   // Precomputes what Evaluate needs for `sea` (allocation-free; `out` constructed for this model).
   void Prepare(const SeaState& sea, PreparedSea* out) const noexcept;

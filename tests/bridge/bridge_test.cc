@@ -613,10 +613,11 @@ TEST(DdsBridge, ValidatorChecksIrregularSeas) {
       {[](InstructorFields* g) { g->wave_gamma = NAN; }, "SET_WAVES: wave_gamma is not finite"},
       {[](InstructorFields* g) { g->wave_spreading_s = -1; }, "SET_WAVES: spreading exponent s = -1 outside"},
       {[](InstructorFields* g) { g->wave_spreading_s = 0; }, "9 directions need a directional spreading"},
-      {[](InstructorFields* g) { g->wave_directions = 1; }, "needs 2 or more directions"},
+      {[](InstructorFields* g) { g->wave_directions = 1; }, "needs 5 or more directions"},
       {[](InstructorFields* g) { g->wave_directions = 65; }, "65 directions outside [1, 64]"},
-      {[](InstructorFields* g) { g->wave_components = 5000; }, "5000 frequency components outside [0, 4096]"},
-      {[](InstructorFields* g) { g->wave_components = 500; }, "500 components x 9 directions exceed"},
+      {[](InstructorFields* g) { g->wave_components = 500; }, "500 frequency components outside [0, 400]"},
+      {[](InstructorFields* g) { g->wave_components = 400, g->wave_directions = 11; },
+       "400 components x 11 directions exceed"},
       {[](InstructorFields* g) { g->wave_period_s = 3; }, "too steep: Hs/lambda_p"},
   };
   for (const Case& c : cases) {

@@ -146,7 +146,7 @@ TEST_F(ScenarioWaves, SpreadingAndDirectionsGoTogether) {
                            "direction: 0 deg}"),
                  "  execute: wave_trough_midship\n", "");
   EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "  waves:"), "initial.waves.spreading",
-                                 "needs directions >= 2"));
+                                 "needs directions >= 5"));
   text = Replace(WithWaves("{spectrum: jonswap, significant_height: 4 m, peak_period: 10 s, spreading: 4, "
                            "directions: 64, components: 100, direction: 0 deg}"),
                  "  execute: wave_trough_midship\n", "");

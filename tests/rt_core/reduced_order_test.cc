@@ -304,3 +304,30 @@ GTEST_TEST(ReducedOrderTest, BuildRejectsBadAxes) {
 
 }  // namespace
 }  // namespace shipsim::seakeeping
+
+namespace shipsim::seakeeping {
+namespace {
+
+// A table of one side only (Capytaine's S-175 run has beta = 90 and 180 deg) would be read across the gap: the
+// tick would push the ship towards waves from port with the starboard values. Build refuses it, naming the gap; a
+// 90-degree grid around the whole circle is accepted.
+GTEST_TEST(ReducedOrderTest, RefusesADatabaseThatDoesNotCoverTheCircle) {
+  const auto along = [](double, double, double, int d) { return d == 0 ? 1.0 : 0.0; };
+  HydroDatabase db = SyntheticDb({0}, 90, 0.2, 0.1, 1.0, along, nullptr);
+  ASSERT_EQ(db.nb(), 4u);
+  EXPECT_TRUE(ReducedOrderSeakeeping::Build(db).has_value());
+  HydroDatabase one_side = SyntheticDb({0}, 90, 0.2, 0.1, 1.0, along, nullptr);
+  // keep beta = 90 and 180 deg only (indices 1, 2), as the BEM file
+  one_side.wave_direction_rad = {0.5 * kPi, kPi};
+  std::vector<double> drift;
+  for (size_t b : {1u, 2u})
+    for (size_t w = 0; w < db.nw(); ++w)
+      for (int d = 0; d < 6; ++d) drift.push_back(db.drift[db.Index(0, b, w, d)]);
+  one_side.drift = drift;
+  const auto r = ReducedOrderSeakeeping::Build(one_side);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().find("gap of 270"), std::string::npos) << r.error();
+}
+
+}  // namespace
+}  // namespace shipsim::seakeeping
