@@ -450,6 +450,18 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
           }
         }
       }
+      if (const auto ap = s.Find("approach_autopilot")) {  // heading hold before the execute
+        Section a(rep, *ap);
+        if (a.valid()) {
+          auto& pid = m.approach_autopilot;
+          pid.enabled = true;
+          a.Number("kp", &pid.kp, kPositive);
+          a.Quantity("kd", Dim::kTime, &pid.kd_s, kNonNegative);
+          a.OptionalQuantity("ti", Dim::kTime, &pid.ti_s, kNonNegative);
+          a.Quantity("max_rudder", Dim::kAngle, &pid.max_rudder_rad, kRudderLimit);
+          a.Finish();
+        }
+      }
       m.approach_speed_mps = sc->approach_speed_mps;
       m.duration_s = sc->duration_s;
       m.dt_s = sc->dt_s;

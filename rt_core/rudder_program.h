@@ -26,6 +26,16 @@ struct ManeuverSpec {
   enum class Execute : uint8_t { kAtTime = 0, kWaveTroughMidship = 1 } execute = Execute::kAtTime;
   double duration_s = 0;            // total simulated time
   double dt_s = 0.01;               // RK4 step
+  // Heading hold on the approach (before the first order): a PID autopilot on the initial heading, as a towing
+  // tank steers a model's approach run, so that a sea with a mean yaw moment and side force (beam waves) meets the
+  // ship at the intended angle at the execute. Off (the default): the rudder stays amidships until the execute.
+  struct ApproachAutopilot {
+    bool enabled = false;
+    double kp = 0;                 // rudder per heading error, rad/rad
+    double kd_s = 0;               // rudder per yaw rate, rad/(rad/s)
+    double ti_s = 0;               // integral time (0: no integral action)
+    double max_rudder_rad = 0;     // |order| limit of the autopilot
+  } approach_autopilot;
 };
 
 // The rudder order a maneuver gives at a state: constant for a turn, bang-bang on heading for a zig-zag.
@@ -35,7 +45,8 @@ class RudderProgram {
   RudderProgram(const ManeuverSpec& spec, double initial_heading_rad);
   // `wave_trough`: a wave trough passed midship since the previous call (only kWaveTroughMidship reads it: the
   // first order is given at the first call with t >= execute_time_s and wave_trough).
-  double Order(double t_s, double psi_rad, bool wave_trough = false) noexcept;
+  // `r_radps`: the yaw rate, read only by the approach autopilot.
+  double Order(double t_s, double psi_rad, bool wave_trough = false, double r_radps = 0) noexcept;
   // Back to the start (an instructor's reset), from this heading; keeps the recorded executes' storage.
   void Restart(double initial_heading_rad) noexcept;
   // times at which the rudder order changed (first execute, then every reversal; the first 256 are kept)
@@ -44,9 +55,13 @@ class RudderProgram {
 
  private:
   void RecordExecute(double t_s) noexcept;
+  double ApproachOrder(double t_s, double psi_rad, double r_radps) noexcept;
   ManeuverSpec spec_;
   double psi0_;
   double order_ = 0;
+  double integral_rad_s_ = 0;      // the approach autopilot's integral of the heading error
+  double last_t_s_ = 0;
+  bool started_ = false;
   std::vector<double> execute_times_s_;
 };
 

@@ -29,3 +29,9 @@ maneuver:
   direction: starboard
   execute: wave_trough_midship   # the first trough at midship after the approach
   execute_time: 600 s            # the approach (straight running) before the execute
+  # Heading hold on the approach, so that the waves meet the ship at the intended angle at the execute (in beam seas
+  # the mean drift yaw moment otherwise turns the unsteered ship 25 deg off in 100 s; holding it there takes about
+  # 22 deg of rudder at lambda/L 0.7, so the limit is the full 35 deg). Gains chosen by hand for a
+  # well-damped response (closed loop about 0.05 rad/s, damping ratio 0.8) on a Nomoto model K' = T' = 2 (K = 0.071
+  # 1/s, T = 56 s at 6.2 m/s), typical of a container ship; an assumption, not a source's autopilot.
+  approach_autopilot: {kp: 2.0, kd: 50 s, ti: 150 s, max_rudder: 35 deg}

@@ -96,8 +96,8 @@ std::vector<ManeuverSample> RunManeuver(const ShipModel& model, const ManeuverSp
         trough = std::floor((th - std::numbers::pi) / waves::kTwoPi) !=
                  std::floor((phase_prev - std::numbers::pi) / waves::kTwoPi);
       phase_prev = th;
-    } else {  // irregular: a local minimum of the elevation at the origin (one step late), as the loop does
-      if (evaluations >= 2) trough = eta_prev < eta_prev2 && eta_prev <= eta;
+    } else {  // irregular: a local minimum below the calm surface at the origin (one step late), as the loop does
+      if (evaluations >= 2) trough = eta_prev < 0 && eta_prev < eta_prev2 && eta_prev <= eta;
       eta_prev2 = eta_prev;
       eta_prev = eta;
     }
@@ -117,7 +117,7 @@ std::vector<ManeuverSample> RunManeuver(const ShipModel& model, const ManeuverSp
   record();
   evaluate();
   for (size_t i = 0; i < steps; ++i) {
-    in.rudder_order_rad = program.Order(st.t_s, st.psi_rad, trough);
+    in.rudder_order_rad = program.Order(st.t_s, st.psi_rad, trough, st.r_radps);
     Step(model, in, spec.dt_s, &st);
     st.t_s = static_cast<double>(i + 1) * spec.dt_s;  // no accumulated round-off in time
     record();

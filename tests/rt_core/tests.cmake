@@ -15,6 +15,7 @@ shipsim_test(rt_core_panel_s175_decay_test rt_core/panel_s175_decay_test.cc LIBS
 shipsim_test(rt_core_waves_test rt_core/waves_test.cc LIBS shipsim_rt_core)
 shipsim_test(rt_core_seakeeping_frames_test rt_core/seakeeping_frames_test.cc LIBS shipsim_rt_core)
 shipsim_test(rt_core_steering_gear_test rt_core/steering_gear_test.cc LIBS shipsim_rt_core shipsim_config)
+shipsim_test(rt_core_rudder_program_test rt_core/rudder_program_test.cc LIBS shipsim_rt_core)
 shipsim_test(rt_core_sea_state_test rt_core/sea_state_test.cc LIBS shipsim_rt_core)
 shipsim_test(rt_core_reduced_order_test rt_core/reduced_order_test.cc LIBS shipsim_rt_core)
 shipsim_test(rt_core_seakeeping_physics_test rt_core/seakeeping_physics_test.cc LIBS shipsim_analysis shipsim_config)

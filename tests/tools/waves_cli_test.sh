@@ -54,6 +54,21 @@ for p in root.iter(ns + "path"):
             tracks[name] = d.count("L")
 assert set(tracks) == {"calm", "waves"}, tracks
 PY
+# beam waves from starboard: the mean drift yaw moment would turn an unsteered ship 25 deg off during the approach;
+# the scenario's approach autopilot holds the heading, so the waves meet the ship abeam (chi = 90 deg) at the execute
+beam07="$root/config/scenarios/s175_turning_35_beam_07.yaml"
+"$bin" maneuver "$beam07" --out "$tmp" --json > "$tmp/beam.json"
+python3 - "$tmp/beam.json" "$tmp/s175_turning_35_beam_07.csv" <<'PY' || fail "beam-sea approach heading"
+import csv, json, sys
+r = json.load(open(sys.argv[1]))
+te = r["execute_time_s"]
+rows = list(csv.DictReader(open(sys.argv[2])))
+row = min(rows, key=lambda x: abs(float(x["t_s"]) - te))
+psi = float(row["psi_deg"])
+psi = psi - 360 if psi > 180 else psi
+print(f"beam lambda/L 0.7: heading {psi:.2f} deg at the execute ({te:.2f} s)")
+assert abs(psi) < 2.0, psi
+PY
 for f in s175_turning_35_head_07.csv s175_turning_35_head_07.json s175_turning_35_head_07.svg; do
   [[ -s "$tmp/$f" ]] || fail "missing $f"
 done

@@ -329,7 +329,10 @@ Seo & Kim (IWWWFB 2011, `../shared/reference/source_paper.txt`, section 3) turn 
 {{07,10,12}}.yaml`. The ship starts heading north; head seas come from north (travel to 180°), beam seas from east
 (travel to 270°). The propeller turns at the calm-water self-propulsion rate for Fn 0.15 ({n0:.4f} rps with the ship
 file's propeller model; the paper's 1.42 rps belongs to its model propeller, whose open-water curve is not public)
-through a 600 s straight approach, in which
+through a 600 s straight approach, steered on the initial heading by a PID autopilot (`maneuver.approach_autopilot`:
+without it the drift yaw moment turns the ship 25° off in beam seas before the execute; at λ/L 0.7 holding the
+heading takes about 22° of rudder against the VERES drift moment, a further sign that those coefficients are large),
+in which
 the speed settles to its in-waves value, and the turn (`maneuver.execute: wave_trough_midship`, `execute_time: 600 s`:
 the first trough at midship after it). Drift per turn (`drift_distance_m`, `drift_direction_deg` of `shipsim maneuver
 --json`): the displacement between the positions at 360° and 720° of heading change after the execute, its direction
