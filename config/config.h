@@ -65,7 +65,9 @@ struct Scenario {
 };
 
 std::expected<ShipParams, Diagnostics> LoadShipFile(const std::string& path);
-std::expected<Scenario, Diagnostics> LoadScenarioFile(const std::string& path);
+// `ship_override` (optional): read the scenario with this ship file instead of its `scenario.ship` (relative to the
+// working directory), validated against it as if the file named it: the same maneuver on another ship's data.
+std::expected<Scenario, Diagnostics> LoadScenarioFile(const std::string& path, const std::string& ship_override = {});
 
 // A ship file's optional `hull_geometry:` section: the hull offsets the panel mesher reads
 // (config/hull_offsets.h).

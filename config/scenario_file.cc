@@ -317,7 +317,7 @@ void ReadScript(Reporter& rep, const Entry& entry, const Scenario& sc, bool ship
   }
 }
 
-void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
+void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, const std::string& ship_override, Scenario* sc) {
   Section top(rep, root, "", 0);
   if (!top.valid()) return;
   if (top.Has("ship") && !top.Has("scenario")) {
@@ -333,8 +333,9 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
       s.String("name", &sc->name);
       std::string ship;
       if (s.String("ship", &ship)) {
-        fs::path ship_path(ship);
-        if (ship_path.is_relative()) ship_path = fs::path(sc->file).parent_path() / ship_path;
+        // --ship: the same scenario on another ship file (given relative to the working directory)
+        fs::path ship_path(ship_override.empty() ? ship : ship_override);
+        if (ship_path.is_relative() && ship_override.empty()) ship_path = fs::path(sc->file).parent_path() / ship_path;
         sc->ship_file = ship_path.lexically_normal().string();
         auto loaded = LoadShip(sc->ship_file);
         const auto entry = s.Find("ship");
@@ -343,7 +344,8 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, Scenario* sc) {
           ship_ok = true;
         } else {
           rep.Error(entry->line, entry->path,
-                    fmt::format("ship file '{}' is invalid ({} error{})", sc->ship_file, loaded.error().size(),
+                    fmt::format("ship file '{}'{} is invalid ({} error{})", sc->ship_file,
+                                ship_override.empty() ? "" : " (--ship)", loaded.error().size(),
                                 loaded.error().size() == 1 ? "" : "s"));
           rep.Append(loaded.error());
         }
@@ -483,12 +485,12 @@ bool HasTopKey(const YAML::Node& root, std::string_view key) {
 
 }  // namespace
 
-std::expected<Scenario, Diagnostics> LoadScenarioFile(const std::string& path) {
+std::expected<Scenario, Diagnostics> LoadScenarioFile(const std::string& path, const std::string& ship_override) {
   return Guarded(path, [&]() -> std::expected<Scenario, Diagnostics> {
     Reporter rep(path);
     Scenario sc;
     sc.file = path;
-    if (const auto root = ParseFile(rep, path)) ReadScenarioDocument(rep, *root, &sc);
+    if (const auto root = ParseFile(rep, path)) ReadScenarioDocument(rep, *root, ship_override, &sc);
     if (!rep.ok()) return std::unexpected(rep.Take());
     return sc;
   });

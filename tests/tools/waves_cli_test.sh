@@ -69,6 +69,20 @@ psi = psi - 360 if psi > 180 else psi
 print(f"beam lambda/L 0.7: heading {psi:.2f} deg at the execute ({te:.2f} s)")
 assert abs(psi) < 2.0, psi
 PY
+# --ship: the same scenario on the second S-175 data set (issue #12: the spread between the two files); the
+# SR108-derived file self-propels at 0.995 rps at Fn 0.15 (its K_T), the default file at 1.31 rps (B-series)
+"$bin" maneuver "$calm" --ship "$root/config/ships/s175_sr108_derived.yaml" --out "$tmp/sr108" --json > "$tmp/alt.json"
+python3 - "$tmp/alt.json" "$tmp/both.json" <<'PY' || fail "--ship"
+import json, sys
+alt, (calm, _) = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert "SR108-derived" in alt["ship"] and "SR108-derived" not in calm["ship"], (alt["ship"], calm["ship"])
+assert abs(alt["propeller_rps"] - 0.995) < 0.002 and abs(calm["propeller_rps"] - 1.312) < 0.002
+assert alt["tactical_diameter_m"] != calm["tactical_diameter_m"]
+PY
+if "$bin" maneuver "$calm" --ship "$root/config/scenarios/s175_zigzag_10_10.yaml" --out "$tmp" 2> "$tmp/err"; then
+  fail "--ship with a scenario file accepted"
+fi
+grep -q "(--ship) is invalid" "$tmp/err" || fail "--ship error: $(cat "$tmp/err")"
 for f in s175_turning_35_head_07.csv s175_turning_35_head_07.json s175_turning_35_head_07.svg; do
   [[ -s "$tmp/$f" ]] || fail "missing $f"
 done

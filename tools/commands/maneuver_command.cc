@@ -415,7 +415,7 @@ int ManeuverMain(const ManeuverOptions& opt) {
   nlohmann::json all = nlohmann::json::array();
   std::string text;
   for (const std::string& file : opt.scenario_files) {
-    const auto loaded = LoadScenarioAndShip(file);
+    const auto loaded = LoadScenarioAndShip(file, opt.ship_file);
     if (!loaded) return 2;
     const config::Scenario* sc = &loaded->scenario;
     const LoadedSeakeeping* sk = nullptr;
@@ -490,6 +490,10 @@ CommandHandler AddManeuverCommand(CLI::App* parent) {
   c->add_flag("--json", opt->json,
               "print one JSON object (SI, suffix-named keys) on stdout instead of text; an array of them for "
               "several scenarios");
+  c->add_option("--ship", opt->ship_file,
+                 "run the scenario(s) on this ship file instead of the one they name (e.g. config/ships/"
+                 "s175_sr108_derived.yaml beside s175.yaml: the spread between two data sets)")
+      ->check(CLI::ExistingFile);
   c->add_option("--compare-plot", opt->compare_plot,
                 "also write the turning trajectories of all the scenarios on one figure (SVG, or PNG by extension), "
                 "each from its execute");

@@ -62,6 +62,7 @@ struct ManeuverOptions {
   std::string out_dir = "out";
   bool json = false;
   std::string compare_plot;  // --compare-plot FILE: every scenario's trajectory on one figure
+  std::string ship_file;     // --ship FILE: the scenarios on this ship file instead of their own
 };
 // The subcommand: exit code 0 ok, 2 bad input (config), 1 the run failed.
 int ManeuverMain(const ManeuverOptions& opt);

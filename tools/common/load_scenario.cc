@@ -4,8 +4,8 @@
 
 namespace shipsim::tools {
 
-std::optional<LoadedScenario> LoadScenarioAndShip(const std::string& path) {
-  auto sc = config::LoadScenarioFile(path);
+std::optional<LoadedScenario> LoadScenarioAndShip(const std::string& path, const std::string& ship_override) {
+  auto sc = config::LoadScenarioFile(path, ship_override);
   if (!sc) {
     for (const auto& d : sc.error()) std::fprintf(stderr, "%s\n", config::Format(d).c_str());
     return std::nullopt;

@@ -15,6 +15,7 @@ struct LoadedScenario {
 };
 
 // nullopt after printing "FILE:LINE: KEY: message" lines (or the model's consistency error) to stderr.
-std::optional<LoadedScenario> LoadScenarioAndShip(const std::string& path);
+// `ship_override`: the scenario on another ship file (config::LoadScenarioFile).
+std::optional<LoadedScenario> LoadScenarioAndShip(const std::string& path, const std::string& ship_override = {});
 
 }  // namespace shipsim::tools
