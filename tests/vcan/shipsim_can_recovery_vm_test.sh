@@ -16,7 +16,10 @@ cat >"$work/guest.sh" <<'GUEST'
 /shipsim/bin/shipsim run /shipsim/tests/testdata/scenarios/s175_can.yaml --can vcan0 --no-dds --no-status --duration 9 \
   --telemetry /tmp/tel.json >/tmp/out.json 2>/tmp/err.txt &
 sim=$!
-sleep 2
+# take the interface down only once shipsim is on the bus (its first sensor frame): on a loaded host the emulated
+# guest may need more than 2 s to start it, and an interface that is down at start is an error, not a recovery
+timeout 120 candump -n 1 vcan0,00000040:000000FF >/dev/null || echo "no frame from shipsim within 120 s"
+sleep 1
 ip link set vcan0 down
 sleep 2
 ip link set vcan0 up
@@ -24,7 +27,7 @@ candump -L vcan0,00000040:000000FF >/tmp/after.log &
 dump=$!
 wait $sim
 echo "shipsim rc=$?"
-kill -INT $dump; wait $dump
+kill -INT $dump; sleep 1; kill -KILL $dump 2>/dev/null; wait $dump
 echo @@TEL; cat /tmp/tel.json; echo @@ERR; cat /tmp/err.txt; echo @@AFTER; cat /tmp/after.log; echo @@DONE
 GUEST
 "$vcan_dir/run_in_vm.sh" --vm "$VCAN_VM_DIR" --timeout "${VCAN_TIMEOUT:-240}" "$work/guest.sh" </dev/null \
