@@ -113,6 +113,16 @@ void Text(cairo_t* cr, double x, double y, const std::string& s, double size, An
   cairo_show_text(cr, s.c_str());
 }
 
+// The advance width of `s` as Text() draws it.
+double TextWidth(cairo_t* cr, const std::string& s, double size, bool bold = false) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, s.c_str(), &te);
+  return te.x_advance;
+}
+
 void Line(cairo_t* cr, double x0, double y0, double x1, double y1) {
   cairo_move_to(cr, x0, y0);
   cairo_line_to(cr, x1, y1);
@@ -143,7 +153,12 @@ void Draw(cairo_t* cr, const std::vector<PlotPanel>& panels, const std::vector<P
     const PlotPanel& p = panels[k];
     const PanelLayout& l = layout[k];
     SetColour(cr, kInk);
-    Text(cr, kMarginL, l.top - 14, p.title, 15, Anchor::kStart, /*bold=*/true);
+    {  // the title at 15 px, smaller (down to 9 px) if it would run off the figure
+      double size = 15;
+      const double room = width_px - kMarginL - 8;
+      while (size > 9 && TextWidth(cr, p.title, size, true) > room) size -= 0.5;
+      Text(cr, kMarginL, l.top - 14, p.title, size, Anchor::kStart, /*bold=*/true);
+    }
     cairo_rectangle(cr, kMarginL, l.top, l.plot_w, l.plot_h);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_fill_preserve(cr);
@@ -209,9 +224,9 @@ void Draw(cairo_t* cr, const std::vector<PlotPanel>& panels, const std::vector<P
 
     // legend and notes
     double ly = l.top + 18;
-    size_t longest = 0;  // the legend's text column: wide enough for the longest label (about 7 px a character)
-    for (const PlotSeries& s : p.series) longest = std::max(longest, s.label.size());
-    const double text_w = std::max(155.0, 7.0 * static_cast<double>(longest));
+    double longest = 0;  // the legend's text column: wide enough for the longest label as drawn
+    for (const PlotSeries& s : p.series) longest = std::max(longest, TextWidth(cr, s.label, 12));
+    const double text_w = std::max(155.0, longest + 8);
     for (size_t si = 0; si < p.series.size(); ++si) {
       const PlotSeries& s = p.series[si];
       if (s.label.empty()) continue;
