@@ -72,12 +72,21 @@ __attribute__((always_inline)) inline void PhasorSinCos4(const V4d& x, V4d* s_ou
   *c_out = (V4d)co;
 }
 
+// The AVX2/baseline clones are chosen by an ifunc resolver while the dynamic loader relocates the program; under
+// ThreadSanitizer that resolver is instrumented and runs before the sanitizer's runtime is up (it crashed there), so
+// a TSan build compiles the baseline only (same bits: the clones differ in instruction selection, not in results).
+#if defined(__SANITIZE_THREAD__)
+#define SHIPSIM_SIMD_CLONES
+#else
+#define SHIPSIM_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+
 // A cos(theta), A sin(theta) of n components (rounded up to a multiple of 4; the arrays have the room) with
 // theta = k xi - omega t + phase: the superposition's inner loop. Compiled twice (target_clones: AVX2 and the
 // baseline), chosen at load time by the CPU: the same IEEE operations element by element (no FMA: AVX2 does not
 // imply it, and -ffp-contract=off), so the same bits either way.
 // Returns the sum of the n A cos(theta) (the elevation of these components), lanes summed in a fixed order.
-__attribute__((target_clones("avx2", "default"))) double Phasors(size_t n, const double* kf, const double* wf,
+SHIPSIM_SIMD_CLONES double Phasors(size_t n, const double* kf, const double* wf,
                                                                 const double* ph, const double* am, double xi,
                                                                 double t_s, double* sn, double* cs) noexcept {
   V4d eta = {0, 0, 0, 0};
@@ -104,7 +113,7 @@ __attribute__((target_clones("avx2", "default"))) double Phasors(size_t n, const
 // acc[k] += sum over nodes i in [lo, hi] of r[i * 12 + k] * (coef P_re[i] for even k, coef P_im[i] for odd k): the RAO
 // (6 complex, re/im interleaved) times the gathered phasors, so that Re(RAO P) of dof d is acc[2d] - acc[2d + 1].
 // Three four-lane vectors; compiled for AVX2 and the baseline like Phasors (the same bits).
-__attribute__((target_clones("avx2", "default"))) void RaoTimesPhasors(const double* r, const double* pr,
+SHIPSIM_SIMD_CLONES void RaoTimesPhasors(const double* r, const double* pr,
                                                                       const double* pim, size_t lo, size_t hi,
                                                                       double coef, double* acc) noexcept {
   V4d a0, a1, a2;
