@@ -235,24 +235,25 @@ std::expected<ReducedOrderSeakeeping, std::string> ReducedOrderSeakeeping::Build
   return r;
 }
 
-ReducedOrderSeakeeping::Bracket ReducedOrderSeakeeping::SpeedBracket(double u) const noexcept {
-  const Lin l = LinearBracket(speed_, u);
+// The bracket of x on a linear (speed or frequency) axis: LinearBracket's cell, the upper node i + 1 unless the axis
+// has a single node.
+ReducedOrderSeakeeping::Bracket ReducedOrderSeakeeping::AxisBracket(const std::vector<double>& axis,
+                                                                    double x) noexcept {
+  const Lin l = LinearBracket(axis, x);
   Bracket b;
   b.i = l.i;
-  b.j = speed_.size() > 1 ? l.i + 1 : l.i;
+  b.j = axis.size() > 1 ? l.i + 1 : l.i;
   b.w = l.w;
   b.clamped = l.clamped;
   return b;
 }
 
+ReducedOrderSeakeeping::Bracket ReducedOrderSeakeeping::SpeedBracket(double u) const noexcept {
+  return AxisBracket(speed_, u);
+}
+
 ReducedOrderSeakeeping::Bracket ReducedOrderSeakeeping::FrequencyBracket(double omega) const noexcept {
-  const Lin l = LinearBracket(omega_, omega);
-  Bracket b;
-  b.i = l.i;
-  b.j = omega_.size() > 1 ? l.i + 1 : l.i;
-  b.w = l.w;
-  b.clamped = l.clamped;
-  return b;
+  return AxisBracket(omega_, omega);
 }
 
 ReducedOrderSeakeeping::Bracket ReducedOrderSeakeeping::HeadingBracket(double beta) const noexcept {

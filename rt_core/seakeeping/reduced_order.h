@@ -127,6 +127,7 @@ class ReducedOrderSeakeeping {
   };
   Bracket SpeedBracket(double u) const noexcept;
   Bracket HeadingBracket(double beta) const noexcept;
+  static Bracket AxisBracket(const std::vector<double>& axis, double x) noexcept;
   Bracket FrequencyBracket(double omega) const noexcept;
 
   std::vector<double> speed_, beta_, omega_;
