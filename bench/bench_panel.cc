@@ -3,9 +3,14 @@
 // the floors beside them measured in the same run: an Eigen/OpenBLAS LU of a random matrix of the same N, and the
 // time to stream the factors (N^2 doubles) once at the memory bandwidth measured here, now.
 //
-//   bench_panel [--sizes 1000,2000,...] [--steps 40] [--json FILE]
+//   bench_panel [--sizes 1000,2000,...] [--steps 40] [--json FILE] [--no-det] [--threads T]
 //
 // The goal: a time step <= 1.3x the streaming floor, and N = 3,000 steps in <= 20 ms.
+//
+// Then the same system in the deterministic mode (BoundarySystemOptions::deterministic: detla's fixed loops instead
+// of OpenBLAS/LAPACKE, det_linalg.h): its factorisation, operator and steps, as ratios to the OpenBLAS path measured
+// in the same run (a second table; --no-det leaves it out). --threads: the assembly's and detla's threads (default: all
+// cores); with OPENBLAS_NUM_THREADS=1 and --threads 1 the two paths compare core for core.
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <algorithm>
@@ -85,6 +90,8 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = {1000, 2000, 3000, 4000, 5000, 6000};
   int steps = 40;
   std::string json;
+  bool det = true;
+  int threads = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--sizes" && i + 1 < argc) {
@@ -98,8 +105,12 @@ int main(int argc, char** argv) {
       steps = std::atoi(argv[++i]);
     } else if (a == "--json" && i + 1 < argc) {
       json = argv[++i];
+    } else if (a == "--no-det") {
+      det = false;
+    } else if (a == "--threads" && i + 1 < argc) {
+      threads = std::atoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: bench_panel [--sizes N,N,...] [--steps K] [--json FILE]\n");
+      std::fprintf(stderr, "usage: bench_panel [--sizes N,N,...] [--steps K] [--json FILE] [--no-det] [--threads T]\n");
       return 2;
     }
   }
@@ -111,13 +122,14 @@ int main(int argc, char** argv) {
               "oper_s", "step_ms", "stepLU_ms", "floor_ms", "step_GB/s", "ratio", "ratioLU", "mem_MB");
   std::string out = "{\n  \"bandwidth_GBps_1thread\": " + std::to_string(bw1 * 1e-9) +
                     ",\n  \"bandwidth_GBps\": " + std::to_string(bw * 1e-9) + ",\n  \"rows\": [\n";
+  std::string det_table;
   for (std::size_t si = 0; si < sizes.size(); ++si) {
     const auto [body, fs] = MeshesOfSize(sizes[si]);
     const int n = body.size() + fs.size();
     std::fprintf(stderr, "N = %d: assembling ...\n", n);
     BoundarySystemOptions o;
     o.mode = SolveMode::kLu;
-    o.assembly_threads = hw;
+    o.assembly_threads = threads > 0 ? threads : hw;
     auto sys = BoundarySystem::Build(body, fs, o);
     if (!sys) {
       std::fprintf(stderr, "%s\n", sys.error().c_str());
@@ -158,24 +170,59 @@ int main(int argc, char** argv) {
     const double oper_s = sys_back.timings().operator_s;
     auto [step_op, unused] = time_steps(std::move(sys_back), mem_op);
     (void)unused;
+    // the deterministic mode: the same meshes and options, detla instead of OpenBLAS
+    double det_lu_s = 0, det_oper_s = 0, det_step_op = 0, det_step_lu = 0, det_gf = 0;
+    if (det) {
+      std::fprintf(stderr, "N = %d: deterministic mode ...\n", n);
+      BoundarySystemOptions od = o;
+      od.deterministic = true;
+      auto dsys = BoundarySystem::Build(body, fs, od);
+      if (!dsys) {
+        std::fprintf(stderr, "%s\n", dsys.error().c_str());
+        return 1;
+      }
+      det_lu_s = dsys->timings().factor_s;
+      det_gf = 2.0 / 3.0 * std::pow(n, 3) / det_lu_s * 1e-9;
+      double mem = 0;
+      auto [dstep_lu, dsys_back] = time_steps(std::move(*dsys), mem);
+      det_step_lu = dstep_lu;
+      dsys_back.FormOperator();
+      det_oper_s = dsys_back.timings().operator_s;
+      auto [dstep_op, dunused] = time_steps(std::move(dsys_back), mem);
+      (void)dunused;
+      det_step_op = dstep_op;
+      char line[300];
+      std::snprintf(line, sizeof line, "%6d %8.2f %9.1f %8.2f %9.2f %8.2f %8.2f %8.2f %9.2f %9.2f %8.2f\n", n,
+                    det_lu_s, det_gf, det_lu_s / timings_lu.factor_s, det_oper_s, det_oper_s / oper_s,
+                    det_step_op * 1e3, det_step_op / step_op, det_step_lu * 1e3, det_step_lu / step_lu,
+                    det_step_op / (8.0 * n * static_cast<double>(n) / bw));
+      det_table += line;
+    }
     const double floor_s = 8.0 * n * static_cast<double>(n) / bw;
     const double lu_gf = 2.0 / 3.0 * std::pow(n, 3) / timings_lu.factor_s * 1e-9;
     std::printf("%6d %8.2f %8.2f %8.2f %9.1f %9.2f %8.2f %9.2f %9.2f %9.1f %7.2f %7.2f %8.0f\n", n,
                 timings_lu.assembly_s, timings_lu.factor_s, lu_ref_s, lu_gf, oper_s, step_op * 1e3, step_lu * 1e3,
                 floor_s * 1e3, 8.0 * n * n / step_op * 1e-9, step_op / floor_s, step_lu / floor_s, mem_op);
     std::fflush(stdout);
-    char row[600];
+    char row[900];
     std::snprintf(row, sizeof row,
                   "    {\"n\": %d, \"n_body\": %d, \"n_fs\": %d, \"assembly_s\": %.4f, \"lu_s\": %.4f, "
                   "\"lu_reference_s\": %.4f, \"lu_gflops\": %.2f, \"operator_s\": %.4f, \"step_operator_ms\": %.4f, "
                   "\"step_lu_ms\": %.4f, \"stream_floor_ms\": %.4f, \"ratio_operator\": %.3f, \"ratio_lu\": %.3f, "
-                  "\"memory_operator_mode_MB\": %.1f, \"memory_lu_mode_MB\": %.1f}%s\n",
+                  "\"memory_operator_mode_MB\": %.1f, \"memory_lu_mode_MB\": %.1f, \"det_lu_s\": %.4f, "
+                  "\"det_operator_s\": %.4f, \"det_step_operator_ms\": %.4f, \"det_step_lu_ms\": %.4f}%s\n",
                   n, body.size(), fs.size(), timings_lu.assembly_s, timings_lu.factor_s, lu_ref_s, lu_gf, oper_s,
                   step_op * 1e3, step_lu * 1e3, floor_s * 1e3, step_op / floor_s, step_lu / floor_s, mem_op, mem_lu,
-                  si + 1 < sizes.size() ? "," : "");
+                  det_lu_s, det_oper_s, det_step_op * 1e3, det_step_lu * 1e3, si + 1 < sizes.size() ? "," : "");
     out += row;
   }
   out += "  ]\n}\n";
+  if (det) {
+    std::printf("\ndeterministic mode (detla), x = ratio to the OpenBLAS path above:\n");
+    std::printf("%6s %8s %9s %8s %9s %8s %8s %8s %9s %9s %8s\n", "N", "LU_s", "LU_GF/s", "LU_x", "oper_s", "oper_x",
+                "step_ms", "step_x", "stepLU_ms", "stepLU_x", "ratio");
+    std::fputs(det_table.c_str(), stdout);
+  }
   if (!json.empty()) {
     if (FILE* f = std::fopen(json.c_str(), "w")) {
       std::fputs(out.c_str(), f);

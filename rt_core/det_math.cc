@@ -40,6 +40,13 @@ constexpr double kLn2Hi = 0x1.62e42fefa4p-1, kLn2Lo = -0x1.8432a1b0e2634p-43;
 constexpr double kInvLn2 = 0x1.71547652b82fep+0;
 constexpr double kExpOverflow = 709.782712893384;     // ln(DBL_MAX)
 constexpr double kExpUnderflow = -745.1332191019412;  // below: rounds to +0
+// Log: log(1 + f) = 2 atanh(s), s = f / (2 + f), |s| <= 0.1716 for 1 + f in [sqrt(2)/2, sqrt(2)); the series
+// 2 atanh(s) = 2 s + s R(s^2), R(z) = sum_{k>=1} 2 z^k / (2k + 1), coefficients 2/(2k+1) correctly rounded,
+// truncated after z^11 (the rest is below 2e-19 of the result); the grouping as in fdlibm's e_log.c (Sun 1993)
+constexpr double kL[] = {0.6666666666666666,  0.4,                 0.2857142857142857,  0.2222222222222222,
+                         0.18181818181818182, 0.15384615384615385, 0.13333333333333333, 0.11764705882352941,
+                         0.10526315789473684, 0.09523809523809523, 0.08695652173913043};
+constexpr double kSqrtHalf = 0x1.6a09e667f3bcdp-1;
 
 // Taylor coefficients, correctly rounded: (-1)^n / (2n+1)! for sin, (-1)^n / (2n)! for cos, 1/n! for exp,
 // (-1)^n / (2n+1) for atan. The truncation errors on the reduced ranges are below 1e-19 relative.
@@ -191,6 +198,35 @@ double Atan2(double y, double x) noexcept {
     if (std::signbit(x)) a = (kPiHi - a) + kPiLo;
   }
   return std::copysign(a, y);
+}
+
+double Log(double x) noexcept {
+  if (std::isnan(x)) return x + x;
+  if (x == 0.0) return -std::numeric_limits<double>::infinity();
+  if (x < 0.0) return std::numeric_limits<double>::quiet_NaN();
+  if (std::isinf(x)) return x;
+  int k = 0;
+  if (x < std::numeric_limits<double>::min()) {  // subnormal: scale into the normal range (exact)
+    x *= 0x1p54;
+    k = -54;
+  }
+  // x = 2^k m, m in [sqrt(2)/2, sqrt(2)), from the bits (exact)
+  uint64_t bits = std::bit_cast<uint64_t>(x);
+  k += static_cast<int>((bits >> 52) & 0x7ff) - 1023;
+  bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;  // m in [1, 2)
+  double m = std::bit_cast<double>(bits);
+  if (m >= 2.0 * kSqrtHalf) {
+    m *= 0.5;
+    ++k;
+  }
+  const double f = m - 1.0;  // exact (Sterbenz)
+  if (f == 0.0) return k * kLn2Hi + k * kLn2Lo;
+  const double s = f / (2.0 + f), z = s * s;
+  const double r = z * Horner(kL, z);
+  const double hfsq = 0.5 * f * f;
+  const double dk = k;
+  // k ln2 + log(1 + f), log(1 + f) = f - (hfsq - s (hfsq + R)); k * kLn2Hi exact for |k| < 2^13
+  return dk * kLn2Hi - ((hfsq - (s * (hfsq + r) + dk * kLn2Lo)) - f);
 }
 
 }  // namespace shipsim::dmath

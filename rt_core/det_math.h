@@ -26,6 +26,7 @@ inline double Cos(double x) noexcept { return std::cos(x); }
 inline void SinCos(double x, double* sin_out, double* cos_out) noexcept { ::sincos(x, sin_out, cos_out); }
 inline double Exp(double x) noexcept { return std::exp(x); }
 inline double Atan2(double y, double x) noexcept { return std::atan2(y, x); }
+inline double Log(double x) noexcept { return std::log(x); }
 }  // namespace shipsim::dmath_glibc
 namespace shipsim::dmath {
 using namespace shipsim::dmath_glibc;
@@ -38,6 +39,8 @@ double Cos(double x) noexcept;
 void SinCos(double x, double* sin_out, double* cos_out) noexcept;
 double Exp(double x) noexcept;
 double Atan2(double y, double x) noexcept;
+// natural logarithm: -inf at ±0, NaN below 0, +inf at +inf; subnormal arguments included
+double Log(double x) noexcept;
 #endif
 
 // x^n by repeated squaring, n >= 0 (NaN for n < 0): multiplications only, in a fixed order

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "rt_core/det_math.h"
 #include "rt_core/panel/mesh_internal.h"
 
 namespace shipsim::panel {
@@ -31,8 +32,8 @@ Mesh MakeHemisphere(double radius_m, int n_azimuth, int n_polar) {
     const double th = 0.5 * kPi * i / n_polar;
     for (int j = 0; j < n_azimuth; ++j) {
       const double ph = 2 * kPi * j / n_azimuth;
-      ring[i].push_back(b.Vertex({radius_m * std::cos(th) * std::cos(ph), radius_m * std::cos(th) * std::sin(ph),
-                                  i == 0 ? 0.0 : -radius_m * std::sin(th)}));
+      ring[i].push_back(b.Vertex({radius_m * dmath::Cos(th) * dmath::Cos(ph), radius_m * dmath::Cos(th) * dmath::Sin(ph),
+                                  i == 0 ? 0.0 : -radius_m * dmath::Sin(th)}));
     }
   }
   const int pole = b.Vertex({0, 0, -radius_m});
@@ -83,20 +84,29 @@ Mesh MakeBox(double length_m, double beam_m, double draft_m, int nx, int ny, int
   return b.Finish(nz, cols, true, grid_complete);
 }
 
-Mesh MakeVerticalCylinder(double radius_m, double draft_m, int n_azimuth, int n_vertical, int n_bottom_radial) {
-  if (!(radius_m > 0) || !(draft_m > 0) || n_azimuth < 3 || n_vertical < 1 || n_bottom_radial < 1) {
+Mesh MakeVerticalCylinder(double radius_m, double draft_m, int n_azimuth, int n_vertical, int n_bottom_radial,
+                          double vertical_growth) {
+  if (!(radius_m > 0) || !(draft_m > 0) || n_azimuth < 3 || n_vertical < 1 || n_bottom_radial < 1 ||
+      !(vertical_growth >= 1.0) || !std::isfinite(vertical_growth)) {
     throw std::invalid_argument(
-        "MakeVerticalCylinder: needs radius, draft > 0, n_azimuth >= 3, n_vertical >= 1, n_bottom_radial >= 1");
+        "MakeVerticalCylinder: needs radius, draft > 0, n_azimuth >= 3, n_vertical >= 1, n_bottom_radial >= 1, "
+        "vertical_growth >= 1");
   }
+  // depth of vertex row k: panel heights h, h q, h q^2, ... from the waterline down (q = vertical_growth)
+  auto depth = [&](int k) {
+    if (vertical_growth == 1.0) return draft_m * k / n_vertical;
+    const double q = vertical_growth;
+    return draft_m * (dmath::IntPow(q, k) - 1.0) / (dmath::IntPow(q, n_vertical) - 1.0);
+  };
   auto at = [&](double r, int j, double z) {
     const double ph = 2 * kPi * j / n_azimuth;
-    return Vector3d(r * std::cos(ph), r * std::sin(ph), z);
+    return Vector3d(r * dmath::Cos(ph), r * dmath::Sin(ph), z);
   };
   MeshBuilder b("vertical cylinder");
   std::vector<std::vector<int>> g(n_vertical + 1);
   for (int k = 0; k <= n_vertical; ++k) {
     for (int j = 0; j < n_azimuth; ++j) {
-      g[k].push_back(b.Vertex(at(radius_m, j, k == 0 ? 0.0 : -draft_m * k / n_vertical)));
+      g[k].push_back(b.Vertex(at(radius_m, j, k == 0 ? 0.0 : k == n_vertical ? -draft_m : -depth(k))));
     }
   }
   for (int k = 0; k < n_vertical; ++k) {
@@ -122,7 +132,7 @@ double WigleyHalfBreadth(const WigleyForm& f, double xi, double zeta) {
   const double xi2 = xi * xi, ze2 = zeta * zeta;
   return 0.5 * f.beam_m *
          ((1 - ze2) * (1 - xi2) * (1 + f.c1 * xi2 + f.c2 * xi2 * xi2) +
-          f.c3 * ze2 * (1 - std::pow(ze2, 4)) * std::pow(1 - xi2, 4));
+          f.c3 * ze2 * (1 - dmath::IntPow(ze2, 4)) * dmath::IntPow(1 - xi2, 4));
 }
 
 Mesh MakeWigley(const WigleyForm& f, int n_length, int n_depth) {

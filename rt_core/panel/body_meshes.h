@@ -16,8 +16,10 @@ Mesh MakeHemisphere(double radius_m, int n_azimuth, int n_polar);
 Mesh MakeBox(double length_m, double beam_m, double draft_m, int nx, int ny, int nz);
 
 // Truncated vertical circular cylinder: side n_azimuth x n_vertical, flat bottom n_bottom_radial rings (the centre
-// ring is triangles).
-Mesh MakeVerticalCylinder(double radius_m, double draft_m, int n_azimuth, int n_vertical, int n_bottom_radial);
+// ring is triangles). vertical_growth > 1 grades the side panels geometrically from the waterline down (each panel
+// that much taller than the one above: a deep cylinder resolved where the wave's e^{kz} is).
+Mesh MakeVerticalCylinder(double radius_m, double draft_m, int n_azimuth, int n_vertical, int n_bottom_radial,
+                          double vertical_growth = 1.0);
 
 // Modified Wigley hull: y = (B/2) [(1 - zeta^2)(1 - xi^2)(1 + c1 xi^2 + c2 xi^4) + c3 zeta^2 (1 - zeta^8)(1 - xi^2)^4],
 // xi = 2x/L, zeta = z/T (panel_method_reference.md 1c). c = (0,0,0) is the classical Wigley, (0.2,0,1) Wigley I.

@@ -1,5 +1,6 @@
 #include "rt_core/panel/bvp.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -84,11 +85,19 @@ std::expected<BoundarySystem, std::string> BoundarySystem::Build(const Mesh& bod
   AssembleBoundaryMatrices(body, fs, options.far_ratio, options.assembly_threads, a, s.r_, progress);
   s.timings_.assembly_s = Seconds(t0);
   if (progress) progress("LU factorisation", 0.0);
+  s.deterministic_ = options.deterministic;
+  s.threads_ = std::max(1, options.assembly_threads);
   t0 = std::chrono::steady_clock::now();
-  s.lu_.compute(a);
+  if (s.deterministic_) {
+    auto lu = detla::Factorize(std::move(a), s.threads_);
+    if (!lu) return std::unexpected("the boundary matrix is singular (degenerate panels?): " + lu.error());
+    s.det_lu_ = std::move(*lu);
+  } else {
+    s.lu_.compute(a);
+  }
   s.timings_.factor_s = Seconds(t0);
   // A singular or badly posed system shows as a vanishing pivot.
-  const auto& m = s.lu_.matrixLU();
+  const Eigen::MatrixXd& m = s.deterministic_ ? s.det_lu_.lu : s.lu_.matrixLU();
   double min_pivot = std::abs(m(0, 0)), max_pivot = min_pivot;
   for (int i = 1; i < m.rows(); ++i) {
     min_pivot = std::min(min_pivot, std::abs(m(i, i)));
@@ -106,7 +115,12 @@ void BoundarySystem::FormOperator(const ProgressFn& progress) {
   if (mode_ == SolveMode::kOperator) return;
   if (progress) progress("solution operator", 0.0);
   const auto t0 = std::chrono::steady_clock::now();
-  op_ = lu_.solve(r_);
+  if (deterministic_) {
+    op_ = std::move(r_);
+    detla::Solve(det_lu_, op_, threads_);
+  } else {
+    op_ = lu_.solve(r_);
+  }
   timings_.operator_s = Seconds(t0);
   r_.resize(0, 0);  // R is folded into the operator; the LU factors stay for lu() (tests, diagnostics)
   mode_ = SolveMode::kOperator;
@@ -114,11 +128,19 @@ void BoundarySystem::FormOperator(const ProgressFn& progress) {
 }
 
 std::size_t BoundarySystem::memory_bytes() const {
-  return sizeof(double) * static_cast<std::size_t>(r_.size() + lu_.matrixLU().size() + op_.size() + work_.size());
+  return sizeof(double) * static_cast<std::size_t>(r_.size() + lu_.matrixLU().size() + det_lu_.lu.size() +
+                                                    op_.size() + work_.size());
 }
 
 void BoundarySystem::Substitute(const Eigen::Ref<const Eigen::MatrixXd>& w, Eigen::Ref<Eigen::MatrixXd> x) const {
   // x = U^-1 L^-1 P w, in place in x (no temporaries: solveInPlace on the preallocated block)
+  if (deterministic_) {
+    x = w;
+    // detla's unblocked path (no workspace) for up to kSmallRhs columns; the bits do not depend on the grouping
+    for (Eigen::Index c = 0; c < x.cols(); c += detla::kSmallRhs)
+      detla::Solve(det_lu_, x.middleCols(c, std::min<Eigen::Index>(detla::kSmallRhs, x.cols() - c)), 1);
+    return;
+  }
   x = lu_.permutationP() * w;
   lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(x);
   lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(x);
@@ -127,6 +149,10 @@ void BoundarySystem::Substitute(const Eigen::Ref<const Eigen::MatrixXd>& w, Eige
 void BoundarySystem::SolveStep(const Eigen::Ref<const Eigen::VectorXd>& k1, const Eigen::Ref<const Eigen::VectorXd>& k2,
                                Eigen::Ref<Eigen::VectorXd> x1, Eigen::Ref<Eigen::VectorXd> x2_body) {
   if (mode_ == SolveMode::kOperator) {
+    if (deterministic_) {
+      detla::GemvPair(op_, k1, x1, k2, x2_body);  // one pass over the operator
+      return;
+    }
     x1.noalias() = op_ * k1;
     x2_body.noalias() = op_.topRows(n_body_) * k2;
     return;
@@ -134,8 +160,12 @@ void BoundarySystem::SolveStep(const Eigen::Ref<const Eigen::VectorXd>& k1, cons
   auto k = work_.leftCols(2);
   k.col(0) = k1;
   k.col(1) = k2;
-  auto w = work_.rightCols(2);  // max_rhs >= 4 in this mode: see Build
-  w.noalias() = r_ * k;
+  auto w = work_.rightCols(2);  // the workspace has at least 6 columns: see Build
+  if (deterministic_) {
+    detla::GemvPair(r_, k1, w.col(0), k2, w.col(1));
+  } else {
+    w.noalias() = r_ * k;
+  }
   Substitute(w, k);
   x1 = k.col(0);
   x2_body = k.col(1).head(n_body_);
@@ -148,11 +178,19 @@ void BoundarySystem::Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen
       known.data() == unknown.data())
     std::abort();
   if (mode_ == SolveMode::kOperator) {
-    unknown.noalias() = op_ * known;
+    if (deterministic_) {
+      for (Eigen::Index c = 0; c < m; ++c) detla::Gemv(op_, known.col(c), unknown.col(c));
+    } else {
+      unknown.noalias() = op_ * known;
+    }
     return;
   }
   auto w = work_.leftCols(m);
-  w.noalias() = r_ * known;
+  if (deterministic_) {
+    for (Eigen::Index c = 0; c < m; ++c) detla::Gemv(r_, known.col(c), w.col(c));
+  } else {
+    w.noalias() = r_ * known;
+  }
   Substitute(w, unknown);
 }
 

@@ -13,6 +13,12 @@
 //  * kLu:       x = A^-1 (R k): one matrix product with R and one LU forward/back substitution per step.
 //  * kOperator: x = (A^-1 R) k with A^-1 R formed once from the LU: one matrix product per step, half the memory
 //               traffic of kLu (the step is memory-bound: it streams N^2 doubles once).
+//
+// Deterministic mode (BoundarySystemOptions::deterministic): the factorisation, A^-1 R, the substitutions and the
+// step's products go through detla (det_linalg.h) instead of Eigen on OpenBLAS, whose kernels depend on the CPU
+// (OPENBLAS_CORETYPE): the same bits on every x86-64 for the same meshes (the assembly's transcendentals are
+// dmath's in both modes). Slower to build (bench/bench_panel gives the factors); a step streams no more than the
+// OpenBLAS path's (one fused pass, see SolveStep), on one thread.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +27,7 @@
 #include <functional>
 #include <string>
 
+#include "rt_core/panel/det_linalg.h"
 #include "rt_core/panel/mesh.h"
 
 namespace shipsim::panel {
@@ -32,6 +39,7 @@ struct BoundarySystemOptions {
   SolveMode mode = SolveMode::kOperator;
   int assembly_threads = 2;
   int max_rhs = 8;               // columns of the preallocated workspace (Solve accepts up to this many)
+  bool deterministic = false;    // detla instead of OpenBLAS/LAPACKE: CPU-independent bits (see above)
 };
 
 // Progress of a long build: (stage, fraction 0..1), called on the thread that called Build.
@@ -52,35 +60,43 @@ class BoundarySystem {
   int n_fs() const { return n_fs_; }
   int size() const { return n_body_ + n_fs_; }
   SolveMode mode() const { return mode_; }
+  bool deterministic() const { return deterministic_; }
   const Timings& timings() const { return timings_; }
   std::size_t memory_bytes() const;
 
   // known: size() x m (m <= max(max_rhs, 6)) = [phin_body; phi_fs]; unknown (same shape, not the same storage)
-  // receives [phi_body; phi_z_fs]. No allocation: the products go to BLAS on preallocated storage. A shape or
-  // aliasing violation aborts (it would corrupt memory otherwise; it is a programming error, not input).
+  // receives [phi_body; phi_z_fs]. No allocation: the products go to BLAS (to detla, one column at a time, when
+  // deterministic(); column j then has the bits SolveStep gives x1 for the same k1) on preallocated storage. A
+  // shape or aliasing violation aborts (it would corrupt memory otherwise; it is a programming error, not input).
   void Solve(const Eigen::Ref<const Eigen::MatrixXd>& known, Eigen::Ref<Eigen::MatrixXd> unknown);
 
   // The time step's pair: x1 = A^-1 R k1 in full, and of x2 = A^-1 R k2 only the body rows (the pressure needs
   // phi_t on the body, not its normal derivative on the free surface). In kOperator mode that is one matrix-vector
   // product with the operator and one with its body rows: N^2 (1 + n_body / N) doubles streamed, each through
   // BLAS gemv (on this machine gemv streams at about twice the rate of a two-column gemm, bench/bench_panel).
+  // deterministic(): both in one pass over the operator (detla::GemvPair, one thread), N^2 doubles streamed.
   void SolveStep(const Eigen::Ref<const Eigen::VectorXd>& k1, const Eigen::Ref<const Eigen::VectorXd>& k2,
                  Eigen::Ref<Eigen::VectorXd> x1, Eigen::Ref<Eigen::VectorXd> x2_body);
 
   // kLu -> kOperator: forms A^-1 R from the factors and drops R (Build does this for kOperator).
   void FormOperator(const ProgressFn& progress = {});
 
-  // The assembled matrices (for tests and the benchmark).
+  // The assembled matrices (for tests and the benchmark). lu() is empty when deterministic(), det_lu() otherwise.
   const Eigen::MatrixXd& rhs_matrix() const { return r_; }
   const Eigen::PartialPivLU<Eigen::MatrixXd>& lu() const { return lu_; }
+  const detla::Lu& det_lu() const { return det_lu_; }
+  const Eigen::MatrixXd& solution_operator() const { return op_; }  // A^-1 R (kOperator), else empty
 
  private:
   void Substitute(const Eigen::Ref<const Eigen::MatrixXd>& w, Eigen::Ref<Eigen::MatrixXd> x) const;  // kLu
 
   int n_body_ = 0, n_fs_ = 0;
   SolveMode mode_ = SolveMode::kOperator;
+  bool deterministic_ = false;
+  int threads_ = 2;
   Eigen::MatrixXd r_;          // R (kLu) ; emptied in kOperator mode after forming op_
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  detla::Lu det_lu_;           // instead of lu_ when deterministic_
   Eigen::MatrixXd op_;         // A^-1 R (kOperator)
   Eigen::MatrixXd work_;       // size() x max_rhs
   Timings timings_;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rt_core/det_math.h"
 #include "rt_core/panel/mesh_internal.h"
 
 namespace shipsim::panel {
@@ -110,9 +111,11 @@ Mesh MakeFreeSurface(const Mesh& body, const FreeSurfaceSpec& spec) {
   std::vector<Vector2d> outer(nc), outer_n(nc);
   for (int j = 0; j < nc; ++j) {
     const Vector2d r = wl[j] - centre;
-    const double th = std::atan2(r.y() / half.y(), r.x() / half.x());
-    outer[j] = centre + Vector2d(ea * std::cos(th), eb * std::sin(th));
-    outer_n[j] = Vector2d(std::cos(th) / ea, std::sin(th) / eb).normalized();
+    const double th = dmath::Atan2(r.y() / half.y(), r.x() / half.x());
+    double sn, cs;
+    dmath::SinCos(th, &sn, &cs);
+    outer[j] = centre + Vector2d(ea * cs, eb * sn);
+    outer_n[j] = Vector2d(cs / ea, sn / eb).normalized();
   }
   const double h0 = std::min(perimeter / nc, spec.max_panel_m);
   // Two tries: columns that leave the waterline at right angles (Hermite curves), else straight lines.

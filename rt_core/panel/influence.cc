@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "rt_core/det_math.h"
+
 namespace shipsim::panel {
 namespace {
 
@@ -14,7 +16,7 @@ double TriangleSolidAngle(const Eigen::Vector3d& x, const Eigen::Vector3d& a, co
   const double num = r1.dot(r2.cross(r3));
   const double den = l1 * l2 * l3 + r1.dot(r2) * l3 + r1.dot(r3) * l2 + r2.dot(r3) * l1;
   // num = -2 A h for x at height h on the normal side: the solid angle is -2 atan2(num, den)
-  return -2.0 * std::atan2(num, den);
+  return -2.0 * dmath::Atan2(num, den);
 }
 
 }  // namespace
@@ -49,7 +51,7 @@ Influence PanelInfluenceExact(const Mesh& mesh, const Panel& panel, const Eigen:
     const double d = (a - xp).dot(m);            // > 0 when the projection is on the panel's side of the edge
     if (std::abs(d) <= tiny) continue;           // on the edge line: the term vanishes
     const double ra = (x - a).norm(), rb = (x - b).norm();
-    s += d * std::log((ra + rb + l) / (ra + rb - l));
+    s += d * dmath::Log((ra + rb + l) / (ra + rb - l));
   }
   out.source = s - h * out.dipole;
   return out;

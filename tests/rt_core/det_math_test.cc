@@ -1,4 +1,4 @@
-// rt_core/det_math.h: accuracy against the x87 long-double functions (64-bit significand, a reference 2^11 times
+// rt_core/det_math.h: accuracy against the x87 long-double functions (and, for Log, against glibc's) (64-bit significand, a reference 2^11 times
 // finer than the double results), IEEE special values, and a pinned checksum of the output bits.
 // Whether trajectories are independent of glibc's CPU dispatch is checked end to end by
 // tests/tools/det_math_dispatch_test.sh, which reruns scenarios with glibc's FMA/AVX2 variants switched off.
@@ -164,6 +164,38 @@ TEST(DetMathTest, Atan2WithinTwoAndAHalfUlpInEveryQuadrant) {
   EXPECT_LE(d.err, 2.0) << "worst at v = " << d.at;
 }
 
+TEST(DetMathTest, LogWithinOneUlpAndNoFurtherThanOneUlpFromGlibc) {
+  // the panel integrals' log((ra + rb + l) / (ra + rb - l)) sees arguments from just above 1 (far panels) to
+  // large (a collocation point near an edge); the whole double range, the subnormals, and the doubles next to 1
+  Worst w, g;
+  auto check = [&](double x) {
+    const double got = Log(x);
+    w.Add(UlpError(got, logl(static_cast<long double>(x))), x);
+    // glibc's log is correctly rounded in practice: the two differ by at most one ulp of the result
+    const double want = std::log(x);
+    const double ulp = std::nextafter(std::fabs(want), kInf) - std::fabs(want);
+    g.Add(want == 0 ? std::fabs(got) : std::fabs(got - want) / ulp, x);
+  };
+  for (const auto& [lo, hi] : {std::pair{0.5, 2.0}, {1.0, 1.001}, {0.999, 1.0}, {1.0, 1e3}, {1e-300, 1e-290},
+                               {1e290, 1.7e308}, {5e-324, 2.2e-308}}) {
+    Sweep(lo, hi, 200000, check);
+  }
+  double x = 1.0;
+  for (int i = 0; i < 2000; ++i) x = std::nextafter(x, 0.0);
+  for (int i = 0; i < 4000; ++i, x = std::nextafter(x, kInf)) check(x);
+  std::printf("log: worst %.3f ulp against logl at %.17g; worst %.3f ulp from glibc at %.17g\n", w.err, w.at, g.err,
+              g.at);
+  EXPECT_LE(w.err, 1.0) << "worst at " << w.at;
+  EXPECT_LE(g.err, 1.0) << "worst at " << g.at;
+  // exact where the logarithm is: log 1 = +0, and powers of two are k ln 2 rounded once
+  EXPECT_EQ(std::bit_cast<uint64_t>(Log(1.0)), std::bit_cast<uint64_t>(0.0));
+  for (int k : {-1074, -1022, -1, 1, 2, 10, 1023}) EXPECT_EQ(Log(std::ldexp(1.0, k)), std::log(std::ldexp(1.0, k))) << k;
+  EXPECT_EQ(Log(0.0), -kInf);
+  EXPECT_EQ(Log(-0.0), -kInf);
+  EXPECT_EQ(Log(kInf), kInf);
+  EXPECT_TRUE(std::isnan(Log(-1.0)) && std::isnan(Log(-kInf)) && std::isnan(Log(kNan)));
+}
+
 TEST(DetMathTest, SpecialValuesAsAnnexF) {
   EXPECT_TRUE(std::isnan(Sin(kNan)) && std::isnan(Sin(kInf)) && std::isnan(Cos(-kInf)) && std::isnan(Cos(kNan)) &&
               std::isnan(Exp(kNan)));
@@ -238,6 +270,15 @@ TEST(DetMathTest, OutputBitsArePinned) {
     mix(Sin(x * 2.5e4)), mix(Cos(x * 2.5e7)), mix(Exp(x * 17.7)), mix(Atan2(x * 1e-3, 1.0 + x * x));
   });
   EXPECT_EQ(h, 0xfdcdad9a71920d67ull) << std::hex << "checksum 0x" << h;
+}
+
+TEST(DetMathTest, LogOutputBitsArePinned) {  // as OutputBitsArePinned: a change changes every panel matrix
+  uint64_t h = 0xcbf29ce484222325ull;
+  Sweep(1e-3, 1e3, 20000, [&](double x) {
+    const uint64_t b = std::bit_cast<uint64_t>(Log(x)) ^ (std::bit_cast<uint64_t>(Log(1.0 + x * 1e-9)) << 1);
+    for (int i = 0; i < 8; ++i) h = (h ^ ((b >> (8 * i)) & 0xff)) * 0x100000001b3ull;
+  });
+  EXPECT_EQ(h, 0x6e7647771b4c006cull) << std::hex << "checksum 0x" << h;
 }
 
 }  // namespace
