@@ -24,3 +24,12 @@ target_link_libraries(dds_latency_probe PRIVATE shipsim_bridge)
 # measured in the same run (docs/seakeeping.md, "Benchmark"). Not a test.
 add_executable(bench_panel bench_panel.cc)
 target_link_libraries(bench_panel PRIVATE shipsim_panel)
+
+# The S-175's mean drift at one frequency and heading: set-up, stepping to periodic, analysis, beside the LU and
+# product floors of the same N (docs/seakeeping.md, "Benchmark: the drift at one frequency"). Not a test.
+add_executable(bench_drift bench_drift.cc)
+target_link_libraries(bench_drift PRIVATE shipsim_panel shipsim_config)
+target_compile_definitions(bench_drift PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The drift's convergence table on the exact cylinder (docs/seakeeping.md, "Convergence of the drift"). Not a test.
+add_executable(drift_convergence drift_convergence.cc)
+target_link_libraries(drift_convergence PRIVATE shipsim_panel)

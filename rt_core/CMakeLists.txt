@@ -38,6 +38,9 @@ add_library(shipsim_panel
   panel/analytic_hydrostatics.cc
   panel/body_meshes.cc
   panel/bvp.cc
+  panel/det_linalg.cc
+  panel/drift.cc
+  panel/far_field.cc
   panel/free_decay.cc
   panel/free_surface_mesh.cc
   panel/hull_mesh.cc
@@ -48,7 +51,9 @@ add_library(shipsim_panel
   panel/mesh_types.cc
   panel/radiation.cc
   panel/spline_gradient.cc
+  panel/surface_gradient.cc
   panel/time_domain.cc
+  panel/wave_response.cc
 )
 add_library(shipsim::panel ALIAS shipsim_panel)
 target_link_libraries(shipsim_panel PUBLIC shipsim_rt_core shipsim_eigen_blas SuiteSparse::SuiteSparse)

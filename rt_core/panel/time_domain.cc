@@ -1,5 +1,7 @@
 #include "rt_core/panel/time_domain.h"
 
+#include "rt_core/det_math.h"
+
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
@@ -16,7 +18,9 @@ std::array<double, 3> Ramp::Eval(double t) const {
   if (duration_s <= 0 || t >= duration_s) return {1.0, 0.0, 0.0};
   if (t <= 0) return {0.0, 0.0, 0.0};
   const double a = kPi / duration_s;
-  return {0.5 * (1.0 - std::cos(a * t)), 0.5 * a * std::sin(a * t), 0.5 * a * a * std::cos(a * t)};
+  double sn = 0, cs = 0;
+  dmath::SinCos(a * t, &sn, &cs);
+  return {0.5 * (1.0 - cs), 0.5 * a * sn, 0.5 * a * a * cs};
 }
 
 namespace {
@@ -113,13 +117,14 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
   Eigen::MatrixXd known = Eigen::MatrixXd::Zero(n, 6), psi(n, 6);
   known.topRows(s.nb_) = s.normals_.transpose();
   s.system_.Solve(known, psi);
-  s.a_inf_ = -o.rho_kgpm3 * s.normals_area_ * psi.topRows(s.nb_);
+  s.psi_body_ = psi.topRows(s.nb_);
+  for (int k = 0; k < 6; ++k) s.a_inf_.col(k) = -o.rho_kgpm3 * s.Integrate(s.psi_body_.col(k));
 
   // Stability: power iteration on the free-surface Dirichlet-to-Neumann map K (phi_fs -> phi_z, body held).
   if (s.nf_ > 0) {
     Eigen::MatrixXd k(n, 1), out(n, 1);
     k.setZero();
-    for (int i = 0; i < s.nf_; ++i) k(s.nb_ + i) = 1.0 + 0.5 * std::sin(12.9898 * i);  // deterministic start
+    for (int i = 0; i < s.nf_; ++i) k(s.nb_ + i) = 1.0 + 0.5 * dmath::Sin(12.9898 * i);  // deterministic start
     // Converged when the Rayleigh quotient moved by <= 0.1 % over the last 10 iterations. Clustered top
     // eigenvalues (a fine O-grid has many nearly equal short waves) converge slowly in the vector but fast in the
     // value; after 400 iterations the estimate is taken with a further 5 % margin and reported as unconverged.
@@ -221,7 +226,8 @@ void RankineTimeDomain::Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6
   if (kind_ != MotionKind::kPrescribed) return;
   const auto [r, r1, r2] = Ramp{prescribed_.ramp_s}.Eval(t);
   const double w = prescribed_.omega_radps, a = prescribed_.amplitude;
-  const double s = std::sin(w * t), c = std::cos(w * t);
+  double s = 0, c = 0;
+  dmath::SinCos(w * t, &s, &c);
   const int j = prescribed_.mode;
   xi(j) = a * r * s;
   xi_dot(j) = a * (r1 * s + r * w * c);
@@ -266,15 +272,32 @@ void RankineTimeDomain::IncidentOnBody(double t) {
   }
 }
 
+// The 6 x n_body products of the step as plain loops summed in panel order: through Eigen they would go to BLAS
+// gemv (EIGEN_USE_BLAS), whose kernel, and so the last bits, depend on the CPU.
+void RankineTimeDomain::NormalComponent(const Vector6d& v, Eigen::Ref<Eigen::VectorXd> out) const {
+  for (int i = 0; i < nb_; ++i) {
+    double a = 0;
+    for (int j = 0; j < 6; ++j) a += normals_(j, i) * v(j);
+    out(i) = a;
+  }
+}
+
+Vector6d RankineTimeDomain::Integrate(const Eigen::Ref<const Eigen::VectorXd>& f) const {
+  Vector6d sum = Vector6d::Zero();
+  for (int i = 0; i < nb_; ++i)
+    for (int j = 0; j < 6; ++j) sum(j) += normals_area_(j, i) * f(i);
+  return sum;
+}
+
 void RankineTimeDomain::SolveAndForces() {
   IncidentOnBody(t_);
   // k1: phi (body Neumann, free-surface Dirichlet); k2: phi_t (free motion: without the A_inf part)
   auto k1 = known_.col(0), k2 = known_.col(1);
-  k1.head(nb_).noalias() = normals_.transpose() * xi_dot_;
+  NormalComponent(xi_dot_, k1.head(nb_));
   k1.head(nb_) -= dphiI_dn_;
   k1.tail(nf_) = phi_fs_;
   if (kind_ == MotionKind::kPrescribed) {
-    k2.head(nb_).noalias() = normals_.transpose() * xi_ddot_;
+    NormalComponent(xi_ddot_, k2.head(nb_));
     k2.head(nb_) -= dphiIt_dn_;
   } else {
     k2.head(nb_) = -dphiIt_dn_;
@@ -284,8 +307,8 @@ void RankineTimeDomain::SolveAndForces() {
   system_.SolveStep(k1, k2, x1, phit_body_);
   phi_body_ = x1.head(nb_);
   phiz_fs_ = x1.tail(nf_);
-  f_dist_.noalias() = o_.rho_kgpm3 * normals_area_ * phit_body_;
-  f_fk_.noalias() = o_.rho_kgpm3 * normals_area_ * phiIt_body_;
+  f_dist_ = o_.rho_kgpm3 * Integrate(phit_body_);
+  f_fk_ = o_.rho_kgpm3 * Integrate(phiIt_body_);
   if (kind_ == MotionKind::kFree) {
     f_rest_.noalias() = -free_.restoring * xi_;
     Vector6d rhs = f_dist_ + f_fk_ + f_rest_ - free_.extra_damping * xi_dot_;

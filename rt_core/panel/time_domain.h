@@ -135,6 +135,19 @@ class RankineTimeDomain {
   const Eigen::VectorXd& body_phi_t() const { return phit_body_; }
   const Matrix6Xd& generalised_normals() const { return normals_; }
   BoundarySystem& system() { return system_; }
+  const BoundarySystem& system() const { return system_; }
+  const TimeDomainOptions& options() const { return o_; }
+  const AiryWave& incident_wave() const { return wave_; }
+  bool free_motion() const { return kind_ == MotionKind::kFree; }
+  // The infinite-frequency potentials psi_j on the body (n_body x 6: dpsi_j/dn = n_j, psi_j = 0 on z = 0). With free
+  // motion the disturbance's total phi_t on the body is body_phi_t() + body_psi() * acceleration().
+  const Eigen::MatrixXd& body_psi() const { return psi_body_; }
+  // The disturbance's dphi/dn on the body at time_s() (the body condition: xi_dot . N - dphi_I/dn)
+  Eigen::Ref<const Eigen::VectorXd> body_dphi_dn() const { return known_.col(0).head(nb_); }
+  const Eigen::VectorXd& incident_dphi_dn() const { return dphiI_dn_; }
+  const Eigen::VectorXd& incident_dphit_dn() const { return dphiIt_dn_; }
+  // The incident wave's ramp factor r(t) and its derivatives at t (IncidentOnBody uses them).
+  std::array<double, 3> incident_ramp(double t) const { return Ramp{wave_.ramp_s}.Eval(t); }
 
   // Incident wave at a point (for tests and output): elevation, potential and its time derivative and gradient.
   double IncidentElevation(const Eigen::Vector3d& x, double t) const;
@@ -144,6 +157,8 @@ class RankineTimeDomain {
   void Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6d& xi_ddot) const;
   void IncidentOnBody(double t);  // fills dphiI_dn_, dphiIt_dn_, phiIt_body_
   void SolveAndForces();
+  void NormalComponent(const Vector6d& v, Eigen::Ref<Eigen::VectorXd> out) const;  // out_i = N_i . v
+  Vector6d Integrate(const Eigen::Ref<const Eigen::VectorXd>& f) const;                           // sum_i N_i A_i f_i
 
   TimeDomainOptions o_;
   BoundarySystem system_;
@@ -156,6 +171,7 @@ class RankineTimeDomain {
   Matrix6Xd normals_;                // 6 x nb generalised normals
   Matrix6Xd normals_area_;           // 6 x nb, times panel area
   Matrix6d a_inf_ = Matrix6d::Zero();
+  Eigen::MatrixXd psi_body_;         // nb x 6
   StabilityReport stability_;
 
   AiryWave wave_;

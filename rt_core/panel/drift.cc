@@ -1,0 +1,200 @@
+#include "rt_core/panel/drift.h"
+
+#include "rt_core/waves.h"
+
+namespace shipsim::panel {
+
+namespace {
+constexpr const char* kTermNames[DriftTerms::kCount] = {"waterline",      "hydrostatic_n2", "velocity_squared",
+                                                        "hydrostatic_n1", "pressure_n1",    "delta_grad",
+                                                        "displacement_2", "total"};
+
+// The paper's H (eq. 9): the second-order part of the body-to-earth rotation of a vector
+Eigen::Matrix3d SecondOrderRotation(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d h;
+  h << -(a(1) * a(1) + a(2) * a(2)), 0, 0,  //
+      2 * a(0) * a(1), -(a(0) * a(0) + a(2) * a(2)), 0,  //
+      2 * a(0) * a(2), 2 * a(1) * a(2), -(a(0) * a(0) + a(1) * a(1));
+  return 0.5 * h;
+}
+}  // namespace
+
+const char* DriftTerms::Name(int i) { return i >= 0 && i < kCount ? kTermNames[i] : "?"; }
+
+Vector6d& DriftTerms::operator[](int i) {
+  switch (i) {
+    case 0: return waterline;
+    case 1: return hydrostatic_n2;
+    case 2: return velocity_squared;
+    case 3: return hydrostatic_n1;
+    case 4: return pressure_n1;
+    case 5: return delta_grad;
+    case 6: return displacement_2;
+    default: return total;
+  }
+}
+
+const Vector6d& DriftTerms::operator[](int i) const { return const_cast<DriftTerms&>(*this)[i]; }
+
+void DriftTerms::SetZero() {
+  for (int i = 0; i < kCount; ++i) (*this)[i].setZero();
+}
+
+std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& body, const RankineTimeDomain& solver,
+                                                                    const DriftOptions& o) {
+  if (body.size() != solver.system().n_body())
+    return std::unexpected("drift: the body mesh has " + std::to_string(body.size()) +
+                           " panels, the solver was built for " + std::to_string(solver.system().n_body()));
+  auto grad = SurfaceGradient::Build(body, o.gradient);
+  if (!grad) return std::unexpected("drift: body surface gradient: " + grad.error());
+  auto wl = WaterlineOperator::Build(body, o.waterline_order);
+  if (!wl) return std::unexpected("drift: waterline: " + wl.error());
+  DriftIntegrator d;
+  d.gradient_ = std::move(*grad);
+  d.waterline_ = std::move(*wl);
+  const int nb = body.size();
+  const Eigen::Vector3d xr = solver.options().reference_point;
+  d.centroids_.resize(3, nb);
+  d.normals_.resize(3, nb);
+  d.area_.resize(nb);
+  d.gen_normals_.resize(6, nb);
+  for (int i = 0; i < nb; ++i) {
+    const Panel& p = body.panels[static_cast<std::size_t>(i)];
+    d.centroids_.col(i) = p.centroid;
+    d.normals_.col(i) = p.normal;
+    d.area_(i) = p.area_m2;
+    d.gen_normals_.col(i).head<3>() = p.normal;
+    d.gen_normals_.col(i).tail<3>() = (p.centroid - xr).cross(p.normal);
+  }
+  d.phit_d_.setZero(nb);
+  d.phit_total_.setZero(nb);
+  d.zeta_wl_.setZero(d.waterline_.size());
+  d.zeta_r_.setZero(d.waterline_.size());
+  d.grad_phi_.setZero(3, nb);
+  d.grad_phit_.setZero(3, nb);
+  return d;
+}
+
+void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out) {
+  out.SetZero();
+  const TimeDomainOptions& o = solver.options();
+  const double rho = o.rho_kgpm3, g = o.g_mps2, t = solver.time_s();
+  const Eigen::Vector3d xr = o.reference_point;
+  const int nb = static_cast<int>(area_.size());
+  const Vector6d& xi = solver.position();
+  const Vector6d& xi_ddot = solver.acceleration();
+  const Eigen::Vector3d xt = xi.head<3>(), alpha = xi.tail<3>();
+  const Eigen::Matrix3d h = SecondOrderRotation(alpha);
+
+  // the disturbance's phi_t on the body (free motion: with its A_inf part psi xi_ddot)
+  phit_d_ = solver.body_phi_t();
+  if (solver.free_motion()) {
+    const Eigen::MatrixXd& psi = solver.body_psi();
+    for (int i = 0; i < nb; ++i) {
+      double a = 0;
+      for (int j = 0; j < 6; ++j) a += psi(i, j) * xi_ddot(j);
+      phit_d_(i) += a;
+    }
+  }
+  // tangential gradients of the disturbance by the surface fit
+  gradient_.Tangential(solver.body_potential(), grad_phi_);
+  gradient_.Tangential(phit_d_, grad_phit_);
+
+  const AiryWave& aw = solver.incident_wave();
+  const bool incident = aw.active();
+  const waves::PlaneWave w = solver.IncidentPlaneWave();
+  const auto [r0, r1, r2] = solver.incident_ramp(t);
+  (void)r2;
+  const Eigen::Ref<const Eigen::VectorXd> dphi_dn = solver.body_dphi_dn();
+  const Eigen::VectorXd& dphiit_dn = solver.incident_dphit_dn();
+
+  for (int i = 0; i < nb; ++i) {
+    const Eigen::Vector3d x = centroids_.col(i), n = normals_.col(i);
+    const Eigen::Vector3d rel = x - xr;
+    // incident potential's time derivative and gradients (ramped as the solver ramps them)
+    Eigen::Vector3d gi = Eigen::Vector3d::Zero(), git = Eigen::Vector3d::Zero();
+    double phiit = 0;
+    if (incident) {
+      const waves::WavePoint p = waves::AtPoint(w, rho, g, x.x(), x.y(), -x.z(), t);
+      const Eigen::Vector3d v(p.vx_mps, p.vy_mps, p.w_up_mps), a(p.ax_mps2, p.ay_mps2, p.a_up_mps2);
+      gi = r0 * v;
+      git = r1 * v + r0 * a;
+      phiit = r1 * p.potential_m2ps + r0 * p.phi_t_m2ps2;
+    }
+    // generalised normal times xi_ddot: the total dPhi_t/dn; the disturbance's is that minus the incident's
+    const Vector6d gn = gen_normals_.col(i);
+    const double dphidt_dn = gn.dot(xi_ddot) - dphiit_dn(i);
+    const Eigen::Vector3d grad_phi = gi + grad_phi_.col(i) + n * dphi_dn(i);
+    const Eigen::Vector3d grad_phit = git + grad_phit_.col(i) + n * dphidt_dn;
+    const double phit = phiit + phit_d_(i);
+    phit_total_(i) = phit;
+    const double area = area_(i);
+    const Eigen::Vector3d delta = xt + alpha.cross(rel);
+    // first- and second-order changes of the generalised normal
+    Vector6d n1, n2;
+    n1.head<3>() = alpha.cross(n);
+    n1.tail<3>() = xt.cross(n) + alpha.cross(rel.cross(n));
+    n2.head<3>() = h * n;
+    n2.tail<3>() = h * rel.cross(n) + xt.cross(alpha.cross(n));
+    const double z_static = x.z();  // + Z0 = 0: the frame's origin is on the calm waterplane
+    out.velocity_squared += (0.5 * rho * grad_phi.squaredNorm() * area) * gn;
+    out.delta_grad += (rho * delta.dot(grad_phit) * area) * gn;
+    out.hydrostatic_n1 += (rho * g * delta.z() * area) * n1;
+    out.pressure_n1 += (rho * phit * area) * n1;
+    out.hydrostatic_n2 += (rho * g * z_static * area) * n2;
+    out.displacement_2 += (rho * g * (h * rel).z() * area) * gn;
+  }
+
+  // waterline: zeta = -Phi_t / g at z = 0, the disturbance's extrapolated from the body's top panels
+  waterline_.Extrapolate(phit_d_, zeta_wl_);
+  const std::vector<WaterlineEdge>& edges = waterline_.edges();
+  for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+    const WaterlineEdge& we = edges[static_cast<std::size_t>(e)];
+    double phiit = 0;
+    if (incident) {
+      const waves::WavePoint p = waves::AtPoint(w, rho, g, we.midpoint.x(), we.midpoint.y(), 0.0, t);
+      phiit = r1 * p.potential_m2ps + r0 * p.phi_t_m2ps2;
+    }
+    const double zeta = -(phiit + zeta_wl_(e)) / g;
+    const Eigen::Vector3d rel = we.midpoint - xr;
+    const double zr = zeta - (xt.z() + alpha.x() * rel.y() - alpha.y() * rel.x());
+    zeta_r_(e) = zr;
+    Vector6d nw;
+    nw.head<3>() = we.normal;
+    nw.tail<3>() = rel.cross(we.normal);
+    out.waterline += (-0.5 * rho * g * zr * zr * we.length_m) * nw;
+  }
+  out.total = out.waterline + out.hydrostatic_n2 + out.velocity_squared + out.hydrostatic_n1 + out.pressure_n1 +
+              out.delta_grad + out.displacement_2;
+}
+
+void DriftRunningMean::Resize(int window) {
+  window_ = window > 0 ? window : 1;
+  ring_.assign(static_cast<std::size_t>(window_), DriftTerms{});
+  count_ = head_ = 0;
+  sum_.SetZero();
+  mean_.SetZero();
+}
+
+void DriftRunningMean::Push(const DriftTerms& sample) {
+  if (ring_.empty()) return;
+  DriftTerms& slot = ring_[static_cast<std::size_t>(head_)];
+  const bool evict = count_ >= window_;
+  for (int i = 0; i < DriftTerms::kCount; ++i) {
+    if (evict) sum_[i] -= slot[i];
+    sum_[i] += sample[i];
+  }
+  slot = sample;
+  head_ = (head_ + 1) % window_;
+  if (count_ < window_) ++count_;
+  // every full turn of the ring the sum is recomputed from the samples, so that rounding cannot accumulate
+  if (head_ == 0 && count_ == window_) {
+    sum_.SetZero();
+    for (const DriftTerms& s : ring_)
+      for (int i = 0; i < DriftTerms::kCount; ++i) sum_[i] += s[i];
+  }
+  const double inv = 1.0 / count_;
+  for (int i = 0; i < DriftTerms::kCount; ++i) mean_[i] = sum_[i] * inv;
+}
+
+}  // namespace shipsim::panel

@@ -1,0 +1,108 @@
+// The mean (second-order) wave drift force by direct pressure integration: the source paper's eq. (9) (Seo & Kim,
+// IWWWFB 2011), evaluated each time step on the first-order time-domain solution of time_domain.h and averaged over
+// the encounter period with a running window.
+//
+// Terms, in the seakeeping frame (x fwd, y port, z up), about the solver's reference point x_r, with n the normal
+// OUT of the body (the code's; the paper's n points into the body, which flips the sign of every term as printed),
+// N = (n, (x - x_r) x n) the generalised normal, delta = xi_T + alpha x (x - x_r) the first-order displacement of a
+// body point, Phi the total first-order potential (incident + disturbance):
+//   waterline          -1/2 rho g oint_WL zeta_r^2 N dl,  zeta_r = zeta - (xi_3 + alpha_1 y - alpha_2 x)  (the
+//                      relative elevation; zeta = -Phi_t / g on z = 0, extrapolated from the body's top panels)
+//   hydrostatic_n2     rho g int_SB (z + Z0) N2 dS: the second-order normal in the static pressure; Z0 is the height
+//                      of the body frame's origin above the calm waterplane (undefined in the paper; shipsim's frame
+//                      has its origin on the waterplane, so Z0 = 0 and z + Z0 is the panel's depth coordinate)
+//   velocity_squared   1/2 rho int_SB |grad Phi|^2 N dS
+//   hydrostatic_n1     rho g int_SB (xi_3 + alpha_1 y - alpha_2 x) N1 dS
+//   pressure_n1        rho int_SB Phi_t N1 dS
+//   delta_grad         rho int_SB (delta . grad Phi_t) N dS
+// with N1 = (alpha x n, xi_T x n + alpha x ((x - x_r) x n)), N2 = (H n, H ((x - x_r) x n) + xi_T x (alpha x n)) and
+// the paper's H = 1/2 [-(a5^2+a6^2) 0 0; 2 a4 a5 -(a4^2+a6^2) 0; 2 a4 a6 2 a5 a6 -(a4^2+a5^2)].
+// Beside them, one term the paper does not list:
+//   displacement_2     rho g int_SB (H (x - x_r))_z N dS: the static pressure at the point's second-order vertical
+//                      displacement. Its horizontal part is rho g V (a4 a6, a5 a6): the mean of alpha x (alpha x
+//                      buoyancy), Pinkster's (1980) rotation term; it needs yaw together with roll or pitch.
+// total = the sum of all seven. At zero speed the U . grad parts of the paper's eq. (9) vanish; the forward-speed
+// terms (second derivatives of the basis flow and of phi) come with the forward-speed solver.
+//
+// Gradients: grad Phi = grad phi_I (exact) + the tangential gradient of phi_d on the body (surface_gradient.h) + n
+// (dphi_d/dn from the body boundary condition); the same for Phi_t, whose normal derivative is xi_ddot . N - dphi_I,t/dn.
+// Evaluate() allocates nothing, takes no locks and throws nothing (it can run on the worker with the time step).
+#pragma once
+
+#include <Eigen/Core>
+#include <expected>
+#include <string>
+#include <vector>
+
+#include "rt_core/panel/mesh.h"
+#include "rt_core/panel/surface_gradient.h"
+#include "rt_core/panel/time_domain.h"
+
+namespace shipsim::panel {
+
+struct DriftTerms {
+  Vector6d waterline = Vector6d::Zero();
+  Vector6d hydrostatic_n2 = Vector6d::Zero();
+  Vector6d velocity_squared = Vector6d::Zero();
+  Vector6d hydrostatic_n1 = Vector6d::Zero();
+  Vector6d pressure_n1 = Vector6d::Zero();
+  Vector6d delta_grad = Vector6d::Zero();
+  Vector6d displacement_2 = Vector6d::Zero();
+  Vector6d total = Vector6d::Zero();
+
+  static constexpr int kCount = 8;  // including total
+  static const char* Name(int i);   // "waterline", ..., "total"
+  Vector6d& operator[](int i);
+  const Vector6d& operator[](int i) const;
+  void SetZero();
+};
+
+struct DriftOptions {
+  int waterline_order = 2;  // extrapolation of Phi_t to the waterline: 1 linear, 2 quadratic (surface_gradient.h)
+  SurfaceGradientOptions gradient;
+};
+
+// The instantaneous second-order force of eq. (9) on a RankineTimeDomain's current state.
+class DriftIntegrator {
+ public:
+  // body: the mesh the solver was built on. Errors: the operators' (no closed waterline, ...).
+  static std::expected<DriftIntegrator, std::string> Create(const Mesh& body, const RankineTimeDomain& solver,
+                                                            const DriftOptions& o = {});
+  // out = the instantaneous terms (N, N m). No allocation.
+  void Evaluate(const RankineTimeDomain& solver, DriftTerms& out);
+
+  const WaterlineOperator& waterline() const { return waterline_; }
+  const SurfaceGradient& gradient() const { return gradient_; }
+  // the last Evaluate()'s relative wave elevation at the waterline edges (m) and total Phi_t on the body
+  const Eigen::VectorXd& relative_elevation() const { return zeta_r_; }
+
+ private:
+  SurfaceGradient gradient_;
+  WaterlineOperator waterline_;
+  Eigen::Matrix3Xd centroids_, normals_;  // 3 x nb
+  Eigen::VectorXd area_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> gen_normals_;
+  // workspace
+  Eigen::VectorXd phit_d_, phit_total_, zeta_wl_, zeta_r_;
+  Eigen::Matrix3Xd grad_phi_, grad_phit_;
+};
+
+// Running mean of DriftTerms over the last `window` samples (an encounter period of time steps, or several):
+// the mean of a periodic signal over a whole period, and a mean that follows a slowly changing heading and
+// frequency (the maneuvering case). Before `window` samples have arrived it holds the mean of those there are and
+// full() is false. Resize() allocates; Push() does not.
+class DriftRunningMean {
+ public:
+  void Resize(int window);  // clears
+  void Push(const DriftTerms& sample);
+  const DriftTerms& mean() const { return mean_; }
+  bool full() const { return count_ >= window_; }
+  int window() const { return window_; }
+
+ private:
+  int window_ = 0, count_ = 0, head_ = 0;
+  std::vector<DriftTerms> ring_;
+  DriftTerms sum_, mean_;
+};
+
+}  // namespace shipsim::panel

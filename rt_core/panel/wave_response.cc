@@ -1,0 +1,199 @@
+#include "rt_core/panel/wave_response.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "rt_core/det_math.h"
+#include "rt_core/waves.h"
+
+namespace shipsim::panel {
+namespace {
+constexpr double kPi = std::numbers::pi;
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+}  // namespace
+
+FreeSurfaceSpec WaveResponseFreeSurface(const WaveResponseSettings& s) {
+  const double k = waves::DeepWaterWavenumber(s.omega_radps, s.g_mps2);
+  const double lambda = 2.0 * kPi / k;
+  FreeSurfaceSpec fs;
+  fs.max_panel_m = lambda / s.panels_per_wavelength;
+  if (s.max_fs_panel_m > 0) fs.max_panel_m = std::min(fs.max_panel_m, s.max_fs_panel_m);
+  fs.outer_distance_m = std::max(s.domain_wavelengths * lambda, s.min_domain_m);
+  fs.beach_width_m = std::min(s.beach_wavelengths * lambda, 0.6 * fs.outer_distance_m);
+  fs.growth = s.growth;
+  return fs;
+}
+
+std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body, const WaveResponseSettings& s,
+                                                               const ProgressFn& progress) {
+  if (!(s.omega_radps > 0) || !std::isfinite(s.omega_radps)) return std::unexpected("wave frequency must be positive");
+  if (!(s.amplitude_m > 0) || !std::isfinite(s.amplitude_m)) return std::unexpected("wave amplitude must be positive");
+  if (s.steps_per_period < 8) return std::unexpected("steps per period must be at least 8");
+  if (s.analysis_periods < 1 || s.ramp_periods < 0 || s.ramp_periods + s.analysis_periods > s.periods)
+    return std::unexpected("periods (" + std::to_string(s.periods) + ") must cover the ramp (" +
+                           std::to_string(s.ramp_periods) + ") and the analysis window (" +
+                           std::to_string(s.analysis_periods) + ")");
+  if (s.drift_window_periods < 1) return std::unexpected("the drift window must be at least one period");
+  const auto t_setup = Clock::now();
+  WaveResponseResult res;
+  res.omega_radps = s.omega_radps;
+  res.k_1pm = waves::DeepWaterWavenumber(s.omega_radps, s.g_mps2);
+  res.wavelength_m = 2.0 * kPi / res.k_1pm;
+  res.period_s = 2.0 * kPi / s.omega_radps;
+  res.dt_s = res.period_s / s.steps_per_period;
+  res.fs_spec = WaveResponseFreeSurface(s);
+  Mesh fs;
+  try {
+    fs = MakeFreeSurface(body, res.fs_spec);
+  } catch (const std::exception& e) {
+    return std::unexpected(std::string("free surface: ") + e.what());
+  }
+  res.n_body = body.size();
+  res.n_fs = fs.size();
+  TimeDomainOptions o;
+  o.dt_s = res.dt_s;
+  o.rho_kgpm3 = s.rho_kgpm3;
+  o.g_mps2 = s.g_mps2;
+  o.reference_point = s.reference_point;
+  o.beach_nu_max_1ps = s.beach_strength * s.omega_radps;
+  auto system = BoundarySystem::Build(body, fs, s.system, progress);
+  if (!system) return std::unexpected(system.error());
+  res.timings = system->timings();
+  auto td = RankineTimeDomain::Create(body, fs, std::move(*system), o);
+  if (!td) return std::unexpected(td.error());
+  auto drift = DriftIntegrator::Create(body, *td, s.drift);
+  if (!drift) return std::unexpected(drift.error());
+
+  AiryWave wave;
+  wave.amplitude_m = s.amplitude_m;
+  wave.omega_radps = s.omega_radps;
+  wave.direction_rad = s.direction_rad;
+  wave.ramp_s = s.ramp_periods * res.period_s;
+  td->SetIncidentWave(wave);
+  if (s.free) {
+    if (auto st = td->SetFreeMotion(s.motion); !st) return std::unexpected(st.error());
+  }
+  res.ramp_s = wave.ramp_s;
+  res.setup_s = Seconds(t_setup);
+
+  const int spp = s.steps_per_period;
+  const long total = static_cast<long>(s.periods) * spp;
+  const long first = total - static_cast<long>(s.analysis_periods) * spp;
+  DriftRunningMean running;
+  running.Resize(s.drift_window_periods * spp);
+  res.drift_window_s = s.drift_window_periods * res.period_s;
+  DriftTerms inst, sum;
+  sum.SetZero();
+  Vector6d mc = Vector6d::Zero(), ms = Vector6d::Zero(), fc = Vector6d::Zero(), fsn = Vector6d::Zero();
+  Vector6d kc = Vector6d::Zero(), ks = Vector6d::Zero();
+  const int nf = fs.size();
+  Eigen::VectorXd pc = Eigen::VectorXd::Zero(nf), psn = Eigen::VectorXd::Zero(nf);
+  res.time_s.reserve(static_cast<std::size_t>(total));
+  res.drift_fx.reserve(static_cast<std::size_t>(total));
+  res.drift_fy.reserve(static_cast<std::size_t>(total));
+  res.drift_mz.reserve(static_cast<std::size_t>(total));
+  res.position.reserve(static_cast<std::size_t>(total));
+  const double inv_a2 = 1.0 / (s.amplitude_m * s.amplitude_m);
+  const auto t_step = Clock::now();
+  for (long k = 0; k < total; ++k) {
+    td->Step();
+    drift->Evaluate(*td, inst);
+    running.Push(inst);
+    const double t = td->time_s();
+    res.time_s.push_back(t);
+    res.drift_fx.push_back(running.mean().total(0) * inv_a2);
+    res.drift_fy.push_back(running.mean().total(1) * inv_a2);
+    res.drift_mz.push_back(running.mean().total(5) * inv_a2);
+    res.position.push_back(td->position());
+    if (k >= first) {
+      double sn = 0, c = 0;
+      dmath::SinCos(s.omega_radps * t, &sn, &c);
+      const Vector6d f = td->disturbance_force() + td->froude_krylov_force();
+      mc += c * td->position(), ms += sn * td->position();
+      fc += c * f, fsn += sn * f;
+      kc += c * td->froude_krylov_force(), ks += sn * td->froude_krylov_force();
+      for (int i = 0; i < DriftTerms::kCount; ++i) sum[i] += inst[i];
+      const Eigen::VectorXd& phi = td->fs_potential();
+      for (int i = 0; i < nf; ++i) {
+        pc(i) += c * phi(i);
+        psn(i) += sn * phi(i);
+      }
+    }
+    if (progress && (k % spp == 0 || k + 1 == total))
+      progress("time stepping", static_cast<double>(k + 1) / static_cast<double>(total));
+  }
+  res.stepping_s = Seconds(t_step);
+  res.analysis_start_s = first * res.dt_s;
+  // q(t) = Re(Q e^{-i w t}) = Re Q cos + Im Q sin
+  const double nsamp = static_cast<double>(total - first);
+  const double scale = 2.0 / nsamp / s.amplitude_m;
+  // motions: a least-squares fit of offset + drift rate + the harmonic over the window, since a free mode without
+  // restoring (surge, sway, yaw) keeps whatever mean velocity the start left it
+  Eigen::Matrix4d ata = Eigen::Matrix4d::Zero();
+  Eigen::Matrix<double, 4, 6> atb = Eigen::Matrix<double, 4, 6>::Zero();
+  for (long k = first; k < total; ++k) {
+    const double t = res.time_s[static_cast<std::size_t>(k)];
+    double sn = 0, c = 0;
+    dmath::SinCos(s.omega_radps * t, &sn, &c);
+    const double tc = (t - res.time_s[static_cast<std::size_t>(first)]) / res.period_s;
+    const Eigen::Vector4d row(1.0, tc, c, sn);
+    ata += row * row.transpose();
+    atb += row * res.position[static_cast<std::size_t>(k)].transpose();
+  }
+  const Eigen::Matrix<double, 4, 6> coef = ata.ldlt().solve(atb);
+  (void)mc, (void)ms;
+  for (int j = 0; j < 6; ++j) {
+    res.motion(j) = std::complex<double>(coef(2, j), coef(3, j)) / s.amplitude_m;
+    res.excitation(j) = std::complex<double>(fc(j), fsn(j)) * scale;
+    res.froude_krylov(j) = std::complex<double>(kc(j), ks(j)) * scale;
+  }
+  if (!s.free) res.motion.setZero();
+  for (int i = 0; i < DriftTerms::kCount; ++i) res.drift[i] = sum[i] * (inv_a2 / nsamp);
+
+  // far field: the total potential's complex amplitude on the free surface (incident: Phi_I = -i (g A / w) e^{i chi})
+  Eigen::VectorXcd phi_total(nf);
+  const waves::PlaneWave w = td->IncidentPlaneWave();
+  double sb = 0, cb = 0;
+  dmath::SinCos(w.to_rad, &sb, &cb);
+  for (int i = 0; i < nf; ++i) {
+    const Eigen::Vector3d& x = fs.panels[static_cast<std::size_t>(i)].centroid;
+    const double chi = w.k_1pm * (x.x() * cb + x.y() * sb) + w.phase_rad;
+    double sc = 0, cc = 0;
+    dmath::SinCos(chi, &sc, &cc);
+    const std::complex<double> inc =
+        std::complex<double>(0, -s.g_mps2 * s.amplitude_m / s.omega_radps) * std::complex<double>(cc, sc);
+    phi_total(i) = inc + std::complex<double>(pc(i), psn(i)) * (2.0 / nsamp);
+  }
+  // the waterline's own extent: the largest distance of a ring-0 vertex
+  double r_wl = 0;
+  for (int j = 0; j < fs.cols; ++j) {
+    const Eigen::Vector3d& v = fs.vertices[static_cast<std::size_t>(j)];
+    r_wl = std::max(r_wl, std::sqrt(v.x() * v.x() + v.y() * v.y()));
+  }
+  auto contour = [&](double wavelengths, FarFieldDrift& out) {
+    int ring = RingAtDistance(fs, r_wl + wavelengths * res.wavelength_m);
+    if (ring < 0) return false;
+    // in the clear water: the ring and its neighbours of the radial stencil (3 either side) not in the beach
+    while (ring > 0 && fs.panels[static_cast<std::size_t>(std::min(ring + 3, fs.rows - 1) * fs.cols)].beach_weight > 0)
+      --ring;
+    auto ff = MomentumFluxDrift(fs, phi_total, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.reference_point);
+    if (!ff) return false;
+    out = *ff;
+    out.fx_n *= inv_a2;
+    out.fy_n *= inv_a2;
+    out.mz_nm *= inv_a2;
+    return true;
+  };
+  if (!contour(s.far_field_wavelengths, res.far_field)) res.far_field.ring = -1;
+  for (double d : {0.5, 1.0, 1.5, 2.0, 2.5}) {
+    FarFieldDrift f;
+    if (contour(d, f) && (res.far_field_contours.empty() || res.far_field_contours.back().second.ring != f.ring))
+      res.far_field_contours.emplace_back(d, f);
+  }
+  return res;
+}
+
+}  // namespace shipsim::panel

@@ -1,0 +1,93 @@
+// A body in regular waves at zero speed in the time domain: the incident wave and the disturbance (diffraction, and
+// for a free body radiation) solved together, the body held fixed or floating freely in 6 DOF, started with a
+// smooth ramp of the incident wave; once the response is periodic its first-order amplitudes (motions, exciting
+// force) are Fourier-analysed over whole periods and the mean drift force of eq. (9) (drift.h) is averaged over
+// the same window. The far-field drift from the momentum flux through a control surface (far_field.h) comes from the
+// same solution, as a check.
+//
+// Frame and conventions: the seakeeping frame (mesh_types.h), rotations and moments about the reference point;
+// the wave travels towards direction_rad (counter-clockwise from +x, pi = head seas), elevation
+// A cos(k (x cos b + y sin b) - omega t); complex amplitudes q(t) = Re(Q e^{-i omega t}) (Capytaine's convention,
+// rt_core/seakeeping/hydro_db.h), per metre of wave amplitude: motions m/m and rad/m, forces N/m; drift N/m^2 (per
+// A^2).
+#pragma once
+
+#include <Eigen/Core>
+#include <complex>
+#include <expected>
+#include <string>
+#include <vector>
+
+#include "rt_core/panel/bvp.h"
+#include "rt_core/panel/drift.h"
+#include "rt_core/panel/far_field.h"
+#include "rt_core/panel/free_surface_mesh.h"
+#include "rt_core/panel/mesh.h"
+#include "rt_core/panel/time_domain.h"
+
+namespace shipsim::panel {
+
+using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
+
+struct WaveResponseSettings {
+  double omega_radps = 1.0;          // wave frequency
+  double direction_rad = 3.14159265358979323846;  // travel towards, ccw from +x (pi: head seas)
+  double amplitude_m = 1.0;          // linear: results are per amplitude
+  double rho_kgpm3 = 1025.0, g_mps2 = 9.81;
+  Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();
+
+  // The body: held fixed (free == false) or free in the modes of `motion` (mass, restoring, extra linear damping
+  // (e.g. viscous roll) about the reference point).
+  bool free = false;
+  FreeMotion motion;
+
+  // Free surface sized to the wavelength (as radiation.h)
+  double panels_per_wavelength = 20;
+  double domain_wavelengths = 5.0;   // waterline to outer edge (beach included) ...
+  double min_domain_m = 0;           // ... and at least this
+  double beach_wavelengths = 2.0;
+  double beach_strength = 1.0;       // nu_max = this * omega
+  double growth = 1.15;
+  double max_fs_panel_m = 0;         // > 0: free-surface panels no larger than this (a ship's long waves)
+
+  // Time windows, in wave periods: ramp of the incident wave, total, and the last analysis_periods analysed
+  int steps_per_period = 40;
+  int periods = 14;
+  int ramp_periods = 3;
+  int analysis_periods = 5;
+  int drift_window_periods = 1;      // the running mean's window
+
+  // Far field: the control contour's distance from the waterline, in wavelengths (between the body and the beach)
+  double far_field_wavelengths = 1.5;
+
+  DriftOptions drift;
+  BoundarySystemOptions system;
+};
+
+struct WaveResponseResult {
+  double omega_radps = 0, k_1pm = 0, wavelength_m = 0, period_s = 0, dt_s = 0;
+  Vector6cd motion = Vector6cd::Zero();      // RAOs (free body), per A
+  Vector6cd excitation = Vector6cd::Zero();  // fixed body: the exciting force (Froude-Krylov + diffraction), per A
+  Vector6cd froude_krylov = Vector6cd::Zero();
+  DriftTerms drift;                          // mean over the analysis window, per A^2 (N/m^2, N m/m^2)
+  FarFieldDrift far_field;                   // per A^2, through the contour far_field_wavelengths out
+  // the same through contours 0.5, 1, 1.5, 2, 2.5 wavelengths out (those in the clear water): independence of the
+  // contour is the check that the free-surface solution carries the momentum flux
+  std::vector<std::pair<double, FarFieldDrift>> far_field_contours;
+  // the running mean (window drift_window_periods) of the total drift at each step: time, fx, fy, mz (per A^2)
+  std::vector<double> time_s, drift_fx, drift_fy, drift_mz;
+  std::vector<Vector6d> position;            // xi(t) (m, rad), for plots
+  double drift_window_s = 0, ramp_s = 0, analysis_start_s = 0;
+  int n_body = 0, n_fs = 0;
+  FreeSurfaceSpec fs_spec;
+  BoundarySystem::Timings timings;
+  double setup_s = 0, stepping_s = 0;
+};
+
+std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body, const WaveResponseSettings& s,
+                                                               const ProgressFn& progress = {});
+
+// The free surface RunWaveResponse builds for these settings.
+FreeSurfaceSpec WaveResponseFreeSurface(const WaveResponseSettings& s);
+
+}  // namespace shipsim::panel

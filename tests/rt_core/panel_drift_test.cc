@@ -1,0 +1,172 @@
+// Unit tests of the mean drift machinery (rt_core/panel/drift.h) on small meshes: the running mean over an encounter
+// period, the real-time rules of DriftIntegrator::Evaluate (no allocation; bit-identical repeats), terms that must
+// vanish, and RunWaveResponse's input errors. The validation against exact and peer values is
+// panel_drift_validation_test.cc (slow).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "rt_core/panel/drift.h"
+#include "rt_core/panel/free_decay.h"
+#include "rt_core/panel/mesh.h"
+#include "rt_core/panel/wave_response.h"
+#include "tests/rt_core/counting_allocator.h"
+
+namespace shipsim::panel {
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+DriftTerms Sample(double v) {
+  DriftTerms t;
+  t.SetZero();
+  for (int i = 0; i < DriftTerms::kCount; ++i) t[i].setConstant(v * (i + 1));
+  return t;
+}
+
+GTEST_TEST(DriftRunningMeanTest, MeanOverOnePeriodIsTheMeanOfTheSignal) {
+  // f = 2 + 3 cos(2 pi k / N): over a whole period its mean is 2; before the window is full, the mean of what came
+  DriftRunningMean m;
+  const int n = 40;
+  m.Resize(n);
+  double partial = 0;
+  for (int k = 0; k < 5 * n + 7; ++k) {
+    const double f = 2.0 + 3.0 * std::cos(2 * kPi * k / n);
+    m.Push(Sample(f));
+    if (k < n) {
+      partial += f;
+      EXPECT_FALSE(m.full() && k < n - 1);
+      EXPECT_NEAR(m.mean().waterline(0), partial / (k + 1), 1e-12);
+    } else {
+      EXPECT_TRUE(m.full());
+      EXPECT_NEAR(m.mean().waterline(0), 2.0, 1e-12) << k;
+      EXPECT_NEAR(m.mean().total(3), 2.0 * DriftTerms::kCount, 1e-11) << k;
+    }
+  }
+}
+
+GTEST_TEST(DriftRunningMeanTest, FollowsAChangingMean) {
+  DriftRunningMean m;
+  m.Resize(10);
+  for (int k = 0; k < 10; ++k) m.Push(Sample(1.0));
+  for (int k = 0; k < 10; ++k) m.Push(Sample(5.0));
+  EXPECT_NEAR(m.mean().waterline(0), 5.0, 1e-12);
+}
+
+GTEST_TEST(DriftTermsTest, NamesAndIndexing) {
+  DriftTerms t;
+  t.SetZero();
+  t[DriftTerms::kCount - 1](0) = 1;
+  EXPECT_EQ(t.total(0), 1);
+  EXPECT_STREQ(DriftTerms::Name(0), "waterline");
+  EXPECT_STREQ(DriftTerms::Name(DriftTerms::kCount - 1), "total");
+}
+
+struct Small {
+  Mesh body, fs;
+};
+
+Small SmallHemisphere() {
+  Small s;
+  s.body = MakeHemisphere(1.0, 16, 6);
+  FreeSurfaceSpec spec;
+  spec.outer_distance_m = 6;
+  spec.beach_width_m = 2.5;
+  spec.max_panel_m = 0.5;
+  s.fs = MakeFreeSurface(s.body, spec);
+  return s;
+}
+
+RankineTimeDomain MakeSolver(const Small& m, bool free) {
+  TimeDomainOptions o;
+  o.dt_s = 0.05;
+  o.beach_nu_max_1ps = 3.0;
+  auto sys = BoundarySystem::Build(m.body, m.fs);
+  EXPECT_TRUE(sys.has_value());
+  auto td = RankineTimeDomain::Create(m.body, m.fs, std::move(*sys), o);
+  EXPECT_TRUE(td.has_value()) << td.error();
+  AiryWave w;
+  w.amplitude_m = 0.1;
+  w.omega_radps = 3.0;
+  w.direction_rad = 0.7;
+  w.ramp_s = 1.0;
+  td->SetIncidentWave(w);
+  if (free) {
+    FreeMotion f;
+    const double mass = 1025.0 * 2.0 / 3.0 * kPi;
+    f.mass = RigidBodyMassMatrix(mass, Eigen::Vector3d(0, 0, -0.2), Eigen::Matrix3d::Identity() * 0.4 * mass);
+    f.restoring.setZero();
+    f.restoring(2, 2) = 1025.0 * 9.81 * kPi;
+    f.restoring(3, 3) = f.restoring(4, 4) = 0.2 * mass * 9.81;
+    f.free = {true, true, true, true, true, true};
+    EXPECT_TRUE(td->SetFreeMotion(f).has_value());
+  }
+  return std::move(*td);
+}
+
+GTEST_TEST(DriftIntegratorTest, EvaluateAllocatesNothingAndRepeatsBitForBit) {
+  const Small m = SmallHemisphere();
+  RankineTimeDomain td = MakeSolver(m, true);
+  auto d = DriftIntegrator::Create(m.body, td);
+  ASSERT_TRUE(d.has_value()) << d.error();
+  DriftTerms a, b;
+  for (int k = 0; k < 30; ++k) td.Step();
+  long allocations = 0;
+  {
+    testing::AllocationCounter counter;
+    d->Evaluate(td, a);
+    d->Evaluate(td, b);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  for (int i = 0; i < DriftTerms::kCount; ++i) {
+    EXPECT_EQ(a[i], b[i]) << DriftTerms::Name(i);
+    EXPECT_TRUE(a[i].allFinite()) << DriftTerms::Name(i);
+  }
+  // a free body in an oblique wave moves in every mode: every term is there
+  for (int i = 0; i < DriftTerms::kCount; ++i) EXPECT_GT(a[i].norm(), 0.0) << DriftTerms::Name(i);
+  // the total is the sum of the terms
+  Vector6d sum = Vector6d::Zero();
+  for (int i = 0; i < DriftTerms::kCount - 1; ++i) sum += a[i];
+  EXPECT_LT((sum - a.total).norm(), 1e-12 * a.total.norm() + 1e-300);
+}
+
+GTEST_TEST(DriftIntegratorTest, CalmWaterAtRestGivesNothing) {
+  const Small m = SmallHemisphere();
+  TimeDomainOptions o;
+  o.dt_s = 0.05;
+  auto sys = BoundarySystem::Build(m.body, m.fs);
+  ASSERT_TRUE(sys.has_value());
+  auto td = RankineTimeDomain::Create(m.body, m.fs, std::move(*sys), o);
+  ASSERT_TRUE(td.has_value());
+  auto d = DriftIntegrator::Create(m.body, *td);
+  ASSERT_TRUE(d.has_value());
+  for (int k = 0; k < 5; ++k) td->Step();
+  DriftTerms t;
+  d->Evaluate(*td, t);
+  for (int i = 0; i < DriftTerms::kCount; ++i) EXPECT_EQ(t[i].norm(), 0.0) << DriftTerms::Name(i);
+}
+
+GTEST_TEST(DriftIntegratorTest, RejectsAMeshOfAnotherSize) {
+  const Small m = SmallHemisphere();
+  RankineTimeDomain td = MakeSolver(m, false);
+  auto d = DriftIntegrator::Create(MakeHemisphere(1.0, 12, 4), td);
+  ASSERT_FALSE(d.has_value());
+  EXPECT_NE(d.error().find("panels"), std::string::npos) << d.error();
+}
+
+GTEST_TEST(WaveResponseTest, BadSettingsAreNamed) {
+  const Mesh body = MakeHemisphere(1.0, 16, 6);
+  WaveResponseSettings s;
+  s.omega_radps = -1;
+  EXPECT_NE(RunWaveResponse(body, s).error().find("frequency"), std::string::npos);
+  s.omega_radps = 3;
+  s.periods = 4;
+  EXPECT_NE(RunWaveResponse(body, s).error().find("periods"), std::string::npos);
+  s.periods = 14;
+  s.steps_per_period = 3;
+  EXPECT_NE(RunWaveResponse(body, s).error().find("steps per period"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shipsim::panel
