@@ -13,6 +13,7 @@ add_library(shipsim_tools_lib STATIC
   commands/instructor_command.cc
   commands/maneuver_command.cc
   commands/panel_command.cc
+  commands/panel_drift_command.cc
   commands/panel_radiation_command.cc
   commands/run_command.cc
   common/dds_common.cc

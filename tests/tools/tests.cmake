@@ -18,9 +18,18 @@ shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS s
 # plots (tools/output/plot): the same panels as SVG and PNG
 shipsim_test(tools_plot_output_test tools/plot_output_test.cc LIBS shipsim_tools_lib)
 add_test(NAME tools_panel_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+# `shipsim panel drift`: a coarse hemisphere at one ka, fixed and free (JSON keys, symmetry, signs), bad input
+add_test(NAME tools_panel_drift_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_drift_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_panel_drift_cli PROPERTIES TIMEOUT 300)
 # trajectories independent of glibc's CPU dispatch (rt_core/det_math.h): every scenario with FMA/AVX2 variants off
 add_test(NAME tools_det_math_dispatch COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/det_math_dispatch_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_det_math_dispatch PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# the panel solver's deterministic mode independent of glibc's and OpenBLAS's CPU dispatch (BoundarySystemOptions::
+# deterministic): a probe's hashes of the forces under hwcaps switched off and several OPENBLAS_CORETYPE kernels
+add_executable(panel_det_probe tools/panel_det_probe.cc)
+target_link_libraries(panel_det_probe PRIVATE shipsim_panel)
+add_test(NAME tools_panel_det_dispatch COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_det_dispatch_test.sh $<TARGET_FILE:panel_det_probe>)
+set_tests_properties(tools_panel_det_dispatch PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 # the S-175 turn in head waves beside the calm one (tools/run's job): drift keys, down-wave drift, the comparison
 # plot, the run trace's first-order motions
 add_test(NAME tools_waves_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/waves_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})

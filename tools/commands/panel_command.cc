@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tools/commands/panel_drift_command.h"
 #include "tools/commands/panel_radiation_command.h"
 #include "tools/commands/panel_mesh_command.h"
 
@@ -9,9 +10,10 @@ namespace shipsim::tools {
 
 CommandHandler AddPanelCommand(CLI::App* parent) {
   CLI::App* panel = parent->add_subcommand(
-      "panel", "Panel method: meshes and hydrostatics, radiation added mass and damping, convergence");
+      "panel", "Panel method: meshes and hydrostatics, radiation added mass and damping, convergence, wave drift");
   panel->require_subcommand(1);
-  return AddCommandTable(panel, {AddPanelMeshCommand, AddPanelRadiationCommand, AddPanelConvergenceCommand});
+  return AddCommandTable(panel, {AddPanelMeshCommand, AddPanelRadiationCommand, AddPanelConvergenceCommand,
+                                 AddPanelDriftCommand});
 }
 
 }  // namespace shipsim::tools

@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# `shipsim panel drift` end to end, fast cases only (a coarse hemisphere at one ka; the S-175 comparison is
+# tools/scripts/s175_panel_drift.py): --json prints one JSON array and nothing else on stdout while progress goes to
+# stderr; the keys of the contract are there and finite; the hemisphere's mean drift in head seas (waves along -x)
+# points along the waves (fx_nd < 0: reflection pushes the body down-wave; Maruo 1960: the mean drift force is
+# never against the waves at zero speed), its sway force and yaw moment vanish by symmetry, and the far field agrees
+# in sign; --free adds the motions, the heave RAO within 10 % of the one-degree-of-freedom response with Hulme's
+# (1982) added mass and damping and the fixed run's exciting force (the hemisphere at ka 1 is near its heave
+# resonance, so this checks the damping); bad input exits 2 with a message naming the flag.
+set -euo pipefail
+bin=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$bin" panel --help > "$tmp/help"
+grep -q "drift" "$tmp/help" || fail "panel --help lists drift"
+"$bin" panel drift --help > "$tmp/help"  # (not piped into grep -q: pipefail would see the SIGPIPE)
+grep -q -- "--lambda-over-l" "$tmp/help" || fail "panel drift --help"
+grep -q -- "viscous_damping_ratio" "$tmp/help" || fail "panel drift --help: the roll damping"
+
+# bad input: exit 2 with the flag named
+expect2() {  # expect2 PATTERN ARGS...
+  local pat=$1; shift
+  set +e; "$bin" panel drift "$@" > "$tmp/o" 2> "$tmp/e"; local rc=$?; set -e
+  [[ $rc -eq 2 ]] || { cat "$tmp/e"; fail "panel drift $*: exit $rc, expected 2"; }
+  grep -q -- "$pat" "$tmp/e" || { cat "$tmp/e"; fail "panel drift $*: no '$pat' in the message"; }
+  [[ ! -s "$tmp/o" ]] || fail "panel drift $*: something on stdout"
+}
+expect2 "--ka" hemisphere
+expect2 "--ka" hemisphere --ka 0
+expect2 "--ka" hemisphere --ka 1,-2
+expect2 "ka" hemisphere --ka abc
+expect2 "--lambda-over-l" hemisphere --lambda-over-l 1
+expect2 "--ka" "$root/config/ships/s175.yaml" --ka 1
+expect2 "--lambda-over-l" "$root/config/ships/s175.yaml" --lambda-over-l 0
+expect2 "--lambda-over-l" "$root/config/ships/s175.yaml"
+expect2 "unknown body" sphere --ka 1
+expect2 "no such ship file" nowhere/ship.yaml --lambda-over-l 1
+expect2 "--heading" hemisphere --ka 1 --heading 720
+expect2 "--dof" hemisphere --ka 1 --free --dof heave,spin
+expect2 "--dof" hemisphere --ka 1 --dof heave
+expect2 "--free and --fixed" hemisphere --ka 1 --free --fixed
+expect2 "--gyration" hemisphere --ka 1 --free --dof heave,roll
+expect2 "--roll-damping-ratio" hemisphere --ka 1 --free --roll-damping-ratio -0.1
+expect2 "--periods" hemisphere --ka 1 --periods 4 --ramp-periods 3 --analysis-periods 3
+expect2 "--steps-per-period" hemisphere --ka 1 --steps-per-period 2
+
+# a coarse fixed hemisphere in head seas at ka 1: fast settings (a few seconds)
+fast=(--n-azimuth 16 --n-polar 6 --panels-per-wavelength 10 --steps-per-period 24 --periods 10 --ramp-periods 2
+      --analysis-periods 3 --domain-wavelengths 4)
+"$bin" panel drift hemisphere --ka 1 "${fast[@]}" --json --out "$tmp/out" > "$tmp/fixed.json" 2> "$tmp/fixed.err" \
+  || { cat "$tmp/fixed.err"; fail "fixed hemisphere"; }
+grep -q "shipsim panel drift: " "$tmp/fixed.err" || fail "no progress on stderr"
+for f in hemisphere_h180_drift.csv hemisphere_h180_drift_history.csv hemisphere_h180_drift_history.svg; do
+  [[ -s "$tmp/out/$f" ]] || fail "--out: missing $f"
+done
+"$bin" panel drift hemisphere --ka 1 "${fast[@]}" --free --json > "$tmp/free.json" 2> "$tmp/free.err" \
+  || { cat "$tmp/free.err"; fail "free hemisphere"; }
+python3 - "$tmp/fixed.json" "$tmp/free.json" <<'PY'
+import json, math, sys
+fixed = json.load(open(sys.argv[1]))
+free = json.load(open(sys.argv[2]))
+terms = ["waterline", "hydrostatic_n2", "velocity_squared", "hydrostatic_n1", "pressure_n1", "delta_grad",
+         "displacement_2", "total"]
+def finite(*v):
+    return all(isinstance(x, (int, float)) and math.isfinite(x) for x in v)
+for rows, name in ((fixed, "fixed"), (free, "free")):
+    assert isinstance(rows, list) and len(rows) == 1, name
+    r = rows[0]
+    assert r["ka"] == 1, r["ka"]
+    assert finite(r["fx_nd"], r["fy_nd"], r["mz_nd"]), (name, r)
+    assert set(terms) <= set(r["terms"]), (name, sorted(r["terms"]))
+    for t in terms:
+        assert finite(*(r["terms"][t][k] for k in ("fx_nd", "fy_nd", "mz_nd"))), (name, t)
+    assert abs(r["terms"]["total"]["fx_nd"] - r["fx_nd"]) < 1e-12, name
+    assert finite(*(r["far_field"][k] for k in ("fx_nd", "fy_nd", "mz_nd"))), (name, r["far_field"])
+    for k in ("n_body", "n_fs", "dt_s", "periods", "ramp_s", "analysis_start_s", "analysis_end_s", "wall_s"):
+        assert finite(r["run"][k]), (name, k)
+    # head seas on a body symmetric about y = 0: no sway force, no yaw moment
+    scale = max(abs(r["fx_nd"]), 1e-3)
+    assert abs(r["fy_nd"]) < 0.02 * scale, (name, r["fy_nd"], r["fx_nd"])
+    assert abs(r["mz_nd"]) < 0.02 * scale, (name, r["mz_nd"])
+    # waves travel along -x (heading 180): the mean drift pushes the body along them, near and far field alike
+    assert r["fx_nd"] < 0 and r["far_field"]["fx_nd"] < 0, (name, r["fx_nd"], r["far_field"]["fx_nd"])
+    print(f"{name}: fx_nd {r['fx_nd']:.4f}, far field {r['far_field']['fx_nd']:.4f}, fy_nd {r['fy_nd']:.2e}, "
+          f"{r['run']['n_body']} + {r['run']['n_fs']} panels, {r['run']['wall_s']:.1f} s")
+assert "motions" not in fixed[0] and "excitation" in fixed[0]
+m = free[0]["motions"]
+for k in ("surge", "sway", "heave", "roll", "pitch", "yaw"):
+    assert finite(m[k]["amplitude"], m[k]["phase_deg"]), k
+assert m["heave"]["free"] and not m["roll"]["free"]
+# the heave RAO against the body's own equation of motion with Hulme's (1982, Table 1) A33' 0.4284 and B33' 0.2484
+# at ka 1 and the fixed body's exciting force: |X3| / |C33 - w^2 (M + A33) - i w B33| (a = 1 m, M = rho V of the mesh,
+# A and B on Hulme's smooth volume; surge does not couple with heave on a body symmetric fore and aft)
+rho, g, a = 1025.0, 9.81, 1.0
+w = free[0]["omega_radps"]
+v_exact = 2 / 3 * math.pi * a**3
+mass = free[0]["body"]["mass_kg"]
+c33 = free[0]["body"]["restoring_about_g"]["c33_n_per_m"]
+den = complex(c33 - w**2 * (mass + 0.4284 * rho * v_exact), -w * 0.2484 * rho * v_exact * w)
+x3 = fixed[0]["excitation"]["heave"]["amplitude_per_m"]
+expected = x3 / abs(den)
+print(f"free heave RAO {m['heave']['amplitude']:.4f}, from Hulme's A, B and X3 {expected:.4f}")
+assert abs(m["heave"]["amplitude"] / expected - 1) < 0.10, (m["heave"]["amplitude"], expected)
+assert m["sway"]["amplitude"] < 0.02 * m["surge"]["amplitude"] + 1e-6, (m["sway"], m["surge"])
+PY
+# --deterministic (the CPU-independent kernels of det_linalg.h) solves the same problem: the same drift to rounding
+"$bin" panel drift hemisphere --ka 1 "${fast[@]}" --deterministic --json > "$tmp/det.json" 2> "$tmp/det.err" \
+  || { cat "$tmp/det.err"; fail "fixed hemisphere --deterministic"; }
+python3 - "$tmp/fixed.json" "$tmp/det.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f))[0] for f in sys.argv[1:3])
+assert b["run"]["deterministic"] is True and a["run"]["deterministic"] is False
+assert abs(b["fx_nd"] - a["fx_nd"]) <= 1e-8 * abs(a["fx_nd"]), (a["fx_nd"], b["fx_nd"])
+print(f"--deterministic: fx_nd {b['fx_nd']!r} against {a['fx_nd']!r}")
+PY
+echo "panel drift CLI: ok"

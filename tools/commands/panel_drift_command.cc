@@ -1,0 +1,627 @@
+#include "tools/commands/panel_drift_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <variant>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "config/config.h"
+#include "rt_core/panel/free_decay.h"
+#include "rt_core/panel/wave_response.h"
+#include "tools/output/plot.h"
+
+namespace shipsim::tools {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+const std::vector<std::string> kModeNames = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+void Progress(const std::string& s) { std::fprintf(stderr, "shipsim panel drift: %s\n", s.c_str()); }
+
+int Fail(int code, const std::string& msg) {
+  std::fprintf(stderr, "shipsim panel drift: %s\n", msg.c_str());
+  return code;
+}
+
+bool IsAnalytic(const std::string& body) {
+  return body == "hemisphere" || body == "cylinder" || body == "box" || body == "wigley";
+}
+
+// The body's characteristic length for ka: radius of the round bodies, half-beam of the others (as `panel
+// radiation`).
+double CharacteristicLength(const PanelMeshResult& r) {
+  const auto& p = r.parameters;
+  if (r.kind == "hemisphere" || r.kind == "cylinder") return p.at("radius_m").get<double>();
+  double ymax = 0;
+  for (const auto& v : r.body.vertices) ymax = std::max(ymax, std::abs(v.y()));
+  return ymax;
+}
+
+// Checks that need no mesh; empty when fine.
+std::optional<std::string> CheckOptions(const PanelDriftOptions& o, bool analytic) {
+  if (analytic) {
+    if (!o.lambda_over_l.empty())
+      return fmt::format("--lambda-over-l applies to ship files only; for the analytic body '{}' give --ka "
+                         "(ka = omega^2 a / g)", o.body.body);
+    if (o.ka.empty()) return "--ka: give at least one ka = omega^2 a / g (e.g. --ka 0.5,1,2)";
+    for (double ka : o.ka)
+      if (!(std::isfinite(ka) && ka > 0 && ka <= 20)) return fmt::format("--ka {}: expected 0 < ka <= 20", ka);
+  } else {
+    if (!o.ka.empty())
+      return fmt::format("--ka applies to the analytic bodies only; for the ship file {} give --lambda-over-l",
+                         o.body.body);
+    if (o.lambda_over_l.empty()) return "--lambda-over-l: give at least one wavelength / Lpp (e.g. 0.5,1,1.5)";
+    for (double r : o.lambda_over_l)
+      if (!(std::isfinite(r) && r > 0 && r <= 10))
+        return fmt::format("--lambda-over-l {}: expected 0 < lambda/L <= 10", r);
+  }
+  if (!(std::isfinite(o.heading_deg) && std::abs(o.heading_deg) <= 360))
+    return fmt::format("--heading {}: expected degrees in [-360, 360] (180 head seas, 90 beam seas from starboard)",
+                       o.heading_deg);
+  if (o.free && o.fixed) return "--free and --fixed: give one";
+  for (const auto& d : o.dof)
+    if (std::find(kModeNames.begin(), kModeNames.end(), d) == kModeNames.end())
+      return fmt::format("--dof {}: expected a list of surge, sway, heave, roll, pitch, yaw", d);
+  if (!o.dof.empty() && (o.fixed || (analytic && !o.free)))
+    return "--dof applies to a free body (--free for the analytic bodies; ships are free unless --fixed)";
+  if (o.gyration_m) {
+    if (o.gyration_m->size() != 3) return "--gyration: expected three radii kxx,kyy,kzz [m]";
+    for (double k : *o.gyration_m)
+      if (!(std::isfinite(k) && k > 0)) return fmt::format("--gyration {}: expected positive radii [m]", k);
+  }
+  if (o.roll_damping_ratio && !(std::isfinite(*o.roll_damping_ratio) && *o.roll_damping_ratio >= 0 &&
+                                *o.roll_damping_ratio < 1))
+    return fmt::format("--roll-damping-ratio {}: expected a fraction of critical in [0, 1)", *o.roll_damping_ratio);
+  if (!(o.panels_per_wavelength >= 4 && std::isfinite(o.panels_per_wavelength)))
+    return "--panels-per-wavelength: at least 4";
+  if (o.steps_per_period < 8) return "--steps-per-period: at least 8";
+  if (o.analysis_periods < 1 || o.ramp_periods < 0 || o.ramp_periods + o.analysis_periods > o.periods)
+    return "--periods must cover --ramp-periods and --analysis-periods";
+  if (!(o.beach_wavelengths > 0 && o.domain_wavelengths > o.beach_wavelengths && std::isfinite(o.domain_wavelengths)))
+    return "--domain-wavelengths must exceed --beach-wavelengths (> 0)";
+  if (!(o.beach_strength >= 0 && std::isfinite(o.beach_strength))) return "--beach-strength: expected >= 0";
+  // (RunWaveResponse moves a contour that would lie in the beach inwards to the beach's inner edge)
+  if (!(o.far_field_wavelengths > 0 && std::isfinite(o.far_field_wavelengths)))
+    return fmt::format("--far-field-wavelengths {}: expected a positive number of wavelengths",
+                       o.far_field_wavelengths);
+  if (o.min_domain_m && !(std::isfinite(*o.min_domain_m) && *o.min_domain_m >= 0))
+    return "--min-domain: expected a length >= 0 [m]";
+  if (o.max_fs_panel_m && !(std::isfinite(*o.max_fs_panel_m) && *o.max_fs_panel_m > 0))
+    return "--max-fs-panel: expected a positive length [m]";
+  if (o.solve_mode != "operator" && o.solve_mode != "lu")
+    return fmt::format("--solve-mode {}: expected operator or lu", o.solve_mode);
+  return std::nullopt;
+}
+
+// C about the mesh origin -> about the point r (a rigid displacement: xi_O = T xi_r, T = [I S(r); 0 I]).
+panel::Matrix6d MoveRestoring(const panel::Matrix6d& c_origin, const Eigen::Vector3d& r) {
+  panel::Matrix6d t = panel::Matrix6d::Identity();
+  Eigen::Matrix3d s;
+  s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  t.topRightCorner<3, 3>() = s;
+  return t.transpose() * c_origin * t;
+}
+
+// The infinite-frequency added mass about `ref` on a coarse free surface (psi = 0 on z = 0 out to lc): for the
+// viscous roll damping's critical value, before the runs (RunWaveResponse builds its own solver per frequency).
+std::expected<panel::Matrix6d, std::string> InfiniteFrequencyAddedMass(const panel::Mesh& body, double lc,
+                                                                      const Eigen::Vector3d& ref, double rho,
+                                                                      double g) {
+  panel::FreeSurfaceSpec spec;
+  spec.outer_distance_m = lc;
+  spec.beach_width_m = lc / 3;
+  spec.max_panel_m = lc / 12;
+  panel::Mesh fs;
+  try {
+    fs = panel::MakeFreeSurface(body, spec);
+  } catch (const std::exception& e) {
+    return std::unexpected(fmt::format("the free surface for A_inf: {}", e.what()));
+  }
+  auto sys = panel::BoundarySystem::Build(body, fs);
+  if (!sys) return std::unexpected(sys.error());
+  panel::TimeDomainOptions o;
+  o.dt_s = 1e-4;  // no time stepping: only Create's A_inf (and its stability check, which a tiny step passes)
+  o.rho_kgpm3 = rho;
+  o.g_mps2 = g;
+  o.reference_point = ref;
+  auto td = panel::RankineTimeDomain::Create(body, fs, std::move(*sys), o);
+  if (!td) return std::unexpected(td.error());
+  return td->infinite_frequency_added_mass();
+}
+
+struct Case {
+  double param = 0;        // ka or lambda/L
+  double omega_radps = 0;
+  panel::WaveResponseResult r;
+  double wall_s = 0;
+};
+
+struct Setup {
+  bool ship = false, free = false;
+  std::array<bool, 6> modes{};
+  double lc = 1;                  // a (analytic) or Lpp (ship)
+  double beam_m = 0;              // ship: B for the sigma normalisation
+  double force_scale = 1, moment_scale = 1;  // per A^2
+  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
+  panel::Matrix6d mass = panel::Matrix6d::Zero(), restoring = panel::Matrix6d::Zero(),
+                  damping = panel::Matrix6d::Zero();
+  Eigen::Vector3d gyration = Eigen::Vector3d::Zero();
+  double mass_kg = 0, roll_zeta = 0, a44_inf = 0, b44 = 0;
+  double waterline_length_m = 0;  // x extent of the mesh's waterline
+  std::string roll_zeta_source;
+  nlohmann::json facts = nlohmann::json::object();
+};
+
+// The nondimensional drift triple of a 6-vector of forces per A^2: (fx_nd, fy_nd, mz_nd) or (sigma_x, sigma_y,
+// sigma_n).
+nlohmann::json DriftNd(const Setup& s, double fx, double fy, double mz) {
+  if (s.ship)
+    return {{"sigma_x", -fx / s.force_scale}, {"sigma_y", fy / s.force_scale}, {"sigma_n", mz / s.moment_scale}};
+  return {{"fx_nd", fx / s.force_scale}, {"fy_nd", fy / s.force_scale}, {"mz_nd", mz / s.moment_scale}};
+}
+
+double Deg(std::complex<double> z) { return std::arg(z) * 180 / kPi; }
+
+nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& c) {
+  const panel::WaveResponseResult& r = c.r;
+  const panel::DriftTerms& d = r.drift;
+  nlohmann::json j;
+  if (s.ship) j["lambda_over_l"] = c.param;
+  else j["ka"] = c.param;
+  const nlohmann::json total = DriftNd(s, d.total(0), d.total(1), d.total(5));
+  for (const auto& [k, v] : total.items()) j[k] = v;
+  nlohmann::json terms = nlohmann::json::object();
+  for (int i = 0; i < panel::DriftTerms::kCount; ++i)
+    terms[panel::DriftTerms::Name(i)] = DriftNd(s, d[i](0), d[i](1), d[i](5));
+  j["terms"] = terms;
+  // the far field failed (no ring between the body and the beach): NaN, null in the JSON
+  const double nan = r.far_field.ring < 0 ? std::nan("") : 0.0;
+  nlohmann::json ff = DriftNd(s, r.far_field.fx_n + nan, r.far_field.fy_n + nan, r.far_field.mz_nm + nan);
+  ff["ring"] = r.far_field.ring;
+  ff["distance_m"] = r.far_field.mean_distance_m;
+  j["far_field"] = ff;
+  j["drift_force"] = {{"fx_n_per_m2", d.total(0)}, {"fy_n_per_m2", d.total(1)}, {"fz_n_per_m2", d.total(2)},
+                      {"mx_nm_per_m2", d.total(3)}, {"my_nm_per_m2", d.total(4)}, {"mz_nm_per_m2", d.total(5)},
+                      {"moment_point_m", {s.ref.x(), s.ref.y(), s.ref.z()}}};
+  j["heading_deg"] = o.heading_deg;
+  j["omega_radps"] = r.omega_radps;
+  j["k_1pm"] = r.k_1pm;
+  j["wavelength_m"] = r.wavelength_m;
+  j["period_s"] = r.period_s;
+  if (s.ship) {
+    j["ka"] = r.k_1pm * s.beam_m / 2;  // k B/2, for orientation
+    j["lpp_m"] = s.lc;
+    j["beam_m"] = s.beam_m;
+    j["waterline_length_m"] = s.waterline_length_m;
+    j["roll_damping"] = {{"zeta", s.roll_zeta}, {"source", s.roll_zeta_source}, {"a44_inf_kgm2", s.a44_inf},
+                         {"b44_nms_per_rad", s.b44}};
+  } else {
+    j["length_m"] = s.lc;
+  }
+  if (s.free) {
+    nlohmann::json m = nlohmann::json::object();
+    for (int i = 0; i < 6; ++i) {
+      const std::complex<double> q = r.motion(i);
+      const double per = i < 3 ? 1.0 : r.k_1pm;  // rotations per k A
+      m[kModeNames[static_cast<std::size_t>(i)]] = {{"amplitude", std::abs(q) / per},
+                                                    {"phase_deg", Deg(q)},
+                                                    {"per_m", std::abs(q)},
+                                                    {"free", s.modes[static_cast<std::size_t>(i)]}};
+    }
+    j["motions"] = m;
+  } else {
+    nlohmann::json e = nlohmann::json::object();
+    for (int i = 0; i < 6; ++i)
+      e[kModeNames[static_cast<std::size_t>(i)]] = {{"amplitude_per_m", std::abs(r.excitation(i))},
+                                                    {"phase_deg", Deg(r.excitation(i))},
+                                                    {"froude_krylov_amplitude_per_m", std::abs(r.froude_krylov(i))},
+                                                    {"froude_krylov_phase_deg", Deg(r.froude_krylov(i))}};
+    j["excitation"] = e;  // N/m, N m/m
+  }
+  j["body"] = s.facts;
+  const double analysis_s = o.analysis_periods * r.period_s;
+  j["run"] = {{"n_body", r.n_body},
+              {"n_fs", r.n_fs},
+              {"dt_s", r.dt_s},
+              {"steps_per_period", o.steps_per_period},
+              {"deterministic", o.deterministic},
+              {"periods", o.periods},
+              {"ramp_periods", o.ramp_periods},
+              {"ramp_s", r.ramp_s},
+              {"analysis_periods", o.analysis_periods},
+              {"analysis_start_s", r.analysis_start_s},
+              {"analysis_end_s", r.analysis_start_s + analysis_s},
+              {"drift_window_s", r.drift_window_s},
+              {"free_surface_extent_m", r.fs_spec.outer_distance_m},
+              {"free_surface_beach_m", r.fs_spec.beach_width_m},
+              {"free_surface_panel_m", r.fs_spec.max_panel_m},
+              {"assembly_s", r.timings.assembly_s},
+              {"factor_s", r.timings.factor_s},
+              {"operator_s", r.timings.operator_s},
+              {"setup_s", r.setup_s},
+              {"stepping_s", r.stepping_s},
+              {"wall_s", c.wall_s}};
+  return j;
+}
+
+}  // namespace
+
+int PanelDriftMain(const PanelDriftOptions& opt) {
+  const bool analytic = IsAnalytic(opt.body.body);
+  // an unknown body or a missing file first: BuildPanelMesh names it
+  PanelMeshOptions mo = opt.body;
+  mo.no_free_surface = true;  // sized per frequency by RunWaveResponse
+  if (!analytic) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(opt.body.body, ec)) {
+      auto built = BuildPanelMesh(mo, {});
+      if (!built) return Fail(built.error().exit_code, built.error().message);
+    }
+  }
+  if (auto bad = CheckOptions(opt, analytic)) return Fail(2, *bad);
+
+  auto built = BuildPanelMesh(mo, Progress);
+  if (!built) {
+    const auto& e = built.error();
+    if (e.diagnostics) std::fprintf(stderr, "%s\n", e.message.c_str());
+    else Progress(e.message);
+    return e.exit_code;
+  }
+  const PanelMeshResult& body = *built;
+  for (const auto& p : body.quality.problems) Progress("warning: mesh quality: " + p);
+  const panel::Hydrostatics& h = body.hydrostatics;
+  const double rho = body.rho_kgpm3, g = body.g_mps2;
+
+  Setup s;
+  s.ship = body.kind == "ship";
+  s.free = s.ship ? !opt.fixed : opt.free;
+  std::vector<std::string> dof = opt.dof;
+  if (dof.empty()) dof = s.ship ? kModeNames : std::vector<std::string>{"surge", "sway", "heave"};
+  for (const auto& d : dof)
+    s.modes[static_cast<std::size_t>(std::find(kModeNames.begin(), kModeNames.end(), d) - kModeNames.begin())] = true;
+  s.ref = Eigen::Vector3d(h.centre_of_buoyancy_m.x(), 0.0, body.z_g_m);  // G
+  s.mass_kg = rho * h.volume_m3;
+  {
+    double xmin = 1e300, xmax = -1e300;
+    for (const auto& v : body.body.vertices)
+      if (std::abs(v.z()) < 1e-9) xmin = std::min(xmin, v.x()), xmax = std::max(xmax, v.x());
+    s.waterline_length_m = xmax > xmin ? xmax - xmin : 0.0;
+  }
+
+  // ship file facts: Lpp, B, radii of gyration, viscous roll damping
+  std::optional<ShipParams> ship;
+  if (s.ship) {
+    auto p = config::LoadShipFile(opt.body.body);
+    if (!p) return Fail(2, opt.body.body + ": cannot read the ship file");  // BuildPanelMesh read it already
+    ship = std::move(*p);
+    s.lc = ship->particulars.lpp_m;
+    s.beam_m = ship->particulars.breadth_m;
+    s.force_scale = rho * g * s.beam_m * s.beam_m / s.lc;
+    s.moment_scale = rho * g * s.beam_m * s.beam_m;
+  } else {
+    s.lc = CharacteristicLength(body);
+    s.force_scale = rho * g * s.lc;
+    s.moment_scale = rho * g * s.lc * s.lc;
+  }
+
+  const bool rotations = s.free && (s.modes[3] || s.modes[4] || s.modes[5]);
+  if (s.free) {
+    if (opt.gyration_m) {
+      s.gyration = Eigen::Vector3d((*opt.gyration_m)[0], (*opt.gyration_m)[1], (*opt.gyration_m)[2]);
+    } else if (s.ship) {
+      const double kzz = ship->particulars.k_zz_m, kxx = ship->particulars.k_xx_m;
+      if (rotations && !(kxx > 0 && kzz > 0))
+        return Fail(2, fmt::format("{}: particulars kxx and kzz are needed for the free rotations (or give "
+                                   "--gyration kxx,kyy,kzz)", opt.body.body));
+      s.gyration = Eigen::Vector3d(kxx, kzz, kzz);  // no kyy in the ship file: kyy = kzz (the ShipX run's 42 m)
+    } else if (rotations) {
+      return Fail(2, "--dof with roll, pitch or yaw on an analytic body needs --gyration kxx,kyy,kzz [m] (and --kg "
+                     "for a positive GM)");
+    }
+    const Eigen::Matrix3d inertia =
+        s.mass_kg * Eigen::Vector3d(s.gyration.cwiseProduct(s.gyration)).asDiagonal().toDenseMatrix();
+    s.mass = panel::RigidBodyMassMatrix(s.mass_kg, Eigen::Vector3d::Zero(), inertia);
+    s.restoring = MoveRestoring(panel::RestoringMatrix(h), s.ref);
+    if ((s.modes[3] && !(s.restoring(3, 3) > 0)) || (s.modes[4] && !(s.restoring(4, 4) > 0)))
+      return Fail(2, fmt::format("free roll or pitch needs a positive GM: GM_T {:.4g} m, GM_L {:.4g} m (set --kg or "
+                                 "--dof)", h.gm_t_m, h.gm_l_m));
+    // viscous roll damping
+    if (s.modes[3]) {
+      if (opt.roll_damping_ratio) {
+        s.roll_zeta = *opt.roll_damping_ratio;
+        s.roll_zeta_source = "--roll-damping-ratio";
+      } else if (ship) {
+        if (const auto* mmg = std::get_if<MmgHull>(&ship->hull)) {
+          s.roll_zeta = mmg->roll_viscous_damping_ratio;
+          s.roll_zeta_source = opt.body.body + ": mmg.roll.viscous_damping_ratio";
+        } else {
+          s.roll_zeta_source = "none (the ship file's hull model has no viscous_damping_ratio)";
+        }
+      } else {
+        s.roll_zeta_source = "none (give --roll-damping-ratio)";
+      }
+      if (s.roll_zeta > 0) {
+        Progress("the infinite-frequency roll inertia for the viscous roll damping (a coarse free surface out to " +
+                 fmt::format("{:.4g} m)", s.lc));
+        auto a_inf = InfiniteFrequencyAddedMass(body.body, s.ship ? s.lc : 6 * s.lc, s.ref, rho, g);
+        if (!a_inf) return Fail(1, "A_inf: " + a_inf.error());
+        s.a44_inf = (*a_inf)(3, 3);
+        s.b44 = 2 * s.roll_zeta * std::sqrt(s.restoring(3, 3) * (s.mass(3, 3) + s.a44_inf));
+        s.damping(3, 3) = s.b44;
+        Progress(fmt::format("roll: zeta {} ({}), C44 {:.4g} N m/rad, I44 {:.4g} + A44_inf {:.4g} kg m^2 -> B44 "
+                             "{:.4g} N m s/rad",
+                             s.roll_zeta, s.roll_zeta_source, s.restoring(3, 3), s.mass(3, 3), s.a44_inf, s.b44));
+      }
+    }
+  }
+  s.facts = {{"body", body.name},
+             {"kind", body.kind},
+             {"title", body.title},
+             {"free", s.free},
+             {"heading_deg", opt.heading_deg},
+             {"direction_rad", opt.heading_deg * kPi / 180},
+             {"reference_point_m", {s.ref.x(), s.ref.y(), s.ref.z()}},
+             {"volume_m3", h.volume_m3},
+             {"mass_kg", s.mass_kg},
+             {"gm_t_m", h.gm_t_m},
+             {"gm_l_m", h.gm_l_m},
+             {"restoring_about_g", {{"c33_n_per_m", s.restoring(2, 2)}, {"c35_n", s.restoring(2, 4)},
+                                    {"c44_nm_per_rad", s.restoring(3, 3)}, {"c55_nm_per_rad", s.restoring(4, 4)}}},
+             {"gyration_m", {s.gyration.x(), s.gyration.y(), s.gyration.z()}},
+             {"free_modes", [&] {
+                nlohmann::json a = nlohmann::json::array();
+                for (int i = 0; i < 6; ++i)
+                  if (s.free && s.modes[static_cast<std::size_t>(i)]) a.push_back(kModeNames[static_cast<std::size_t>(i)]);
+                return a;
+              }()}};
+
+  if (opt.out_dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(*opt.out_dir, ec);
+    if (ec) return Fail(1, fmt::format("--out {}: cannot create it: {}", *opt.out_dir, ec.message()));
+  }
+
+  // ---- the runs ----
+  const std::vector<double>& params = s.ship ? opt.lambda_over_l : opt.ka;
+  std::vector<Case> cases;
+  nlohmann::json rows = nlohmann::json::array();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    Case c;
+    c.param = params[i];
+    // ka = omega^2 a / g; lambda = 2 pi g / omega^2
+    c.omega_radps = s.ship ? std::sqrt(2 * kPi * g / (c.param * s.lc)) : std::sqrt(c.param * g / s.lc);
+    panel::WaveResponseSettings w;
+    w.omega_radps = c.omega_radps;
+    w.direction_rad = opt.heading_deg * kPi / 180;
+    w.rho_kgpm3 = rho;
+    w.g_mps2 = g;
+    w.reference_point = s.ref;
+    w.free = s.free;
+    if (s.free) {
+      w.motion.mass = s.mass;
+      w.motion.restoring = s.restoring;
+      w.motion.extra_damping = s.damping;
+      w.motion.free = s.modes;
+    }
+    w.panels_per_wavelength = opt.panels_per_wavelength;
+    w.domain_wavelengths = opt.domain_wavelengths;
+    w.min_domain_m = opt.min_domain_m.value_or(s.ship ? 1.2 * s.lc : 6.0 * s.lc);
+    w.beach_wavelengths = opt.beach_wavelengths;
+    w.beach_strength = opt.beach_strength;
+    if (opt.max_fs_panel_m) w.max_fs_panel_m = *opt.max_fs_panel_m;
+    w.steps_per_period = opt.steps_per_period;
+    w.periods = opt.periods;
+    w.ramp_periods = opt.ramp_periods;
+    w.analysis_periods = opt.analysis_periods;
+    w.far_field_wavelengths = opt.far_field_wavelengths;
+    w.system.mode = opt.solve_mode == "lu" ? panel::SolveMode::kLu : panel::SolveMode::kOperator;
+    w.system.deterministic = opt.deterministic;
+
+    const std::string head = fmt::format("{} {} ({}/{})", s.ship ? "lambda/L" : "ka", c.param, i + 1, params.size());
+    int last_pct = -1;
+    std::string last_stage;
+    auto progress = [&](const char* stage, double f) {
+      const int pct = static_cast<int>(f * 100);
+      if (stage == last_stage && pct / 25 == last_pct / 25 && pct != 100) return;
+      last_stage = stage;
+      last_pct = pct;
+      Progress(fmt::format("{}: {} {}%", head, stage, pct));
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = panel::RunWaveResponse(body.body, w, progress);
+    c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!r) return Fail(1, fmt::format("{}: {}", head, r.error()));
+    c.r = std::move(*r);
+    const nlohmann::json nd = DriftNd(s, c.r.drift.total(0), c.r.drift.total(1), c.r.drift.total(5));
+    const nlohmann::json ff = DriftNd(s, c.r.far_field.fx_n, c.r.far_field.fy_n, c.r.far_field.mz_nm);
+    std::string line;
+    for (const auto& [k, v] : nd.items()) line.append(fmt::format("{} {:.4g} (far field {:.4g})  ", k, v.get<double>(),
+                                                                  ff[k].get<double>()));
+    Progress(fmt::format("{}: {}({} + {} panels, dt {:.4g} s; setup {:.1f} s, stepping {:.1f} s)", head, line,
+                         c.r.n_body, c.r.n_fs, c.r.dt_s, c.r.setup_s, c.r.stepping_s));
+    rows.push_back(CaseJson(s, opt, c));
+    cases.push_back(std::move(c));
+  }
+
+  // ---- files ----
+  if (opt.out_dir) {
+    const std::string stem = fmt::format("{}/{}_h{}", *opt.out_dir, body.name, opt.heading_deg);
+    const std::string pname = s.ship ? "lambda_over_l" : "ka";
+    const std::vector<std::string> keys = s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
+                                                 : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
+    {
+      std::ofstream csv(stem + "_drift.csv");
+      csv << "# shipsim panel drift " << opt.body.body << " --heading " << opt.heading_deg
+          << (s.ship ? "; sigma_x = -Fx/(rho g A^2 B^2/L), sigma_y = Fy/(rho g A^2 B^2/L), sigma_n = Mz/(rho g A^2 B^2)"
+                     : "; F/(rho g A^2 a), Mz/(rho g A^2 a^2)")
+          << ", about G; terms of eq. (9) and the far field\n";
+      csv << pname << ",omega_radps,term," << keys[0] << "," << keys[1] << "," << keys[2] << "\n";
+      for (const auto& row : rows) {
+        const double p = row[pname].get<double>();
+        auto put = [&](const std::string& term, const nlohmann::json& v) {
+          csv << fmt::format("{},{},{},{},{},{}\n", p, row["omega_radps"].get<double>(), term, v[keys[0]].get<double>(),
+                             v[keys[1]].get<double>(), v[keys[2]].get<double>());
+        };
+        for (const auto& [term, v] : row["terms"].items()) put(term, v);
+        put("far_field", row["far_field"]);
+      }
+    }
+    {
+      std::ofstream csv(stem + "_drift_history.csv");
+      csv << "# running mean of the total drift over " << "the drift window, per A^2, nondimensional as " << keys[0]
+          << "..\n";
+      csv << pname << ",time_s,t_over_period," << keys[0] << "," << keys[1] << "," << keys[2] << "\n";
+      for (const auto& c : cases)
+        for (std::size_t k = 0; k < c.r.time_s.size(); ++k) {
+          const nlohmann::json v = DriftNd(s, c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
+          csv << fmt::format("{},{},{},{},{},{}\n", c.param, c.r.time_s[k], c.r.time_s[k] / c.r.period_s,
+                             v[keys[0]].get<double>(), v[keys[1]].get<double>(), v[keys[2]].get<double>());
+        }
+    }
+    static const std::vector<std::string> colours = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                                                     "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+    std::vector<PlotPanel> panels;
+    for (int q = 0; q < 3; ++q) {
+      PlotPanel p{fmt::format("{}, heading {} deg: running mean of the drift ({} window)", body.name, opt.heading_deg,
+                              "one-period"),
+                  "t / T", keys[static_cast<std::size_t>(q)], {}, {}, {}, false};
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        const Case& c = cases[i];
+        PlotSeries ser{{}, {}, fmt::format("{} {}", pname, c.param), colours[i % colours.size()]};
+        for (std::size_t k = 0; k < c.r.time_s.size(); ++k) {
+          const nlohmann::json v = DriftNd(s, c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
+          ser.x.push_back(c.r.time_s[k] / c.r.period_s);
+          ser.y.push_back(v[keys[static_cast<std::size_t>(q)]].get<double>());
+        }
+        if (!ser.x.empty()) p.series.push_back(ser);
+      }
+      if (!cases.empty())
+        p.notes.push_back(fmt::format("analysis window: the last {} of {} periods (ramp {})", opt.analysis_periods,
+                                      opt.periods, opt.ramp_periods));
+      if (!p.series.empty()) panels.push_back(p);
+    }
+    if (!panels.empty())
+      if (auto wr = WritePlot(stem + "_drift_history.svg", panels); !wr) return Fail(1, wr.error());
+    Progress("wrote " + stem + "_drift.csv, " + stem + "_drift_history.csv and .svg");
+  }
+
+  if (opt.json) {
+    std::printf("%s\n", rows.dump(2).c_str());
+  } else {
+    std::printf("# %s, heading %g deg, %s; %s\n", body.title.c_str(), opt.heading_deg, s.free ? "free" : "fixed",
+                s.ship ? "sigma_x = -Fx/(rho g A^2 B^2/L), sigma_y = Fy/(..), sigma_n = Mz/(rho g A^2 B^2)"
+                       : "F/(rho g A^2 a), Mz/(rho g A^2 a^2)");
+    const std::vector<std::string> keys = s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
+                                                 : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
+    std::printf("%10s %12s %12s %12s %12s %12s %12s\n", s.ship ? "lambda/L" : "ka", keys[0].c_str(), keys[1].c_str(),
+                keys[2].c_str(), ("ff_" + keys[0]).c_str(), ("ff_" + keys[1]).c_str(), ("ff_" + keys[2]).c_str());
+    for (const auto& r : rows)
+      std::printf("%10.4g %12.5g %12.5g %12.5g %12.5g %12.5g %12.5g\n", r[s.ship ? "lambda_over_l" : "ka"].get<double>(),
+                  r[keys[0]].get<double>(), r[keys[1]].get<double>(), r[keys[2]].get<double>(),
+                  r["far_field"][keys[0]].get<double>(), r["far_field"][keys[1]].get<double>(),
+                  r["far_field"][keys[2]].get<double>());
+  }
+  return 0;
+}
+
+CommandHandler AddPanelDriftCommand(CLI::App* panel) {
+  auto [c, opt] = NewCommand<PanelDriftOptions>(panel,
+      "drift",
+      "Mean wave drift force and yaw moment at zero speed in the time-domain Rankine panel solver: direct pressure "
+      "integration (the source paper's eq. 9, its terms apart) and the far-field momentum flux, with the RAOs of a "
+      "free body. Analytic bodies: --ka, F/(rho g A^2 a), Mz/(rho g A^2 a^2), fixed unless --free. Ship files: "
+      "--lambda-over-l, sigma_x = -Fx/(rho g A^2 B^2/L) (added resistance > 0), sigma_y = Fy/(rho g A^2 B^2/L), "
+      "sigma_n = Mz/(rho g A^2 B^2) (y to port, z up, about G), the ship free in 6 DOF with a linear viscous roll "
+      "damping B44 = 2 zeta sqrt(C44 (I44 + A44_inf)), zeta the ship file's mmg.roll.viscous_damping_ratio. Motions: "
+      "translations per A, rotations per kA. Progress on stderr");
+  AddPanelBodyOptions(c, &opt->body);
+  c->add_option("--ka", opt->ka, "analytic bodies: ka = omega^2 a / g, comma separated (a: radius, or half-beam)")
+      ->delimiter(',');
+  c->add_option("--lambda-over-l", opt->lambda_over_l, "ship files: wavelength / Lpp, comma separated")
+      ->delimiter(',');
+  c->add_option("--heading", opt->heading_deg,
+                "wave heading relative to the body [deg]: 180 head seas, 90 beam seas from starboard, 0 following "
+                "(= the direction the waves travel to, ccw from +x: Capytaine's beta)")
+      ->capture_default_str();
+  c->add_flag("--free", opt->free, "analytic bodies: float freely in the modes of --dof (default: held fixed)");
+  c->add_flag("--fixed", opt->fixed, "ship files: hold the ship fixed (diffraction only; default: free)");
+  c->add_option("--dof", opt->dof,
+                "free modes, comma separated (surge,sway,heave,roll,pitch,yaw; default: analytic surge,sway,heave, "
+                "ship all six)")
+      ->delimiter(',');
+  c->add_option("--gyration", opt->gyration_m,
+                "radii of gyration about G kxx,kyy,kzz [m] (default for ships: the ship file's kxx, kzz, kzz)")
+      ->delimiter(',')
+      ->expected(3);
+  c->add_option("--roll-damping-ratio", opt->roll_damping_ratio,
+                "viscous roll damping as a fraction of critical, B44 = 2 zeta sqrt(C44 (I44 + A44_inf)) (default: "
+                "the ship file's mmg.roll.viscous_damping_ratio; analytic bodies 0)");
+  c->add_flag("--json", opt->json,
+              "stdout: a JSON array, one object per ka / lambda/L: ka, fx_nd, fy_nd, mz_nd (or lambda_over_l, "
+              "sigma_x, sigma_y, sigma_n), terms, far_field, motions (free) or excitation (fixed), run");
+  c->add_option("--out", opt->out_dir,
+                "write <body>_h<heading>_drift.csv (terms, far field), _drift_history.csv and .svg here");
+  const std::string g = "Time domain (ships' defaults, in brackets, keep a ship run near 4,500 panels and a minute "
+                        "per wavelength)";
+  auto* ppw = c->add_option("--panels-per-wavelength", opt->panels_per_wavelength,
+                            "free-surface panels per wavelength [ships 12]")
+                  ->capture_default_str()->group(g);
+  c->add_option("--steps-per-period", opt->steps_per_period, "time steps per wave period")
+      ->capture_default_str()->group(g);
+  auto* periods = c->add_option("--periods", opt->periods, "wave periods simulated [ships 16]")
+                      ->capture_default_str()->group(g);
+  auto* ramp = c->add_option("--ramp-periods", opt->ramp_periods, "smooth start of the incident wave [ships 4]")
+                   ->capture_default_str()->group(g);
+  auto* analysis = c->add_option("--analysis-periods", opt->analysis_periods,
+                                 "last periods analysed (RAOs, mean drift) [ships 6]")
+                       ->capture_default_str()->group(g);
+  auto* domain = c->add_option("--domain-wavelengths", opt->domain_wavelengths,
+                               "free surface from the waterline out, in wavelengths [ships 3]")
+                     ->capture_default_str()->group(g);
+  c->add_option("--min-domain", opt->min_domain_m,
+                "... and at least this [m] (default: 6 a for analytic bodies, 1.2 Lpp for ships)")
+      ->group(g);
+  auto* beach = c->add_option("--beach-wavelengths", opt->beach_wavelengths,
+                              "numerical beach width, in wavelengths [ships 1.5]")
+                    ->capture_default_str()->group(g);
+  c->add_option("--beach-strength", opt->beach_strength, "beach damping at its outer edge / omega")
+      ->capture_default_str()->group(g);
+  c->add_option("--max-fs-panel", opt->max_fs_panel_m, "free-surface panels no larger than this [m]")->group(g);
+  c->add_option("--far-field-wavelengths", opt->far_field_wavelengths,
+                "the far-field control contour's distance from the waterline, in wavelengths (kept out of the beach)")
+      ->capture_default_str()->group(g);
+  c->add_option("--solve-mode", opt->solve_mode, "operator (A^-1 R formed once) | lu (substitution per step)")
+      ->capture_default_str()->group(g);
+  c->add_flag("--deterministic", opt->deterministic,
+              "the same bits on every CPU: the factorisation and products in fixed-order kernels instead of OpenBLAS "
+              "(slower set-up: docs/seakeeping.md, \"Determinism across CPUs\")")
+      ->group(g);
+  // A ship at the analytic bodies' settings would take ~13,000 panels (6 GB, 10 min) per wavelength: lighter
+  // defaults for ship files, each overridden by its flag (the hull at --panels 40: 820 panels; `panel mesh`'s 60
+  // gives the 1,830 of the Capytaine data at about three times the cost).
+  return {c, [opt, ppw, periods, ramp, analysis, domain, beach] {
+            PanelDriftOptions o = *opt;
+            if (!IsAnalytic(o.body.body)) {
+              if (!o.body.panels && !o.body.n_length && !o.body.n_girth) o.body.panels = 40;
+              if (ppw->count() == 0) o.panels_per_wavelength = 12;
+              if (periods->count() == 0) o.periods = 16;
+              if (ramp->count() == 0) o.ramp_periods = 4;
+              if (analysis->count() == 0) o.analysis_periods = 6;
+              if (domain->count() == 0) o.domain_wavelengths = 3;
+              if (beach->count() == 0) o.beach_wavelengths = 1.5;
+            }
+            return PanelDriftMain(o);
+          }};
+}
+
+}  // namespace shipsim::tools
