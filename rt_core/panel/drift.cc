@@ -77,6 +77,8 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
 
 void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out) {
   out.SetZero();
+  // another solver than the one this was created for: nothing rather than reading past the workspace
+  if (solver.system().n_body() != static_cast<int>(area_.size())) return;
   const TimeDomainOptions& o = solver.options();
   const double rho = o.rho_kgpm3, g = o.g_mps2, t = solver.time_s();
   const Eigen::Vector3d xr = o.reference_point;

@@ -68,7 +68,8 @@ class DriftIntegrator {
   // body: the mesh the solver was built on. Errors: the operators' (no closed waterline, ...).
   static std::expected<DriftIntegrator, std::string> Create(const Mesh& body, const RankineTimeDomain& solver,
                                                             const DriftOptions& o = {});
-  // out = the instantaneous terms (N, N m). No allocation.
+  // out = the instantaneous terms (N, N m). No allocation. A solver with another number of body panels than the
+  // one given to Create() gives zeros.
   void Evaluate(const RankineTimeDomain& solver, DriftTerms& out);
 
   const WaterlineOperator& waterline() const { return waterline_; }

@@ -179,6 +179,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     // in the clear water: the ring and its neighbours of the radial stencil (3 either side) not in the beach
     while (ring > 0 && fs.panels[static_cast<std::size_t>(std::min(ring + 3, fs.rows - 1) * fs.cols)].beach_weight > 0)
       --ring;
+    if (ring < 3) return false;  // squeezed against the body by the beach: no contour in clear water
     auto ff = MomentumFluxDrift(fs, phi_total, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.reference_point);
     if (!ff) return false;
     out = *ff;

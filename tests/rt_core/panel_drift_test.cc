@@ -147,6 +147,102 @@ GTEST_TEST(DriftIntegratorTest, CalmWaterAtRestGivesNothing) {
   for (int i = 0; i < DriftTerms::kCount; ++i) EXPECT_EQ(t[i].norm(), 0.0) << DriftTerms::Name(i);
 }
 
+// The rotation terms against an exact identity: a body pitched quasi-statically about a point x_r off its centre
+// of flotation in calm water. The static pressure on the displaced body must give no horizontal force (buoyancy
+// stays vertical), so the waterline term's -1/2 rho g oint (a5 (x - x_r))^2 n_x dl = -rho g a5^2 int_WP (x - x_r) dA
+// and the first-order hydrostatic term rho g int (-a5 (x - x_r)) (alpha x n)_x dS = +rho g a5^2 int_WP (x - x_r) dA
+// cancel: each is rho g a5^2 |x_r| A_wp, their sum zero to the discretisation of the waterline integral (midpoint
+// rule on the edges). On a flared Wigley hull, so that the waterline's n / |n_h| is tested too. The motion is slow
+// (omega 0.02 rad/s), so that the radiated waves' part of the relative elevation is negligible beside a5 (x - x_r).
+GTEST_TEST(DriftIntegratorTest, PitchAboutAPointOffTheCentreOfFlotationGivesNoHorizontalForce) {
+  WigleyForm form;  // Wigley I, 3 m
+  const Mesh body = MakeWigley(form, 24, 6);
+  FreeSurfaceSpec spec;
+  spec.outer_distance_m = 4;
+  spec.beach_width_m = 1.5;
+  spec.max_panel_m = 0.4;
+  const Mesh fs = MakeFreeSurface(body, spec);
+  TimeDomainOptions o;
+  o.dt_s = 0.02;
+  o.beach_nu_max_1ps = 1.0;
+  o.reference_point = Eigen::Vector3d(-0.6, 0.0, 0.05);
+  auto sys = BoundarySystem::Build(body, fs);
+  ASSERT_TRUE(sys.has_value());
+  auto td = RankineTimeDomain::Create(body, fs, std::move(*sys), o);
+  ASSERT_TRUE(td.has_value()) << td.error();
+  PrescribedMotion m;
+  m.mode = 4;
+  m.amplitude = 0.05;
+  m.omega_radps = 0.02;
+  ASSERT_TRUE(td->SetPrescribedMotion(m).has_value());
+  auto d = DriftIntegrator::Create(body, *td);
+  ASSERT_TRUE(d.has_value()) << d.error();
+  for (int k = 0; k < 1000; ++k) td->Step();  // 20 s: pitch 0.05 sin(0.4) = 0.019 rad
+  DriftTerms t;
+  d->Evaluate(*td, t);
+  const double a5 = td->position()(4);
+  double area = 0, first_moment = 0;  // the waterplane from the waterline polygon
+  const std::vector<int> loop = WaterlineLoop(body);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Eigen::Vector3d& p = body.vertices[static_cast<std::size_t>(loop[i])];
+    const Eigen::Vector3d& q = body.vertices[static_cast<std::size_t>(loop[(i + 1) % loop.size()])];
+    const double cr = p.x() * q.y() - q.x() * p.y();
+    area += 0.5 * cr;
+    first_moment += cr * (p.x() + q.x()) / 6.0;
+  }
+  const double expected = 1025.0 * 9.81 * a5 * a5 * (first_moment - o.reference_point.x() * area);
+  std::printf("pitch %.4f rad about x_r = %.2f m: waterline Fx %.5f N, hydrostatic_n1 Fx %.5f N (exact %+.5f), "
+              "sum %.2e N\n",
+              a5, o.reference_point.x(), t.waterline(0), t.hydrostatic_n1(0), expected,
+              t.waterline(0) + t.hydrostatic_n1(0));
+  EXPECT_NEAR(t.hydrostatic_n1(0), expected, 1e-9 * std::abs(expected));  // the panels close on the polygon exactly
+  EXPECT_NEAR(t.waterline(0), -expected, 0.02 * std::abs(expected));
+  EXPECT_LT(std::abs(t.waterline(0) + t.hydrostatic_n1(0)), 0.02 * std::abs(expected));
+  // no side force or yaw moment on a body symmetric about y = 0 pitching
+  EXPECT_LT(std::abs(t.total(1)), 1e-9 * std::abs(expected));
+  EXPECT_LT(std::abs(t.total(5)), 1e-9 * std::abs(expected));
+}
+
+// All the second-order static terms together (waterline, hydrostatic_n1, hydrostatic_n2 with the paper's H,
+// displacement_2) against the same identity for a body rolled, pitched and yawed at once: buoyancy stays vertical,
+// so Fx, Fy and Mz must vanish to the discretisation while the terms apart do not. A body so heavy that nothing
+// accelerates (no dynamic pressure), held at the rotation in calm water, about a point off the centre of flotation.
+GTEST_TEST(DriftIntegratorTest, StaticTermsCancelHorizontallyForRollPitchAndYaw) {
+  WigleyForm form;
+  const Mesh body = MakeWigley(form, 24, 6);
+  FreeSurfaceSpec spec;
+  spec.outer_distance_m = 4;
+  spec.beach_width_m = 1.5;
+  spec.max_panel_m = 0.4;
+  const Mesh fs = MakeFreeSurface(body, spec);
+  TimeDomainOptions o;
+  o.dt_s = 0.02;
+  o.reference_point = Eigen::Vector3d(-0.6, 0.0, 0.05);
+  auto sys = BoundarySystem::Build(body, fs);
+  ASSERT_TRUE(sys.has_value());
+  auto td = RankineTimeDomain::Create(body, fs, std::move(*sys), o);
+  ASSERT_TRUE(td.has_value()) << td.error();
+  FreeMotion f;
+  f.mass = 1e15 * Matrix6d::Identity();
+  f.free = {true, true, true, true, true, true};
+  f.initial_position << 0.0, 0.0, 0.0, 0.03, 0.02, 0.04;
+  ASSERT_TRUE(td->SetFreeMotion(f).has_value());
+  auto d = DriftIntegrator::Create(body, *td);
+  ASSERT_TRUE(d.has_value()) << d.error();
+  DriftTerms t;
+  d->Evaluate(*td, t);
+  double scale = 0;
+  for (int i : {0, 1, 3, 6}) scale = std::max(scale, t[i].cwiseAbs().maxCoeff());
+  std::printf("roll 0.03, pitch 0.02, yaw 0.04 rad, static: Fx %.2e, Fy %.2e, Mz %.2e against terms up to %.3e "
+              "(waterline Fy %.4f, hydrostatic_n1 Fy %.4f, hydrostatic_n2 Fy %.4f, displacement_2 Fy %.4f)\n",
+              t.total(0), t.total(1), t.total(5), scale, t.waterline(1), t.hydrostatic_n1(1), t.hydrostatic_n2(1),
+              t.displacement_2(1));
+  EXPECT_GT(std::abs(t.displacement_2(0)), 1e-3 * scale);  // the term the paper leaves out is not negligible here
+  EXPECT_LT(std::abs(t.total(0)), 0.02 * scale);
+  EXPECT_LT(std::abs(t.total(1)), 0.02 * scale);
+  EXPECT_LT(std::abs(t.total(5)), 0.02 * scale * form.length_m);
+}
+
 GTEST_TEST(DriftIntegratorTest, RejectsAMeshOfAnotherSize) {
   const Small m = SmallHemisphere();
   RankineTimeDomain td = MakeSolver(m, false);

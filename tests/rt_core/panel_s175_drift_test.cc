@@ -5,7 +5,8 @@
 //    heave, pitch and roll RAOs: 5 % on heave and pitch, 15 % on roll, the README's own tolerances for a
 //    time-domain Rankine result (this test's hull is coarser: 656 panels, 40 x 8 a side);
 //  * its own far field (the momentum flux through a control surface, far_field.h): reported, NOT asserted. The
-//    issue asks near field = far field within 3 %; on this hull they differ by 20-70 % (docs/seakeeping.md): the
+//    issue asks near field = far field within 3 %; on this hull in head seas they differ by 20-130 %, varying with the
+//    contour (docs/seakeeping.md): the
 //    free-surface O-grid has one column per waterline edge, so off the bow and the stern its columns fan out to
 //    2.5 centroids per wavelength on the contour, where the waves reflected by the bow travel. Open;
 //  * the VERES strip-theory drift (../shared/reference/s175_reference.md Tables 5.3a/b), reported, not asserted:
@@ -90,7 +91,7 @@ void RunCase(const Expect& c, bool assert_raos) {
   const double sy = r->drift.total(1) / sf;
   const double snn = -r->drift.total(5) / sn;
   const double heave = std::abs(r->motion(2)), pitch = std::abs(r->motion(4)) / k, roll = std::abs(r->motion(3)) / k;
-  std::printf("S-175 lambda/L %.2f heading %.0f: sigma_X %.3f sigma_Y %.3f sigma_N %.4f (VERES %.3f %.3f %.4f); far "
+  std::printf("S-175 lambda/L %.2f heading %.0f: sigma_X %.3f sigma_Y %.3f sigma_N (about midship) %.4f (VERES %.3f %.3f %.4f); far "
               "field sigma_X %.3f sigma_Y %.3f; heave %.3f pitch %.3f roll %.3f (Capytaine %.3f %.3f %.3f); N %d+%d, "
               "%.1f s + %.1f s\n",
               c.lambda_over_l, c.heading_deg, sx, sy, snn, c.veres_sx, c.veres_sy, c.veres_sn,

@@ -20,6 +20,7 @@
 #include <numbers>
 
 #include "rt_core/panel/bvp.h"
+#include "rt_core/panel/drift.h"
 #include "rt_core/panel/mesh.h"
 #include "rt_core/panel/time_domain.h"
 
@@ -64,13 +65,23 @@ int Run(const Mesh& body, const Mesh& fs, bool deterministic) {
     return 1;
   }
   td->SetIncidentWave({0.05, std::sqrt(9.81), std::numbers::pi, 0.0, 3.0});
-  Fnv sol, forces;
+  // the mean drift of eq. (9) on the same state: its set-up (the surface fits, the waterline operator) and every
+  // step's terms are on the path from the mesh to the forces the worker will feed back
+  auto drift = DriftIntegrator::Create(body, *td);
+  if (!drift) {
+    std::fprintf(stderr, "panel_det_probe: %s\n", drift.error().c_str());
+    return 1;
+  }
+  DriftTerms terms;
+  Fnv sol, forces, drift_hash;
   for (int k = 1; k <= 200; ++k) {
     td->Step();
     sol.AddAll(td->body_potential());
     sol.AddAll(td->body_phi_t());
     forces.AddAll(td->disturbance_force());
     forces.AddAll(td->froude_krylov_force());
+    drift->Evaluate(*td, terms);
+    for (int i = 0; i < DriftTerms::kCount; ++i) drift_hash.AddAll(terms[i]);
     if (k == 1 || k == 10 || k == 100) {
       std::snprintf(name, sizeof name, "%s.forces.step%d", p, k);
       Print(name, forces);
@@ -80,6 +91,8 @@ int Run(const Mesh& body, const Mesh& fs, bool deterministic) {
   Print(name, sol);
   std::snprintf(name, sizeof name, "%s.forces", p);
   Print(name, forces);
+  std::snprintf(name, sizeof name, "%s.drift", p);
+  Print(name, drift_hash);
   std::printf("%s.heave_force_N %.17g\n", p, td->disturbance_force()(2) + td->froude_krylov_force()(2));
   return 0;
 }

@@ -443,7 +443,9 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     if (!r) return Fail(1, fmt::format("{}: {}", head, r.error()));
     c.r = std::move(*r);
     const nlohmann::json nd = DriftNd(s, c.r.drift.total(0), c.r.drift.total(1), c.r.drift.total(5));
-    const nlohmann::json ff = DriftNd(s, c.r.far_field.fx_n, c.r.far_field.fy_n, c.r.far_field.mz_nm);
+    const double no_ff = c.r.far_field.ring < 0 ? std::nan("") : 0.0;  // as in the JSON: no contour, NaN
+    const nlohmann::json ff =
+        DriftNd(s, c.r.far_field.fx_n + no_ff, c.r.far_field.fy_n + no_ff, c.r.far_field.mz_nm + no_ff);
     std::string line;
     for (const auto& [k, v] : nd.items()) line.append(fmt::format("{} {:.4g} (far field {:.4g})  ", k, v.get<double>(),
                                                                   ff[k].get<double>()));
