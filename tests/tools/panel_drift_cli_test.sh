@@ -44,6 +44,8 @@ expect2 "--dof" hemisphere --ka 1 --dof heave
 expect2 "--free and --fixed" hemisphere --ka 1 --free --fixed
 expect2 "--gyration" hemisphere --ka 1 --free --dof heave,roll
 expect2 "--roll-damping-ratio" hemisphere --ka 1 --free --roll-damping-ratio -0.1
+expect2 "--roll-damping-ratio applies to a free body" hemisphere --ka 1 --roll-damping-ratio 0.05
+expect2 "--gyration applies to a free body" hemisphere --ka 1 --gyration 0.5,0.5,0.5
 expect2 "--periods" hemisphere --ka 1 --periods 4 --ramp-periods 3 --analysis-periods 3
 expect2 "--steps-per-period" hemisphere --ka 1 --steps-per-period 2
 

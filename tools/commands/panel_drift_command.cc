@@ -79,6 +79,12 @@ std::optional<std::string> CheckOptions(const PanelDriftOptions& o, bool analyti
     for (double k : *o.gyration_m)
       if (!(std::isfinite(k) && k > 0)) return fmt::format("--gyration {}: expected positive radii [m]", k);
   }
+  const bool body_free = !o.fixed && (o.free || !analytic);
+  if (o.gyration_m && !body_free)
+    return "--gyration applies to a free body (--free for the analytic bodies; ships are free unless --fixed)";
+  if (o.roll_damping_ratio && !body_free)
+    return "--roll-damping-ratio applies to a free body (--free for the analytic bodies; ships are free unless "
+           "--fixed)";
   if (o.roll_damping_ratio && !(std::isfinite(*o.roll_damping_ratio) && *o.roll_damping_ratio >= 0 &&
                                 *o.roll_damping_ratio < 1))
     return fmt::format("--roll-damping-ratio {}: expected a fraction of critical in [0, 1)", *o.roll_damping_ratio);
