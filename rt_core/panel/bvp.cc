@@ -128,7 +128,7 @@ void BoundarySystem::FormOperator(const ProgressFn& progress) {
 }
 
 std::size_t BoundarySystem::memory_bytes() const {
-  return sizeof(double) * static_cast<std::size_t>(r_.size() + lu_.matrixLU().size() + det_lu_.lu.size() +
+  return sizeof(double) * static_cast<std::size_t>(r_.size() + lu_.rows() * lu_.cols() + det_lu_.lu.size() +
                                                     op_.size() + work_.size());
 }
 

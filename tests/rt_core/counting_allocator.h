@@ -37,3 +37,12 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+// the nothrow forms too (std::stable_sort's temporary buffer uses them): otherwise the runtime's own nothrow new
+// would pair with the free above (ASan: alloc-dealloc-mismatch)
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  if (shipsim::testing::t_count_allocations) shipsim::testing::g_counted_allocations.fetch_add(1);
+  return std::malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }

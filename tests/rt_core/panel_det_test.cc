@@ -32,7 +32,7 @@ Eigen::MatrixXd RandomMatrix(int rows, int cols, unsigned seed) {
 
 bool SameBits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
 }
 
 // The textbook right-looking LU, pivot = first entry of largest magnitude, a_ij -= l_ik u_kj one k at a time.
@@ -178,7 +178,7 @@ GTEST_TEST(DeterministicBoundarySystemTest, AgreesWithOpenBlasAndAllocatesNothin
     ASSERT_TRUE(blas && det);
     EXPECT_FALSE(blas->deterministic());
     EXPECT_TRUE(det->deterministic());
-    EXPECT_EQ(det->lu().matrixLU().size(), 0);
+    EXPECT_EQ(det->lu().rows(), 0);  // (matrixLU() asserts on an empty factorisation in Debug)
     const int n = det->size(), nb = det->n_body();
     const Eigen::MatrixXd k = RandomMatrix(n, 3, 11u);
     Eigen::MatrixXd xa(n, 3), xb(n, 3);
