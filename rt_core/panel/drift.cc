@@ -67,7 +67,6 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
     d.gen_normals_.col(i).tail<3>() = (p.centroid - xr).cross(p.normal);
   }
   d.phit_d_.setZero(nb);
-  d.phit_total_.setZero(nb);
   d.zeta_wl_.setZero(d.waterline_.size());
   d.zeta_r_.setZero(d.waterline_.size());
   d.grad_phi_.setZero(3, nb);
@@ -129,7 +128,6 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
     const Eigen::Vector3d grad_phi = gi + grad_phi_.col(i) + n * dphi_dn(i);
     const Eigen::Vector3d grad_phit = git + grad_phit_.col(i) + n * dphidt_dn;
     const double phit = phiit + phit_d_(i);
-    phit_total_(i) = phit;
     const double area = area_(i);
     const Eigen::Vector3d delta = xt + alpha.cross(rel);
     // first- and second-order changes of the generalised normal

@@ -74,7 +74,7 @@ class DriftIntegrator {
 
   const WaterlineOperator& waterline() const { return waterline_; }
   const SurfaceGradient& gradient() const { return gradient_; }
-  // the last Evaluate()'s relative wave elevation at the waterline edges (m) and total Phi_t on the body
+  // the last Evaluate()'s relative wave elevation at the waterline edges (m)
   const Eigen::VectorXd& relative_elevation() const { return zeta_r_; }
 
  private:
@@ -84,7 +84,7 @@ class DriftIntegrator {
   Eigen::VectorXd area_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> gen_normals_;
   // workspace
-  Eigen::VectorXd phit_d_, phit_total_, zeta_wl_, zeta_r_;
+  Eigen::VectorXd phit_d_, zeta_wl_, zeta_r_;
   Eigen::Matrix3Xd grad_phi_, grad_phit_;
 };
 

@@ -87,7 +87,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   res.drift_window_s = s.drift_window_periods * res.period_s;
   DriftTerms inst, sum;
   sum.SetZero();
-  Vector6d mc = Vector6d::Zero(), ms = Vector6d::Zero(), fc = Vector6d::Zero(), fsn = Vector6d::Zero();
+  Vector6d fc = Vector6d::Zero(), fsn = Vector6d::Zero();
   Vector6d kc = Vector6d::Zero(), ks = Vector6d::Zero();
   const int nf = fs.size();
   Eigen::VectorXd pc = Eigen::VectorXd::Zero(nf), psn = Eigen::VectorXd::Zero(nf);
@@ -112,7 +112,6 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
       double sn = 0, c = 0;
       dmath::SinCos(s.omega_radps * t, &sn, &c);
       const Vector6d f = td->disturbance_force() + td->froude_krylov_force();
-      mc += c * td->position(), ms += sn * td->position();
       fc += c * f, fsn += sn * f;
       kc += c * td->froude_krylov_force(), ks += sn * td->froude_krylov_force();
       for (int i = 0; i < DriftTerms::kCount; ++i) sum[i] += inst[i];
@@ -144,7 +143,6 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     atb += row * res.position[static_cast<std::size_t>(k)].transpose();
   }
   const Eigen::Matrix<double, 4, 6> coef = ata.ldlt().solve(atb);
-  (void)mc, (void)ms;
   for (int j = 0; j < 6; ++j) {
     res.motion(j) = std::complex<double>(coef(2, j), coef(3, j)) / s.amplitude_m;
     res.excitation(j) = std::complex<double>(fc(j), fsn(j)) * scale;
