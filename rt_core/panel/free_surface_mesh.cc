@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -80,13 +81,15 @@ std::vector<int> WaterlineLoop(const Mesh& body, double tol_m) {
 Mesh MakeFreeSurface(const Mesh& body, const FreeSurfaceSpec& spec) {
   const double dist = spec.outer_distance_m;
   if (!(dist > 0) || !(spec.max_panel_m > 0) || !(spec.growth >= 1) || !(spec.beach_width_m >= 0) ||
-      spec.beach_width_m > dist) {
+      spec.beach_width_m > dist || spec.min_columns < 0 || spec.min_columns > 100000 || !(spec.normal_run_m >= 0) ||
+      !std::isfinite(spec.normal_run_m)) {
     throw std::invalid_argument(
-        "MakeFreeSurface: needs outer_distance > 0, max_panel > 0, growth >= 1, 0 <= beach_width <= outer_distance");
+        "MakeFreeSurface: needs outer_distance > 0, max_panel > 0, growth >= 1, 0 <= beach_width <= outer_distance, "
+        "0 <= min_columns <= 100000, normal_run >= 0");
   }
   const std::vector<int> loop = WaterlineLoop(body);
   if (loop.empty()) throw std::invalid_argument("MakeFreeSurface: the body's waterline is not one closed loop");
-  const int nc = static_cast<int>(loop.size());
+  const int nc_body = static_cast<int>(loop.size());
   std::vector<Vector2d> wl;
   Vector2d lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()), hi = -lo;
   double perimeter = 0;
@@ -95,41 +98,77 @@ Mesh MakeFreeSurface(const Mesh& body, const FreeSurfaceSpec& spec) {
     lo = lo.cwiseMin(wl.back());
     hi = hi.cwiseMax(wl.back());
   }
-  for (int j = 0; j < nc; ++j) perimeter += (wl[(j + 1) % nc] - wl[j]).norm();
+  for (int j = 0; j < nc_body; ++j) perimeter += (wl[(j + 1) % nc_body] - wl[j]).norm();
   const Vector2d centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
   if (!(half.x() > 0) || !(half.y() > 0)) throw std::invalid_argument("MakeFreeSurface: the waterline has no area");
   const double ea = half.x() + dist, eb = half.y() + dist;
   // Vertex normals of the waterline (outward: to the right of a counter-clockwise loop), the mean of the edges'.
-  std::vector<Vector2d> edge_n(nc), normal(nc);
-  for (int j = 0; j < nc; ++j) {
-    const Vector2d d = wl[(j + 1) % nc] - wl[j];
+  std::vector<Vector2d> edge_n(nc_body), normal(nc_body);
+  for (int j = 0; j < nc_body; ++j) {
+    const Vector2d d = wl[(j + 1) % nc_body] - wl[j];
     edge_n[j] = Vector2d(d.y(), -d.x()).normalized();
   }
-  for (int j = 0; j < nc; ++j) normal[j] = (edge_n[(j + nc - 1) % nc] + edge_n[j]).normalized();
-  // Outer points: the same elliptic angle as the waterline point has in its own bounding ellipse, which keeps the
-  // order around the loop and spreads a slender waterline's columns over the whole ellipse.
+  for (int j = 0; j < nc_body; ++j) normal[j] = (edge_n[(j + nc_body - 1) % nc_body] + edge_n[j]).normalized();
+  // Ring 0: the waterline vertices, each with its elliptic angle in the waterline's own bounding ellipse (and, with
+  // min_columns, points added on the edges at even elliptic angles where the vertices are sparse).
+  struct RingPoint {
+    Vector3d p;
+    Vector2d n;
+    double th;
+  };
+  auto elliptic_angle = [&](const Vector2d& q) {
+    const Vector2d r = q - centre;
+    return dmath::Atan2(r.y() / half.y(), r.x() / half.x());
+  };
+  std::vector<RingPoint> ring0;
+  const double max_gap = spec.min_columns > 0 ? 2.0 * std::numbers::pi / spec.min_columns : 0.0;
+  for (int j = 0; j < nc_body; ++j) {
+    const int jn = (j + 1) % nc_body;
+    const double th = elliptic_angle(wl[j]);
+    ring0.push_back({body.vertices[loop[j]], normal[j], th});
+    if (max_gap <= 0) continue;
+    double gap = elliptic_angle(wl[jn]) - th;
+    if (gap <= 0) gap += 2.0 * std::numbers::pi;  // counter-clockwise: the angle grows along the loop
+    if (!(gap > max_gap) || gap > std::numbers::pi) continue;
+    const int added = static_cast<int>(std::ceil(gap / max_gap)) - 1;
+    // in the ellipse's scaled coordinates the edge is still straight: the ray at angle th' meets it at t
+    const Vector2d a = (wl[j] - centre).cwiseQuotient(half), b = (wl[jn] - centre).cwiseQuotient(half);
+    for (int k = 1; k <= added; ++k) {
+      double sn, cs;
+      dmath::SinCos(th + gap * k / (added + 1), &sn, &cs);
+      const double den = cs * (b - a).y() - sn * (b - a).x();
+      if (!(std::abs(den) > 0)) continue;
+      const double t = std::clamp(-(cs * a.y() - sn * a.x()) / den, 0.0, 1.0);
+      const Vector2d q = wl[j] + t * (wl[jn] - wl[j]);
+      ring0.push_back({Vector3d(q.x(), q.y(), 0.0), edge_n[j], elliptic_angle(q)});
+    }
+  }
+  const int nc = static_cast<int>(ring0.size());
+  // Outer points: the same elliptic angle as the ring-0 point has in the waterline's bounding ellipse, which keeps
+  // the order around the loop and spreads a slender waterline's columns over the whole ellipse.
   std::vector<Vector2d> outer(nc), outer_n(nc);
   for (int j = 0; j < nc; ++j) {
-    const Vector2d r = wl[j] - centre;
-    const double th = dmath::Atan2(r.y() / half.y(), r.x() / half.x());
     double sn, cs;
-    dmath::SinCos(th, &sn, &cs);
+    dmath::SinCos(ring0[j].th, &sn, &cs);
     outer[j] = centre + Vector2d(ea * cs, eb * sn);
     outer_n[j] = Vector2d(cs / ea, sn / eb).normalized();
   }
-  const double h0 = std::min(perimeter / nc, spec.max_panel_m);
+  const double h0 = std::min(perimeter / nc_body, spec.max_panel_m);
+  const double run = spec.normal_run_m > 0 ? spec.normal_run_m : half.y();
   // Two tries: columns that leave the waterline at right angles (Hermite curves), else straight lines.
   for (int attempt = 0; attempt < 2; ++attempt) {
     std::vector<Polyline> col(nc);
     double longest = 0;
     constexpr int kSamples = 400;
     for (int j = 0; j < nc; ++j) {
-      const double chord = (outer[j] - wl[j]).norm();
-      const Vector2d t0 = attempt == 0 ? Vector2d(chord * normal[j]) : Vector2d(outer[j] - wl[j]);
-      const Vector2d t1 = attempt == 0 ? Vector2d(chord * outer_n[j]) : Vector2d(outer[j] - wl[j]);
+      const Vector2d w = ring0[j].p.head<2>();
+      const double chord = (outer[j] - w).norm();
+      const double start = std::min(chord, 3.0 * run);
+      const Vector2d t0 = attempt == 0 ? Vector2d(start * ring0[j].n) : Vector2d(outer[j] - w);
+      const Vector2d t1 = attempt == 0 ? Vector2d(chord * outer_n[j]) : Vector2d(outer[j] - w);
       Polyline& c = col[j];
       for (int k = 0; k <= kSamples; ++k) {
-        c.p.push_back(Hermite(wl[j], t0, outer[j], t1, static_cast<double>(k) / kSamples));
+        c.p.push_back(Hermite(w, t0, outer[j], t1, static_cast<double>(k) / kSamples));
         c.s.push_back(k == 0 ? 0.0 : c.s.back() + (c.p[k] - c.p[k - 1]).norm());
       }
       longest = std::max(longest, c.length());
@@ -149,7 +188,7 @@ Mesh MakeFreeSurface(const Mesh& body, const FreeSurfaceSpec& spec) {
       for (int j = 0; j < nc; ++j) {
         const double scale = col[j].length() / longest;
         if (r == 0) {
-          fs.vertices.push_back(body.vertices[loop[j]]);
+          fs.vertices.push_back(ring0[j].p);
         } else {
           const Vector2d p = r == rings ? outer[j] : col[j].At(d[r] * scale);
           fs.vertices.emplace_back(p.x(), p.y(), 0.0);

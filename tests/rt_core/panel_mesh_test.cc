@@ -547,12 +547,104 @@ TEST(FreeSurface, AroundTheS175) {
   std::printf("S-175 free surface: %d rings x %d columns = %d panels\n", fs.rows, fs.cols, fs.size());
 }
 
+// The columns off a slender waterline's ends (the S-175 at lambda / L = 1, lambda = 175 m, the free surface 3
+// wavelengths out): the largest centroid spacing along the ring a wavelength out, in points per wavelength, with the
+// columns turning after the half-breadth (the default) and after a third of the domain (normal_run_m huge: the
+// Hermite tangent is the whole chord); min_columns keeps ring 0 on the body's waterline (every body waterline
+// vertex in order, the added points on its edges) and no two columns further apart than 2 pi / min_columns in
+// elliptic angle. On a circle the columns are radii whatever normal_run_m.
+double RingPointsPerWavelength(const Mesh& fs, double distance_m, double lambda_m) {
+  int best = -1;
+  double best_err = 1e300;
+  for (int r = 0; r < fs.rows; ++r) {
+    double d = 0;
+    for (int j = 0; j < fs.cols; ++j) d += fs.panels[r * fs.cols + j].centroid.head<2>().norm();
+    if (std::abs(d / fs.cols - distance_m) < best_err) best = r, best_err = std::abs(d / fs.cols - distance_m);
+  }
+  double spacing = 0;
+  for (int j = 0; j < fs.cols; ++j)
+    spacing = std::max(spacing, (fs.panels[best * fs.cols + (j + 1) % fs.cols].centroid -
+                                 fs.panels[best * fs.cols + j].centroid).norm());
+  return lambda_m / spacing;
+}
+
+TEST(FreeSurface, ColumnsOffTheShipsEnds) {
+  const Mesh body = MakeShipHull(S175Offsets(), 9.5, 40, 8);
+  const double lambda = 175;
+  FreeSurfaceSpec spec{.outer_distance_m = 3 * lambda, .beach_width_m = 1.5 * lambda, .max_panel_m = lambda / 20};
+  const Mesh fs = MakeFreeSurface(body, spec);
+  spec.normal_run_m = 1e9;
+  const Mesh chord = MakeFreeSurface(body, spec);
+  const double ppw = RingPointsPerWavelength(fs, 87.5 + lambda, lambda);
+  const double ppw_chord = RingPointsPerWavelength(chord, 87.5 + lambda, lambda);
+  std::printf("S-175 a wavelength out: %.1f points per wavelength (columns turning after the half-breadth), %.1f "
+              "(after a third of the domain)\n", ppw, ppw_chord);
+  EXPECT_GT(ppw, 5.0);
+  EXPECT_LT(ppw_chord, 3.0);
+
+  spec.normal_run_m = 0;
+  spec.min_columns = 96;
+  const Mesh more = MakeFreeSurface(body, spec);
+  const std::vector<int> loop = WaterlineLoop(body);
+  ASSERT_GT(more.cols, static_cast<int>(loop.size()));
+  ASSERT_EQ(more.size(), more.rows * more.cols);
+  // ring 0: the body's waterline vertices in order, the others on the edge between the two around them
+  std::vector<int> at;  // ring-0 index of each body waterline vertex
+  for (int j = 0; j < more.cols; ++j)
+    for (size_t b = 0; b < loop.size(); ++b)
+      if (more.vertices[j] == body.vertices[loop[b]]) at.push_back(j);
+  ASSERT_EQ(at.size(), loop.size());
+  for (size_t b = 0; b < loop.size(); ++b) {
+    const int j0 = at[b], j1 = b + 1 < loop.size() ? at[b + 1] : at[0] + more.cols;
+    ASSERT_LT(j0, j1) << "body vertex " << b << " out of order";
+    const Vector3d a = body.vertices[loop[b]], c = body.vertices[loop[(b + 1) % loop.size()]];
+    for (int j = j0 + 1; j < j1; ++j) {
+      const Vector3d& q = more.vertices[j % more.cols];
+      EXPECT_LT((q - a).cross(c - a).norm(), 1e-9 * (c - a).squaredNorm()) << "added point " << j;
+      EXPECT_EQ(q.z(), 0.0);
+    }
+  }
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (int j = 0; j < more.cols; ++j) {
+    xmin = std::min(xmin, more.vertices[j].x()), xmax = std::max(xmax, more.vertices[j].x());
+    ymin = std::min(ymin, more.vertices[j].y()), ymax = std::max(ymax, more.vertices[j].y());
+  }
+  double max_gap = 0;
+  for (int j = 0; j < more.cols; ++j) {
+    auto angle = [&](int i) {
+      const Vector3d& v = more.vertices[i % more.cols];
+      return std::atan2((v.y() - 0.5 * (ymin + ymax)) / (0.5 * (ymax - ymin)),
+                        (v.x() - 0.5 * (xmin + xmax)) / (0.5 * (xmax - xmin)));
+    };
+    double gap = angle(j + 1) - angle(j);
+    if (gap <= 0) gap += 2 * kPi;
+    max_gap = std::max(max_gap, gap);
+  }
+  std::printf("S-175 with min_columns 96: %d columns (the body's %zu), largest elliptic-angle gap %.4f rad\n",
+              more.cols, loop.size(), max_gap);
+  EXPECT_LE(max_gap, 2 * kPi / 96 * (1 + 1e-6));
+  for (const auto& p : more.panels) EXPECT_GT(p.area_m2, 0);
+
+  // a circle: the same grid either way
+  const Mesh hemi = MakeHemisphere(1.0, 24, 6);
+  FreeSurfaceSpec hs{.outer_distance_m = 8, .beach_width_m = 3, .max_panel_m = 0.4};
+  const Mesh h0 = MakeFreeSurface(hemi, hs);
+  hs.normal_run_m = 1e9;
+  const Mesh h1 = MakeFreeSurface(hemi, hs);
+  ASSERT_EQ(h0.vertices.size(), h1.vertices.size());
+  for (size_t i = 0; i < h0.vertices.size(); ++i) EXPECT_LT((h0.vertices[i] - h1.vertices[i]).norm(), 1e-9) << i;
+}
+
 TEST(FreeSurface, BadInputThrows) {
   const Mesh body = MakeHemisphere(1.0, 16, 4);
   EXPECT_THROW(MakeFreeSurface(body, FreeSurfaceSpec{}), std::invalid_argument);
   Mesh holed = body;
   holed.panels.erase(holed.panels.begin());
   EXPECT_THROW(MakeFreeSurface(holed, FreeSurfaceSpec{.outer_distance_m = 5, .beach_width_m = 1, .max_panel_m = 1}),
+               std::invalid_argument);
+  EXPECT_THROW(MakeFreeSurface(body, FreeSurfaceSpec{.outer_distance_m = 5, .max_panel_m = 1, .min_columns = -1}),
+               std::invalid_argument);
+  EXPECT_THROW(MakeFreeSurface(body, FreeSurfaceSpec{.outer_distance_m = 5, .max_panel_m = 1, .normal_run_m = -1}),
                std::invalid_argument);
 }
 
