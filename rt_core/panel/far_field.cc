@@ -6,6 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "rt_core/det_math.h"
+
 namespace shipsim::panel {
 
 namespace {
@@ -121,7 +123,7 @@ std::expected<FarFieldDrift, std::string> MomentumFluxDrift(const Mesh& fs, cons
   double spacing = 0;
   for (int j = 0; j < cols; ++j) spacing = std::max(spacing, std::abs(xy[(j + 1) % cols] - xy[j]));
   out.ring_points_per_wavelength = 2 * std::numbers::pi / k / spacing;
-  double fx = 0, fy = 0, mz = 0, dist = 0;
+  double fx = 0, fy = 0, mz = 0, dist = 0, power = 0;
   for (int j = 0; j < cols; ++j) {
     const double xt = xy_t[j].real(), yt = xy_t[j].imag();
     const double det = x_s[j] * yt - y_s[j] * xt;
@@ -138,14 +140,39 @@ std::expected<FarFieldDrift, std::string> MomentumFluxDrift(const Mesh& fs, cons
     fy += a * my + (gy * std::conj(phi_n)).real();
     const double rx = xy[j].real() - moment_point.x(), ry = xy[j].imag() - moment_point.y();
     mz += a * (rx * my - ry * mx) + ((rx * gy - ry * gx) * std::conj(phi_n)).real();
+    power += (std::conj(phi[j]) * phi_n).imag();
     dist += std::sqrt(rx * rx + ry * ry);
   }
   const double c = -rho_kgpm3 / (4 * k);  // times the trapezoidal rule's dt = 1
   out.fx_n = c * fx;
   out.fy_n = c * fy;
   out.mz_nm = c * mz;
+  out.energy_flux_w = rho_kgpm3 * omega_radps / (4 * k) * power;
   out.ring = ring;
   out.mean_distance_m = dist / cols;
+  return out;
+}
+
+std::expected<MaruoDrift, std::string> MaruoFarFieldDrift(const Mesh& fs, const Eigen::VectorXcd& phi_disturbance,
+                                                          int ring, double omega_radps, double rho_kgpm3,
+                                                          double g_mps2, double direction_rad,
+                                                          double dissipated_power_w) {
+  if (!std::isfinite(direction_rad) || !(dissipated_power_w >= 0) || !std::isfinite(dissipated_power_w))
+    return std::unexpected(std::string("MaruoFarFieldDrift: the direction must be finite and the dissipated power "
+                                       ">= 0 and finite"));
+  auto dd = MomentumFluxDrift(fs, phi_disturbance, ring, omega_radps, rho_kgpm3, g_mps2);
+  if (!dd) return std::unexpected(dd.error());
+  const double k = omega_radps * omega_radps / g_mps2;
+  const double lost = k / omega_radps * (dd->energy_flux_w + dissipated_power_w);
+  double sb = 0, cb = 0;
+  dmath::SinCos(direction_rad, &sb, &cb);
+  MaruoDrift out;
+  out.fx_n = dd->fx_n + lost * cb;
+  out.fy_n = dd->fy_n + lost * sb;
+  out.scattered_power_w = dd->energy_flux_w;
+  out.dissipated_power_w = dissipated_power_w;
+  out.ring = dd->ring;
+  out.mean_distance_m = dd->mean_distance_m;
   return out;
 }
 

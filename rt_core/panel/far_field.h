@@ -71,6 +71,12 @@ struct FarFieldDrift {
   // the ring. Measured on the exact cylinder field (the error hardly depends on ka or the ring): >= 2 gives the
   // drift within 1e-4 (2.05: 4e-6), 1.8 within 2e-3, 1.5 a few per cent, below that it is useless.
   double ring_points_per_wavelength = 0;
+  // The mean power carried out through the contour by the same field, W (for the amplitudes given):
+  //   P = mean oint int_{-inf}^0 p V . n dz dl = rho omega / (4k) oint Im(conj(Phi0) Phi_n) dl
+  // (p = -rho phi_t, the e^{kz} depth dependence as above). For the disturbance alone it is the power the body
+  // scatters and radiates (Maruo's form of the drift, MaruoDrift below, needs it); for the total field it is what
+  // the body absorbs, with the sign turned (0 for a fixed body or an undamped free one).
+  double energy_flux_w = 0;
 };
 
 // fs: the free-surface O-grid (MakeFreeSurface: rows = rings from the waterline out, periodic columns, centroids on
@@ -84,6 +90,28 @@ std::expected<FarFieldDrift, std::string> MomentumFluxDrift(const Mesh& fs, cons
                                                             double g_mps2,
                                                             const Eigen::Vector3d& moment_point =
                                                                 Eigen::Vector3d::Zero());
+
+// Maruo's (1960) form of the far-field drift: the momentum flux of the disturbance alone plus the momentum the
+// incident wave loses with the energy it gives up. Through a contour at infinity the incident x disturbance cross
+// term of the momentum flux is the incident wave's momentum k / omega per unit energy times the power removed from
+// it, which is what the body scatters (P_D, the disturbance's own energy flux) plus what it dissipates (P_diss: a
+// free body's extra linear damping, e.g. viscous roll; 0 held fixed). With the far field Phi_D ~ A(theta) e^{ikr}
+// / sqrt(r) this is F = (rho k / 4) int |A|^2 (e_beta - e_r(theta)) dtheta, Maruo's formula. Both parts are
+// quadratic in the disturbance: unlike the cross term, they do not depend on the phase the numerical free surface
+// accumulates against the exact incident wave as the disturbance travels out to the contour (a slender ship in head
+// seas, whose drift is a small difference of the cross term and the scattered flux, needs that). Horizontal force
+// only (the cross term of the yaw moment has no energy form). direction_rad: the incident wave's travel direction.
+struct MaruoDrift {
+  double fx_n = 0, fy_n = 0;   // N (for the amplitudes given)
+  double scattered_power_w = 0, dissipated_power_w = 0;
+  int ring = -1;
+  double mean_distance_m = 0;
+};
+// phi_disturbance: the disturbance's complex amplitude at the fs panel centroids; the rest as MomentumFluxDrift.
+std::expected<MaruoDrift, std::string> MaruoFarFieldDrift(const Mesh& fs, const Eigen::VectorXcd& phi_disturbance,
+                                                          int ring, double omega_radps, double rho_kgpm3,
+                                                          double g_mps2, double direction_rad,
+                                                          double dissipated_power_w);
 
 // The ring whose centroids' mean horizontal distance from `centre` is closest to distance_m (for choosing a
 // contour a given number of wavelengths out); -1 without the O-grid structure.

@@ -24,6 +24,7 @@ FreeSurfaceSpec WaveResponseFreeSurface(const WaveResponseSettings& s) {
   fs.outer_distance_m = std::max(s.domain_wavelengths * lambda, s.min_domain_m);
   fs.beach_width_m = std::min(s.beach_wavelengths * lambda, 0.6 * fs.outer_distance_m);
   fs.growth = s.growth;
+  fs.min_columns = s.fs_min_columns;
   return fs;
 }
 
@@ -152,7 +153,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   for (int i = 0; i < DriftTerms::kCount; ++i) res.drift[i] = sum[i] * (inv_a2 / nsamp);
 
   // far field: the total potential's complex amplitude on the free surface (incident: Phi_I = -i (g A / w) e^{i chi})
-  Eigen::VectorXcd phi_total(nf);
+  Eigen::VectorXcd phi_total(nf), phi_dist(nf);
   const waves::PlaneWave w = td->IncidentPlaneWave();
   double sb = 0, cb = 0;
   dmath::SinCos(w.to_rad, &sb, &cb);
@@ -163,7 +164,14 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     dmath::SinCos(chi, &sc, &cc);
     const std::complex<double> inc =
         std::complex<double>(0, -s.g_mps2 * s.amplitude_m / s.omega_radps) * std::complex<double>(cc, sc);
-    phi_total(i) = inc + std::complex<double>(pc(i), psn(i)) * (2.0 / nsamp);
+    phi_dist(i) = std::complex<double>(pc(i), psn(i)) * (2.0 / nsamp);
+    phi_total(i) = inc + phi_dist(i);
+  }
+  // the extra damping's mean power at amplitude A: 1/2 omega^2 Re(xi^H B xi)
+  if (s.free) {
+    const Vector6cd xi = res.motion * s.amplitude_m;
+    const std::complex<double> q = xi.adjoint() * s.motion.extra_damping.cast<std::complex<double>>() * xi;
+    res.dissipated_power_w = std::max(0.0, 0.5 * s.omega_radps * s.omega_radps * q.real()) * inv_a2;
   }
   // the waterline's own extent: the largest distance of a ring-0 vertex
   double r_wl = 0;
@@ -171,7 +179,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     const Eigen::Vector3d& v = fs.vertices[static_cast<std::size_t>(j)];
     r_wl = std::max(r_wl, std::sqrt(v.x() * v.x() + v.y() * v.y()));
   }
-  auto contour = [&](double wavelengths, FarFieldDrift& out) {
+  auto contour = [&](double wavelengths, FarFieldDrift& out, MaruoDrift& maruo) {
     int ring = RingAtDistance(fs, r_wl + wavelengths * res.wavelength_m);
     if (ring < 0) return false;
     // in the clear water: the ring and its neighbours of the radial stencil (3 either side) not in the beach
@@ -180,17 +188,32 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     if (ring < 3) return false;  // squeezed against the body by the beach: no contour in clear water
     auto ff = MomentumFluxDrift(fs, phi_total, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.reference_point);
     if (!ff) return false;
+    auto fm = MaruoFarFieldDrift(fs, phi_dist, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.direction_rad,
+                                 res.dissipated_power_w / inv_a2);
+    if (!fm) return false;
     out = *ff;
     out.fx_n *= inv_a2;
     out.fy_n *= inv_a2;
     out.mz_nm *= inv_a2;
+    out.energy_flux_w *= inv_a2;
+    maruo = *fm;
+    maruo.fx_n *= inv_a2;
+    maruo.fy_n *= inv_a2;
+    maruo.scattered_power_w *= inv_a2;
+    maruo.dissipated_power_w *= inv_a2;
     return true;
   };
-  if (!contour(s.far_field_wavelengths, res.far_field)) res.far_field.ring = -1;
+  if (!contour(s.far_field_wavelengths, res.far_field, res.far_field_maruo)) {
+    res.far_field.ring = -1;
+    res.far_field_maruo.ring = -1;
+  }
   for (double d : {0.5, 1.0, 1.5, 2.0, 2.5}) {
     FarFieldDrift f;
-    if (contour(d, f) && (res.far_field_contours.empty() || res.far_field_contours.back().second.ring != f.ring))
+    MaruoDrift m;
+    if (contour(d, f, m) && (res.far_field_contours.empty() || res.far_field_contours.back().second.ring != f.ring)) {
       res.far_field_contours.emplace_back(d, f);
+      res.far_field_maruo_contours.emplace_back(d, m);
+    }
   }
   return res;
 }

@@ -49,6 +49,7 @@ struct WaveResponseSettings {
   double beach_strength = 1.0;       // nu_max = this * omega
   double growth = 1.15;
   double max_fs_panel_m = 0;         // > 0: free-surface panels no larger than this (a ship's long waves)
+  int fs_min_columns = 0;            // FreeSurfaceSpec::min_columns: columns added off a slender body's ends
 
   // Time windows, in wave periods: ramp of the incident wave, total, and the last analysis_periods analysed
   int steps_per_period = 40;
@@ -74,6 +75,11 @@ struct WaveResponseResult {
   // the same through contours 0.5, 1, 1.5, 2, 2.5 wavelengths out (those in the clear water): independence of the
   // contour is the check that the free-surface solution carries the momentum flux
   std::vector<std::pair<double, FarFieldDrift>> far_field_contours;
+  // Maruo's form on the same contours (far_field.h MaruoFarFieldDrift): the disturbance's own momentum flux and its
+  // energy, so insensitive to the free surface's phase error against the incident wave; per A^2, force only
+  MaruoDrift far_field_maruo;
+  std::vector<std::pair<double, MaruoDrift>> far_field_maruo_contours;
+  double dissipated_power_w = 0;             // per A^2: the extra damping's mean power (free body)
   // the running mean (window drift_window_periods) of the total drift at each step: time, fx, fy, mz (per A^2)
   std::vector<double> time_s, drift_fx, drift_fy, drift_mz;
   std::vector<Vector6d> position;            // xi(t) (m, rad), for plots

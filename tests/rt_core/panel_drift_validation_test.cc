@@ -27,10 +27,20 @@ constexpr double kRho = 1025.0, kG = 9.81;
 
 double OmegaForKa(double ka, double a) { return std::sqrt(ka * kG / a); }
 
+// Maruo's form of the far field on the contour `wavelengths` out (far_field.h), nullptr if that contour is missing.
+const MaruoDrift* MaruoAt(const WaveResponseResult& r, double wavelengths) {
+  for (const auto& [d, m] : r.far_field_maruo_contours)
+    if (std::abs(d - wavelengths) < 1e-9) return &m;
+  return nullptr;
+}
+
 void PrintTerms(const WaveResponseResult& r, double scale) {
-  for (const auto& [d, f] : r.far_field_contours)
-    std::printf("    far field %.1f wavelengths out (ring %d, %.1f points per wavelength): fx %+.4f\n", d, f.ring,
-                f.ring_points_per_wavelength, f.fx_n / scale);
+  for (std::size_t i = 0; i < r.far_field_contours.size(); ++i) {
+    const auto& [d, f] = r.far_field_contours[i];
+    std::printf("    far field %.1f wavelengths out (ring %d, %.1f points per wavelength): momentum flux fx %+.4f, "
+                "Maruo fx %+.4f\n",
+                d, f.ring, f.ring_points_per_wavelength, f.fx_n / scale, r.far_field_maruo_contours[i].second.fx_n / scale);
+  }
   for (int i = 0; i < DriftTerms::kCount; ++i)
     std::printf("    %-17s fx %+.4f fy %+.4f mz %+.4f\n", DriftTerms::Name(i), r.drift[i](0) / scale,
                 r.drift[i](1) / scale, r.drift[i](5) / scale);
@@ -78,10 +88,17 @@ TEST_P(CylinderDriftTest, NearFieldAgainstExactAndFarField) {
               r->setup_s, r->stepping_s);
   PrintTerms(*r, scale);
   EXPECT_NEAR(fx, c.fx_nd, 0.05 * c.fx_nd);
-  // The far field is asserted where the free surface carries the scattered wave well enough: at ka 0.3 the
-  // scattered wave is weak beside the incident one, and the far field, a flux of their cross term, turns the beach's
-  // residual reflection into -7 ... -13 % (varying with the contour); at ka 3 the O-grid's 32 columns leave 2.6
-  // centroids per wavelength on the contour. Both are reported (docs/seakeeping.md) and open.
+  // The far field in Maruo's form, a wavelength out (4.6-9 centroids per wavelength on the ring): within 3 % at
+  // every ka (measured 2026-12-18: ka 0.3 -0.3 %, 1 +1.8 %, 3 +2.3 %). The momentum flux's incident x disturbance
+  // cross term is asserted where the free surface carries the scattered wave well enough (ka 0.5-2, 1.5
+  // wavelengths out): at ka 0.3 the scattered wave is weak beside the incident one and the cross term turns the
+  // beach's residual reflection into -7 ... -13 % (varying with the contour); at ka 3 the O-grid's 32 columns leave
+  // 2.6 centroids per wavelength there. Both are reported (docs/seakeeping.md).
+  const MaruoDrift* m = MaruoAt(*r, 1.0);
+  ASSERT_NE(m, nullptr);
+  std::printf("cylinder ka %.2f: Maruo's far field a wavelength out %.4f (%+.1f %% of near)\n", c.ka,
+              m->fx_n / scale, 100 * (m->fx_n / scale / fx - 1));
+  EXPECT_NEAR(m->fx_n / scale, fx, 0.03 * std::abs(fx));
   if (c.ka >= 0.5 && c.ka <= 2.0) {
     EXPECT_NEAR(far, fx, 0.03 * std::abs(fx));
   }
@@ -124,6 +141,9 @@ GTEST_TEST(CylinderDriftSplitTest, WaterlineAndVelocitySquaredAtKa1) {
   PrintTerms(*r, scale);
   EXPECT_NEAR(fx, 0.66493, 0.05 * 0.66493);
   EXPECT_NEAR(far, fx, 0.03 * fx);
+  const MaruoDrift* m = MaruoAt(*r, 1.0);
+  ASSERT_NE(m, nullptr);
+  EXPECT_NEAR(m->fx_n / scale, fx, 0.03 * fx);
 }
 
 // ---- freely floating hemisphere -----------------------------------------------------------------------------------
@@ -169,14 +189,25 @@ TEST_P(HemisphereDriftTest, FreeInHeadWaves) {
   PrintTerms(*r, scale);
   EXPECT_NEAR(x1, c.surge, c.tolerance * c.surge);
   EXPECT_NEAR(x3, c.heave, c.tolerance * c.heave);
+  // Maruo's form half a wavelength out (8 centroids per wavelength on the ring of 32 columns; further out the
+  // ring is too coarse for it): the scattered and radiated waves' own momentum and energy, insensitive to the
+  // free surface's phase error against the incident wave.
+  const MaruoDrift* mf = MaruoAt(*r, 0.5);
+  ASSERT_NE(mf, nullptr);
+  const double maruo = mf->fx_n / scale;
+  std::printf("hemisphere free ka %.2f: Maruo's far field half a wavelength out %.4f (%+.1f %% of near, %+.1f %% of "
+              "the reference)\n",
+              c.ka, maruo, 100 * (maruo / fx - 1), 100 * (maruo / c.fx_nd - 1));
+  EXPECT_EQ(mf->dissipated_power_w, 0.0);  // no extra damping on this body
   // Below ka 1 the free body's drift is a near-cancellation (at ka 0.8 the waterline term 0.17 against -0.05 and
-  // -0.06), and this mesh gives 0.056 (-14 %) and its own far field 0.050; both rise with refinement (48 x 18 body
-  // panels: 0.0577; 30 free-surface panels per wavelength and 60 steps per period: 0.0575, far 0.0549:
+  // -0.06), and this mesh gives 0.056 (-14 %), Maruo's far field 0.060 (-7 %); both rise with refinement (48 x 18
+  // body panels, 30 free-surface panels per wavelength and 60 steps per period: 0.0594 and 0.0614, -8 % and -5 %:
   // docs/seakeeping.md), so the gap is resolution, and the issue's 5 % is not met there yet: reported, not asserted.
   if (c.ka >= 1.1) {
     EXPECT_NEAR(fx, c.fx_nd, c.tolerance * c.fx_nd);
     // near = far: 2.5-4.9 % on this mesh, not the 3 % the issue asks (open): asserted at 5 %
     EXPECT_NEAR(far, fx, 0.05 * std::abs(fx));
+    EXPECT_NEAR(maruo, fx, 0.05 * std::abs(fx));
   }
 }
 

@@ -203,6 +203,61 @@ TEST(MomentumFluxDrift, CylinderOnTheOGridMatchesTheExactDrift) {
   }
 }
 
+// Maruo's form (the disturbance's own momentum flux plus k / omega times its energy flux along the incident
+// wave): the exact drift from the scattered field alone, on any ring (both parts are contour-independent), for a
+// wave from any direction; the dissipated power adds k / omega P_diss along the wave; the total field of a fixed
+// body carries no net energy in. The exact potential at the centroids, as above.
+TEST(MaruoFarFieldDrift, CylinderScatteredFieldAloneGivesTheExactDrift) {
+  std::printf("ka | ring (R/a) | Fx Maruo | exact | error | scattered power / (rho g A^2 c_g a) | total's energy flux\n");
+  for (const DriftRow& row : kTable) {
+    if (row.ka < 0.5) continue;
+    const Grid g = MakeGrid(row.ka);
+    for (double beta : {0.0, kPi / 6}) {
+      CylinderDiffraction c;
+      c.k_1pm = row.ka;
+      c.g_mps2 = kG;
+      c.heading_rad = beta;
+      Eigen::VectorXcd dist(g.fs.size()), total(g.fs.size());
+      for (int p = 0; p < g.fs.size(); ++p) {
+        const Eigen::Vector3d& x = g.fs.panels[p].centroid;
+        total[p] = c.Phi(x.x(), x.y(), 0);
+        dist[p] = total[p] - c.PhiIncident(x.x(), x.y(), 0);
+      }
+      const double lambda = 2 * kPi / row.ka, norm = kRho * kG * c.amplitude_m * c.amplitude_m * c.radius_m;
+      const double exact = CylinderDrift(row.ka).total;
+      for (double wavelengths : {1.0, 2.0}) {
+        const int ring = RingAtDistance(g.fs, 1.0 + wavelengths * lambda);
+        const auto m = MaruoFarFieldDrift(g.fs, dist, ring, c.omega(), kRho, kG, beta, 0.0);
+        ASSERT_TRUE(m.has_value()) << m.error();
+        const double f = std::hypot(m->fx_n, m->fy_n) / norm;
+        const double cg = 0.5 * c.omega() / c.k_1pm;
+        if (beta == 0.0)
+          std::printf("%.1f | %d (%.2f) | %.5f | %.5f | %+.2e | %.4f\n", row.ka, ring, m->mean_distance_m, f, exact,
+                      f / exact - 1, m->scattered_power_w / (norm * cg));
+        EXPECT_EQ(m->ring, ring);
+        EXPECT_GT(m->scattered_power_w, 0.0);
+        EXPECT_NEAR(f, exact, 1e-3 * exact) << "ka " << row.ka << ", " << wavelengths << " wavelengths";
+        EXPECT_NEAR(std::atan2(m->fy_n, m->fx_n), beta, 1e-3);
+        // the total field: no net energy into a fixed body (relative to the scattered power)
+        const auto t = MomentumFluxDrift(g.fs, total, ring, c.omega(), kRho, kG);
+        ASSERT_TRUE(t.has_value());
+        EXPECT_LT(std::abs(t->energy_flux_w), 1e-4 * m->scattered_power_w);
+        // dissipation inside the contour: k / omega times its power, along the wave
+        const auto md = MaruoFarFieldDrift(g.fs, dist, ring, c.omega(), kRho, kG, beta, 2.0 * m->scattered_power_w);
+        ASSERT_TRUE(md.has_value());
+        const double lost = row.ka / c.omega() * 2.0 * m->scattered_power_w;
+        EXPECT_NEAR(md->fx_n - m->fx_n, lost * std::cos(beta), 1e-9 * lost);
+        EXPECT_NEAR(md->fy_n - m->fy_n, lost * std::sin(beta), 1e-9 * lost);
+      }
+    }
+  }
+  const Grid g = MakeGrid(1.0);
+  const Eigen::VectorXcd zero = Eigen::VectorXcd::Zero(g.fs.size());
+  EXPECT_FALSE(MaruoFarFieldDrift(g.fs, zero, 5, 3.0, kRho, kG, 0.0, -1.0).has_value());
+  EXPECT_FALSE(MaruoFarFieldDrift(g.fs, zero, 5, 3.0, kRho, kG, std::nan(""), 0.0).has_value());
+  EXPECT_FALSE(MaruoFarFieldDrift(g.fs, zero, g.fs.rows, 3.0, kRho, kG, 0.0, 0.0).has_value());
+}
+
 TEST(MomentumFluxDrift, ObliqueWaveRotatesTheForceAndTheMomentPointShiftsTheMoment) {
   const double ka = 1.0, beta = kPi / 6;
   const Grid g = MakeGrid(ka);

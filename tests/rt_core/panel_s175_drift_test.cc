@@ -4,17 +4,22 @@
 //    and conventions, 1,830 panels and an added roll damping of 5 % of critical, B44 = 6.841e7 N m s/rad) for the
 //    heave, pitch and roll RAOs: 5 % on heave and pitch, 15 % on roll, the README's own tolerances for a
 //    time-domain Rankine result (this test's hull is coarser: 656 panels, 40 x 8 a side);
-//  * its own far field (the momentum flux through a control surface, far_field.h): reported, NOT asserted. The
-//    issue asks near field = far field within 3 %; on this hull in head seas they differ by 20-130 %, varying with the
-//    contour (docs/seakeeping.md): the
-//    free-surface O-grid has one column per waterline edge, so off the bow and the stern its columns fan out to
-//    2.5 centroids per wavelength on the contour, where the waves reflected by the bow travel. Open;
+//  * its own far field (far_field.h), two ways: the momentum flux through a control surface, and Maruo's form (the
+//    disturbance's own momentum and energy fluxes, without the incident x disturbance cross term). The issue asks
+//    near field = far field within 3 %. In head seas the momentum flux differs from the near field by 7-30 %,
+//    growing with the contour's distance: its cross term carries the phase error the numerical free surface
+//    accumulates against the exact incident wave, and a slender ship's head-sea drift is a small difference of that
+//    term and the scattered flux (it converges at second order in dt and panel size, docs/seakeeping.md). Maruo's
+//    form is the same on every contour to 2 % and 11 % below the near field (free, lambda/L 1): asserted at 15 %,
+//    the 3 % not met. In beam seas at lambda/L 0.6 Maruo's form is within 3 % of the near field free (asserted;
+//    measured 0.0-0.7 %) and 5 % held fixed (asserted at 6 %), the momentum flux within 3.4-6 %;
 //  * the VERES strip-theory drift (../shared/reference/s175_reference.md Tables 5.3a/b), reported, not asserted:
 //    strip theory is a peer, not the truth, and its beam-sea sigma_Y exceeds the total-reflection bound
 //    1/2 (L/B)^2 = 23.7 at lambda/L 0.5-0.6, which no 3D result can (docs/seakeeping.md explains).
 // Label `slow`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -100,11 +105,33 @@ void RunCase(const Expect& c, bool assert_raos) {
   for (int i = 0; i < DriftTerms::kCount; ++i)
     std::printf("    %-17s sigma_X %+.3f sigma_Y %+.3f sigma_N %+.4f\n", DriftTerms::Name(i), -r->drift[i](0) / sf,
                 r->drift[i](1) / sf, -r->drift[i](5) / sn);
-  for (const auto& [d, f] : r->far_field_contours)
-    std::printf("    far field %.1f wavelengths out (ring %d, %.1f centroids per wavelength): sigma_X %+.3f sigma_Y "
-                "%+.3f\n",
-                d, f.ring, f.ring_points_per_wavelength, -f.fx_n / sf, f.fy_n / sf);
+  double maruo_lo = 1e300, maruo_hi = -1e300;
+  for (std::size_t i = 0; i < r->far_field_contours.size(); ++i) {
+    const auto& [d, f] = r->far_field_contours[i];
+    const MaruoDrift& m = r->far_field_maruo_contours[i].second;
+    std::printf("    far field %.1f wavelengths out (ring %d, %.1f centroids per wavelength): momentum flux sigma_X "
+                "%+.3f sigma_Y %+.3f, Maruo sigma_X %+.3f sigma_Y %+.3f\n",
+                d, f.ring, f.ring_points_per_wavelength, -f.fx_n / sf, f.fy_n / sf, -m.fx_n / sf, m.fy_n / sf);
+    const double v = c.heading_deg == 180.0 ? -m.fx_n / sf : m.fy_n / sf;
+    maruo_lo = std::min(maruo_lo, v), maruo_hi = std::max(maruo_hi, v);
+  }
   EXPECT_TRUE(r->drift.total.allFinite());
+  if (c.heading_deg == 180.0) {
+    // Maruo's form: independent of the contour, and within 15 % of the near field (measured 2026-12-18: 0.412-0.419
+    // on the contours 0.5-1.5 wavelengths out against 0.471; the momentum flux 0.51-0.61)
+    ASSERT_FALSE(r->far_field_maruo_contours.empty());
+    EXPECT_LT(maruo_hi - maruo_lo, 0.03 * std::abs(sx));
+    EXPECT_NEAR(-r->far_field_maruo.fx_n / sf, sx, 0.15 * std::abs(sx));
+    EXPECT_GT(sx, 0.0);  // added resistance: the drift pushes the ship astern in head seas
+  } else {
+    // beam seas, free (heaving and swaying near resonance, the roll damping's power counted): Maruo's form within
+    // 3 % of the near field on every contour (measured 2026-12-18: 2.859 and 2.877 against 2.858; the momentum flux
+    // 2.69 and 2.74)
+    ASSERT_FALSE(r->far_field_maruo_contours.empty());
+    EXPECT_GT(r->far_field_maruo.dissipated_power_w, 0.0);
+    EXPECT_GE(maruo_lo, sy - 0.03 * std::abs(sy));
+    EXPECT_LE(maruo_hi, sy + 0.03 * std::abs(sy));
+  }
   // the drift below the total-reflection bound of a wall-sided hull in beam seas, 1/2 rho g A^2 L_wl (reference 5.6)
   EXPECT_LT(std::abs(sy), 0.5 * (kL / kB) * (kL / kB));
   if (assert_raos) {
@@ -119,10 +146,11 @@ void RunCase(const Expect& c, bool assert_raos) {
 
 GTEST_TEST(S175DriftTest, HeadSeasLambdaOverL10) { RunCase(kCases[0], true); }
 
-// Near field = far field where the free-surface mesh resolves the reflected wave: the ship held fixed in beam seas
-// (the waves reflected off the side travel abeam, where the O-grid's columns are dense). Measured 2026-12-18: near
-// sigma_Y 16.90, far 16.39 (0.5 wavelengths out, -3.0 %) and 16.19 (1 wavelength, -4.2 %): asserted at 5 %, the
-// issue's 3 % not quite met.
+// Near field = far field in beam seas, the ship held fixed (the waves reflected off the side dominate). Measured
+// 2026-12-18 (this test's 14 periods): near sigma_Y 16.93; the momentum flux 16.35 half a wavelength out (-3.4 %),
+// asserted at 5 %; Maruo's form 16.08 (-5.0 %), asserted at 6 %; the issue's 3 % not met. The near field's
+// sigma_X of -1.2 (-1.3 on 60 x 12 panels a side), where both far-field forms give +0.05, is reported, not
+// asserted: open (docs/seakeeping.md).
 GTEST_TEST(S175DriftTest, FixedInBeamSeasNearFieldEqualsFarField) {
   const Ship& s = S175();
   WaveResponseSettings st;
@@ -136,12 +164,16 @@ GTEST_TEST(S175DriftTest, FixedInBeamSeasNearFieldEqualsFarField) {
   auto r = RunWaveResponse(s.body, st);
   ASSERT_TRUE(r.has_value()) << r.error();
   const double sf = kRho * kG * kB * kB / kL;
-  const double near = r->drift.total(1) / sf, far = r->far_field.fy_n / sf;
-  std::printf("S-175 fixed, beam seas, lambda/L 0.6: sigma_Y near %.3f, far %.3f (%+.1f %%)\n", near, far,
-              100 * (far / near - 1));
+  const double near = r->drift.total(1) / sf, far = r->far_field.fy_n / sf, maruo = r->far_field_maruo.fy_n / sf;
+  std::printf("S-175 fixed, beam seas, lambda/L 0.6: sigma_Y near %.3f, far %.3f (%+.1f %%), Maruo %.3f (%+.1f %%); "
+              "sigma_X near %.3f, far %.3f, Maruo %.3f\n",
+              near, far, 100 * (far / near - 1), maruo, 100 * (maruo / near - 1), -r->drift.total(0) / sf,
+              -r->far_field.fx_n / sf, -r->far_field_maruo.fx_n / sf);
   EXPECT_GT(near, 5.0);  // down-wave and large: the fixed hull reflects
   EXPECT_LT(near, 0.5 * (kL / kB) * (kL / kB));
   EXPECT_NEAR(far, near, 0.05 * near);
+  EXPECT_NEAR(maruo, near, 0.06 * near);
+  EXPECT_EQ(r->far_field_maruo.dissipated_power_w, 0.0);
 }
 GTEST_TEST(S175DriftTest, BeamSeasLambdaOverL06) { RunCase(kCases[1], true); }
 

@@ -4,7 +4,7 @@
 # stderr; the keys of the contract are there and finite; the hemisphere's mean drift in head seas (waves along -x)
 # points along the waves (fx_nd < 0: reflection pushes the body down-wave; Maruo 1960: the mean drift force is
 # never against the waves at zero speed), its sway force and yaw moment vanish by symmetry, and the far field agrees
-# in sign; --free adds the motions, the heave RAO within 10 % of the one-degree-of-freedom response with Hulme's
+# in sign (both the momentum flux and Maruo's form, with the contours apart); --free adds the motions, the heave RAO within 10 % of the one-degree-of-freedom response with Hulme's
 # (1982) added mass and damping and the fixed run's exciting force (the hemisphere at ka 1 is near its heave
 # resonance, so this checks the damping); bad input exits 2 with a message naming the flag.
 set -euo pipefail
@@ -78,6 +78,16 @@ for rows, name in ((fixed, "fixed"), (free, "free")):
         assert finite(*(r["terms"][t][k] for k in ("fx_nd", "fy_nd", "mz_nd"))), (name, t)
     assert abs(r["terms"]["total"]["fx_nd"] - r["fx_nd"]) < 1e-12, name
     assert finite(*(r["far_field"][k] for k in ("fx_nd", "fy_nd", "mz_nd"))), (name, r["far_field"])
+    # Maruo's form on the same contour: force only, the scattered power positive, nothing dissipated (no damping)
+    fm = r["far_field_maruo"]
+    assert finite(fm["fx_nd"], fm["fy_nd"], fm["scattered_power_w_per_m2"]) and "mz_nd" not in fm, (name, fm)
+    assert fm["ring"] == r["far_field"]["ring"] and fm["scattered_power_w_per_m2"] > 0, (name, fm)
+    assert fm["dissipated_power_w_per_m2"] == 0, (name, fm)
+    assert fm["fx_nd"] < 0, (name, fm)
+    assert len(r["far_field_contours"]) >= 1, name
+    for c in r["far_field_contours"]:
+        assert finite(c["wavelengths_out"], c["distance_m"], c["ring_points_per_wavelength"],
+                      c["momentum_flux"]["fx_nd"], c["maruo"]["fx_nd"]), (name, c)
     for k in ("n_body", "n_fs", "dt_s", "periods", "ramp_s", "analysis_start_s", "analysis_end_s", "wall_s"):
         assert finite(r["run"][k]), (name, k)
     # head seas on a body symmetric about y = 0: no sway force, no yaw moment

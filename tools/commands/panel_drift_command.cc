@@ -196,6 +196,27 @@ nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& 
   ff["ring"] = r.far_field.ring;
   ff["distance_m"] = r.far_field.mean_distance_m;
   j["far_field"] = ff;
+  // Maruo's form on the same contour (force only: the yaw moment's cross term has no energy form)
+  const double nan_m = r.far_field_maruo.ring < 0 ? std::nan("") : 0.0;
+  nlohmann::json fm = DriftNd(s, r.far_field_maruo.fx_n + nan_m, r.far_field_maruo.fy_n + nan_m, 0.0);
+  fm.erase(s.ship ? "sigma_n" : "mz_nd");
+  fm["ring"] = r.far_field_maruo.ring;
+  fm["scattered_power_w_per_m2"] = r.far_field_maruo.scattered_power_w;
+  fm["dissipated_power_w_per_m2"] = r.far_field_maruo.dissipated_power_w;
+  j["far_field_maruo"] = fm;
+  nlohmann::json contours = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.far_field_contours.size() && i < r.far_field_maruo_contours.size(); ++i) {
+    const auto& [wl, f] = r.far_field_contours[i];
+    const panel::MaruoDrift& m = r.far_field_maruo_contours[i].second;
+    nlohmann::json row = {{"wavelengths_out", wl}, {"ring", f.ring}, {"distance_m", f.mean_distance_m},
+                          {"ring_points_per_wavelength", f.ring_points_per_wavelength},
+                          {"momentum_flux", DriftNd(s, f.fx_n, f.fy_n, f.mz_nm)}};
+    nlohmann::json mj = DriftNd(s, m.fx_n, m.fy_n, 0.0);
+    mj.erase(s.ship ? "sigma_n" : "mz_nd");
+    row["maruo"] = mj;
+    contours.push_back(row);
+  }
+  j["far_field_contours"] = contours;
   j["drift_force"] = {{"fx_n_per_m2", d.total(0)}, {"fy_n_per_m2", d.total(1)}, {"fz_n_per_m2", d.total(2)},
                       {"mx_nm_per_m2", d.total(3)}, {"my_nm_per_m2", d.total(4)}, {"mz_nm_per_m2", d.total(5)},
                       {"moment_point_m", {s.ref.x(), s.ref.y(), s.ref.z()}}};
@@ -449,12 +470,19 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     if (!r) return Fail(1, fmt::format("{}: {}", head, r.error()));
     c.r = std::move(*r);
     const nlohmann::json nd = DriftNd(s, c.r.drift.total(0), c.r.drift.total(1), c.r.drift.total(5));
+    const std::vector<std::string> keys3 = s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
+                                                  : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
     const double no_ff = c.r.far_field.ring < 0 ? std::nan("") : 0.0;  // as in the JSON: no contour, NaN
     const nlohmann::json ff =
         DriftNd(s, c.r.far_field.fx_n + no_ff, c.r.far_field.fy_n + no_ff, c.r.far_field.mz_nm + no_ff);
+    const double no_fm = c.r.far_field_maruo.ring < 0 ? std::nan("") : 0.0;
+    const nlohmann::json fm = DriftNd(s, c.r.far_field_maruo.fx_n + no_fm, c.r.far_field_maruo.fy_n + no_fm, no_fm);
     std::string line;
-    for (const auto& [k, v] : nd.items()) line.append(fmt::format("{} {:.4g} (far field {:.4g})  ", k, v.get<double>(),
-                                                                  ff[k].get<double>()));
+    for (const auto& [k, v] : nd.items()) {
+      line.append(fmt::format("{} {:.4g} (far field {:.4g}", k, v.get<double>(), ff[k].get<double>()));
+      if (k != keys3[2]) line.append(fmt::format(", Maruo {:.4g}", fm[k].get<double>()));
+      line.append(")  ");
+    }
     Progress(fmt::format("{}: {}({} + {} panels, dt {:.4g} s; setup {:.1f} s, stepping {:.1f} s)", head, line,
                          c.r.n_body, c.r.n_fs, c.r.dt_s, c.r.setup_s, c.r.stepping_s));
     rows.push_back(CaseJson(s, opt, c));
@@ -482,6 +510,9 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
         };
         for (const auto& [term, v] : row["terms"].items()) put(term, v);
         put("far_field", row["far_field"]);
+        nlohmann::json m = row["far_field_maruo"];
+        m[keys[2]] = std::nan("");  // force only
+        put("far_field_maruo", m);
       }
     }
     {
@@ -531,13 +562,15 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
                        : "F/(rho g A^2 a), Mz/(rho g A^2 a^2)");
     const std::vector<std::string> keys = s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
                                                  : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
-    std::printf("%10s %12s %12s %12s %12s %12s %12s\n", s.ship ? "lambda/L" : "ka", keys[0].c_str(), keys[1].c_str(),
-                keys[2].c_str(), ("ff_" + keys[0]).c_str(), ("ff_" + keys[1]).c_str(), ("ff_" + keys[2]).c_str());
+    std::printf("%10s %12s %12s %12s %12s %12s %12s %12s %12s\n", s.ship ? "lambda/L" : "ka", keys[0].c_str(),
+                keys[1].c_str(), keys[2].c_str(), ("ff_" + keys[0]).c_str(), ("ff_" + keys[1]).c_str(),
+                ("ff_" + keys[2]).c_str(), ("maruo_" + keys[0]).c_str(), ("maruo_" + keys[1]).c_str());
     for (const auto& r : rows)
-      std::printf("%10.4g %12.5g %12.5g %12.5g %12.5g %12.5g %12.5g\n", r[s.ship ? "lambda_over_l" : "ka"].get<double>(),
-                  r[keys[0]].get<double>(), r[keys[1]].get<double>(), r[keys[2]].get<double>(),
-                  r["far_field"][keys[0]].get<double>(), r["far_field"][keys[1]].get<double>(),
-                  r["far_field"][keys[2]].get<double>());
+      std::printf("%10.4g %12.5g %12.5g %12.5g %12.5g %12.5g %12.5g %12.5g %12.5g\n",
+                  r[s.ship ? "lambda_over_l" : "ka"].get<double>(), r[keys[0]].get<double>(),
+                  r[keys[1]].get<double>(), r[keys[2]].get<double>(), r["far_field"][keys[0]].get<double>(),
+                  r["far_field"][keys[1]].get<double>(), r["far_field"][keys[2]].get<double>(),
+                  r["far_field_maruo"][keys[0]].get<double>(), r["far_field_maruo"][keys[1]].get<double>());
   }
   return 0;
 }

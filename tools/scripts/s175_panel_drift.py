@@ -167,7 +167,7 @@ def run_heading(shipsim, heading, lambdas, extra):
 
 # ---------------------------------------------------------------- SVG
 
-COLOURS = {"panel": "#1f77b4", "far": "#17becf", "veres": "#d62728", "bem": "#2ca02c", "bem0": "#2ca02c",
+COLOURS = {"panel": "#1f77b4", "far": "#17becf", "maruo": "#9467bd", "veres": "#d62728", "bem": "#2ca02c", "bem0": "#2ca02c",
            "limit": "#555555"}
 TERM_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#000000"]
 
@@ -279,7 +279,10 @@ def figures(cache, heading):
               "roll": r["motions"]["roll"]["amplitude"], "pitch": r["motions"]["pitch"]["amplitude"],
               "sigma_x": r["sigma_x"], "sigma_y": r["sigma_y"], "sigma_n": r["sigma_n"],
               "ff_x": r["far_field"]["sigma_x"], "ff_y": r["far_field"]["sigma_y"],
-              "ff_n": r["far_field"]["sigma_n"]} for r in rows if "motions" in r]
+              "ff_n": r["far_field"]["sigma_n"],
+              "mf_x": r.get("far_field_maruo", {}).get("sigma_x"),
+              "mf_y": r.get("far_field_maruo", {}).get("sigma_y")} for r in rows if "motions" in r]
+    has_maruo = all(p["mf_x"] is not None for p in panel) and bool(panel)
     zeta = rows[0].get("roll_damping", {}).get("zeta", 0)
     panels = []
     for key, ylabel in (("heave", "heave / A"), ("pitch", "pitch / (k A)"), ("roll", "roll / (k A)")):
@@ -293,14 +296,16 @@ def figures(cache, heading):
                 ser.append(series(bem0, key, "Capytaine, no added B44", COLOURS["bem0"], dashed=True))
         notes = [f"viscous roll zeta {zeta:g} (ship file)"] if key == "roll" else []
         panels.append({"title": f"{key} RAO", "xlabel": "lambda / L", "ylabel": ylabel, "series": ser, "notes": notes})
-    drift_keys = [("sigma_x", "ff_x", "sigma_x = -F_x / (rho g A^2 B^2 / L)")]
+    drift_keys = [("sigma_x", "ff_x", "mf_x", "sigma_x = -F_x / (rho g A^2 B^2 / L)")]
     if heading not in (180, 0):
-        drift_keys += [("sigma_y", "ff_y", "sigma_y = F_y / (rho g A^2 B^2 / L)"),
-                       ("sigma_n", "ff_n", "sigma_n = M_z / (rho g A^2 B^2)")]
-    for key, ff, ylabel in drift_keys:
+        drift_keys += [("sigma_y", "ff_y", "mf_y", "sigma_y = F_y / (rho g A^2 B^2 / L)"),
+                       ("sigma_n", "ff_n", None, "sigma_n = M_z / (rho g A^2 B^2)")]
+    for key, ff, mf, ylabel in drift_keys:
         ser = [series(panel, key, "panel, pressure integration", COLOURS["panel"], marker=True),
-               series(panel, ff, "panel, far field", COLOURS["far"], dashed=True, marker=True),
+               series(panel, ff, "panel, far field (momentum flux)", COLOURS["far"], dashed=True, marker=True),
                series(veres, key, vlabel, COLOURS["veres"])]
+        if mf and has_maruo:
+            ser.insert(2, series(panel, mf, "panel, far field (Maruo)", COLOURS["maruo"], dashed=True, marker=True))
         notes = []
         if key == "sigma_y" and heading == 90:
             lwl = rows[0].get("waterline_length_m") or L_PP
