@@ -78,3 +78,13 @@ endif()
 if(SHIPSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Targets that `all` leaves out (they stay buildable by name): .ci/run's ASan pass names the executables of the tests
+# it does not run, whose discovered tests then show up as <target>_NOT_BUILT and are excluded with them.
+set(SHIPSIM_EXCLUDE_FROM_ALL "" CACHE STRING "Targets the default build skips (a ;-list; .ci/run's ASan pass)")
+foreach(t IN LISTS SHIPSIM_EXCLUDE_FROM_ALL)
+  if(NOT TARGET ${t})
+    message(FATAL_ERROR "SHIPSIM_EXCLUDE_FROM_ALL: no target ${t}")
+  endif()
+  set_target_properties(${t} PROPERTIES EXCLUDE_FROM_ALL ON)
+endforeach()

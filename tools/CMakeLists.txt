@@ -39,8 +39,10 @@ add_library(shipsim_tools_lib STATIC
 target_include_directories(shipsim_tools_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shipsim_tools_lib PUBLIC shipsim_config shipsim_rt_core shipsim_analysis shipsim_panel shipsim_io shipsim_bridge
                       fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
-# the fallback for --dds-config's default (common/dds_common.h: DefaultDdsConfigFile)
-target_compile_definitions(shipsim_tools_lib PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the fallback for --dds-config's default (common/dds_common.h: DefaultDdsConfigFile); on that file only, so that
+# the other objects' compile lines name no absolute path and ccache can share them between clones (tools/build)
+set_source_files_properties(common/dds_common.cc PROPERTIES
+                            COMPILE_DEFINITIONS "SHIPSIM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 # output/: plots (SVG and PNG surfaces) and mesh renderings with Debian's libcairo2-dev; fontconfig, which cairo
 # draws text with, to free its caches at exit
 find_package(PkgConfig REQUIRED)
