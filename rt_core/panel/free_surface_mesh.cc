@@ -120,14 +120,16 @@ Mesh MakeFreeSurface(const Mesh& body, const FreeSurfaceSpec& spec) {
     const Vector2d r = q - centre;
     return dmath::Atan2(r.y() / half.y(), r.x() / half.x());
   };
+  std::vector<double> th_body(nc_body);
+  for (int j = 0; j < nc_body; ++j) th_body[j] = elliptic_angle(wl[j]);
   std::vector<RingPoint> ring0;
   const double max_gap = spec.min_columns > 0 ? 2.0 * std::numbers::pi / spec.min_columns : 0.0;
   for (int j = 0; j < nc_body; ++j) {
     const int jn = (j + 1) % nc_body;
-    const double th = elliptic_angle(wl[j]);
+    const double th = th_body[j];
     ring0.push_back({body.vertices[loop[j]], normal[j], th});
     if (max_gap <= 0) continue;
-    double gap = elliptic_angle(wl[jn]) - th;
+    double gap = th_body[jn] - th;
     if (gap <= 0) gap += 2.0 * std::numbers::pi;  // counter-clockwise: the angle grows along the loop
     if (!(gap > max_gap) || gap > std::numbers::pi) continue;
     const int added = static_cast<int>(std::ceil(gap / max_gap)) - 1;

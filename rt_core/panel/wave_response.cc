@@ -168,11 +168,13 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     phi_total(i) = inc + phi_dist(i);
   }
   // the extra damping's mean power at amplitude A: 1/2 omega^2 Re(xi^H B xi)
+  double dissipated_w = 0;
   if (s.free) {
     const Vector6cd xi = res.motion * s.amplitude_m;
     const std::complex<double> q = xi.adjoint() * s.motion.extra_damping.cast<std::complex<double>>() * xi;
-    res.dissipated_power_w = std::max(0.0, 0.5 * s.omega_radps * s.omega_radps * q.real()) * inv_a2;
+    dissipated_w = std::max(0.0, 0.5 * s.omega_radps * s.omega_radps * q.real());
   }
+  res.dissipated_power_w = dissipated_w * inv_a2;
   // the waterline's own extent: the largest distance of a ring-0 vertex
   double r_wl = 0;
   for (int j = 0; j < fs.cols; ++j) {
@@ -189,7 +191,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     auto ff = MomentumFluxDrift(fs, phi_total, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.reference_point);
     if (!ff) return false;
     auto fm = MaruoFarFieldDrift(fs, phi_dist, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.direction_rad,
-                                 res.dissipated_power_w / inv_a2);
+                                 dissipated_w);
     if (!fm) return false;
     out = *ff;
     out.fx_n *= inv_a2;

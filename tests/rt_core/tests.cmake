@@ -15,6 +15,7 @@ shipsim_test(rt_core_panel_hulme_test rt_core/panel_hulme_test.cc LIBS shipsim_p
 shipsim_test(rt_core_panel_drift_test rt_core/panel_drift_test.cc LIBS shipsim_panel)
 shipsim_test(rt_core_panel_drift_validation_test rt_core/panel_drift_validation_test.cc LIBS shipsim_panel LABELS slow)
 shipsim_test(rt_core_panel_mesh_test rt_core/panel_mesh_test.cc LIBS shipsim_panel shipsim_config)
+shipsim_test(rt_core_panel_free_surface_test rt_core/panel_free_surface_test.cc LIBS shipsim_panel shipsim_config)
 shipsim_test(rt_core_panel_surface_gradient_test rt_core/panel_surface_gradient_test.cc LIBS shipsim_panel shipsim_config)
 shipsim_test(rt_core_panel_s175_drift_test rt_core/panel_s175_drift_test.cc LIBS shipsim_panel shipsim_config LABELS slow)
 shipsim_test(rt_core_panel_s175_decay_test rt_core/panel_s175_decay_test.cc LIBS shipsim_panel shipsim_config LABELS slow)

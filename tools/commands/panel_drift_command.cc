@@ -176,6 +176,19 @@ nlohmann::json DriftNd(const Setup& s, double fx, double fy, double mz) {
   return {{"fx_nd", fx / s.force_scale}, {"fy_nd", fy / s.force_scale}, {"mz_nd", mz / s.moment_scale}};
 }
 
+// Their names, in that order.
+std::vector<std::string> DriftKeys(const Setup& s) {
+  return s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
+                : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
+}
+
+// Maruo's far field (force only: the yaw moment's cross term has no energy form): the first two of the triple.
+nlohmann::json MaruoNd(const Setup& s, double fx, double fy) {
+  nlohmann::json j = DriftNd(s, fx, fy, 0.0);
+  j.erase(DriftKeys(s)[2]);
+  return j;
+}
+
 double Deg(std::complex<double> z) { return std::arg(z) * 180 / kPi; }
 
 nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& c) {
@@ -196,10 +209,9 @@ nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& 
   ff["ring"] = r.far_field.ring;
   ff["distance_m"] = r.far_field.mean_distance_m;
   j["far_field"] = ff;
-  // Maruo's form on the same contour (force only: the yaw moment's cross term has no energy form)
+  // Maruo's form on the same contour
   const double nan_m = r.far_field_maruo.ring < 0 ? std::nan("") : 0.0;
-  nlohmann::json fm = DriftNd(s, r.far_field_maruo.fx_n + nan_m, r.far_field_maruo.fy_n + nan_m, 0.0);
-  fm.erase(s.ship ? "sigma_n" : "mz_nd");
+  nlohmann::json fm = MaruoNd(s, r.far_field_maruo.fx_n + nan_m, r.far_field_maruo.fy_n + nan_m);
   fm["ring"] = r.far_field_maruo.ring;
   fm["scattered_power_w_per_m2"] = r.far_field_maruo.scattered_power_w;
   fm["dissipated_power_w_per_m2"] = r.far_field_maruo.dissipated_power_w;
@@ -211,9 +223,7 @@ nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& 
     nlohmann::json row = {{"wavelengths_out", wl}, {"ring", f.ring}, {"distance_m", f.mean_distance_m},
                           {"ring_points_per_wavelength", f.ring_points_per_wavelength},
                           {"momentum_flux", DriftNd(s, f.fx_n, f.fy_n, f.mz_nm)}};
-    nlohmann::json mj = DriftNd(s, m.fx_n, m.fy_n, 0.0);
-    mj.erase(s.ship ? "sigma_n" : "mz_nd");
-    row["maruo"] = mj;
+    row["maruo"] = MaruoNd(s, m.fx_n, m.fy_n);
     contours.push_back(row);
   }
   j["far_field_contours"] = contours;
@@ -469,23 +479,18 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!r) return Fail(1, fmt::format("{}: {}", head, r.error()));
     c.r = std::move(*r);
-    const nlohmann::json nd = DriftNd(s, c.r.drift.total(0), c.r.drift.total(1), c.r.drift.total(5));
-    const std::vector<std::string> keys3 = s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
-                                                  : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
-    const double no_ff = c.r.far_field.ring < 0 ? std::nan("") : 0.0;  // as in the JSON: no contour, NaN
-    const nlohmann::json ff =
-        DriftNd(s, c.r.far_field.fx_n + no_ff, c.r.far_field.fy_n + no_ff, c.r.far_field.mz_nm + no_ff);
-    const double no_fm = c.r.far_field_maruo.ring < 0 ? std::nan("") : 0.0;
-    const nlohmann::json fm = DriftNd(s, c.r.far_field_maruo.fx_n + no_fm, c.r.far_field_maruo.fy_n + no_fm, no_fm);
-    std::string line;
-    for (const auto& [k, v] : nd.items()) {
-      line.append(fmt::format("{} {:.4g} (far field {:.4g}", k, v.get<double>(), ff[k].get<double>()));
-      if (k != keys3[2]) line.append(fmt::format(", Maruo {:.4g}", fm[k].get<double>()));
+    const nlohmann::json row = CaseJson(s, opt, c);
+    std::string line;  // the row's values (a missing far field is NaN in it)
+    for (const std::string& k : DriftKeys(s)) {
+      line.append(fmt::format("{} {:.4g} (far field {:.4g}", k, row[k].get<double>(),
+                              row["far_field"][k].get<double>()));
+      if (row["far_field_maruo"].contains(k))
+        line.append(fmt::format(", Maruo {:.4g}", row["far_field_maruo"][k].get<double>()));
       line.append(")  ");
     }
     Progress(fmt::format("{}: {}({} + {} panels, dt {:.4g} s; setup {:.1f} s, stepping {:.1f} s)", head, line,
                          c.r.n_body, c.r.n_fs, c.r.dt_s, c.r.setup_s, c.r.stepping_s));
-    rows.push_back(CaseJson(s, opt, c));
+    rows.push_back(row);
     cases.push_back(std::move(c));
   }
 
@@ -493,8 +498,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
   if (opt.out_dir) {
     const std::string stem = fmt::format("{}/{}_h{}", *opt.out_dir, body.name, opt.heading_deg);
     const std::string pname = s.ship ? "lambda_over_l" : "ka";
-    const std::vector<std::string> keys = s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
-                                                 : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
+    const std::vector<std::string> keys = DriftKeys(s);
     {
       std::ofstream csv(stem + "_drift.csv");
       csv << "# shipsim panel drift " << opt.body.body << " --heading " << opt.heading_deg
@@ -560,8 +564,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     std::printf("# %s, heading %g deg, %s; %s\n", body.title.c_str(), opt.heading_deg, s.free ? "free" : "fixed",
                 s.ship ? "sigma_x = -Fx/(rho g A^2 B^2/L), sigma_y = Fy/(..), sigma_n = Mz/(rho g A^2 B^2)"
                        : "F/(rho g A^2 a), Mz/(rho g A^2 a^2)");
-    const std::vector<std::string> keys = s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
-                                                 : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
+    const std::vector<std::string> keys = DriftKeys(s);
     std::printf("%10s %12s %12s %12s %12s %12s %12s %12s %12s\n", s.ship ? "lambda/L" : "ka", keys[0].c_str(),
                 keys[1].c_str(), keys[2].c_str(), ("ff_" + keys[0]).c_str(), ("ff_" + keys[1]).c_str(),
                 ("ff_" + keys[2]).c_str(), ("maruo_" + keys[0]).c_str(), ("maruo_" + keys[1]).c_str());
