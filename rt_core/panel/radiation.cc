@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rt_core/det_math.h"
+
 namespace shipsim::panel {
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -102,8 +104,10 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
     res.time_s.push_back(t);
     res.force.push_back(f);
     if (k >= first) {
-      fc += f * std::cos(w * t);
-      fsn += f * std::sin(w * t);
+      double sn = 0, c = 0;
+      dmath::SinCos(w * t, &sn, &c);  // the det_math path: the same bits on every CPU
+      fc += f * c;
+      fsn += f * sn;
     }
     if (progress && (k % s.steps_per_period == 0 || k + 1 == total))
       progress("time stepping", static_cast<double>(k + 1) / static_cast<double>(total));
@@ -149,7 +153,8 @@ std::expected<ExcitationResult, std::string> RunExcitation(const Mesh& body, con
   for (long k = 0; k < total; ++k) {
     td->Step();
     if (k >= first) {
-      const double c = std::cos(w * td->time_s()), sn = std::sin(w * td->time_s());
+      double sn = 0, c = 0;
+      dmath::SinCos(w * td->time_s(), &sn, &c);
       const Vector6d f = td->disturbance_force() + td->froude_krylov_force();
       fc += c * f, fsn += sn * f;
       kc += c * td->froude_krylov_force(), ks += sn * td->froude_krylov_force();
