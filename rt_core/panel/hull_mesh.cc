@@ -21,7 +21,8 @@ using mesh_detail::MeshBuilder;
 
 namespace mesh_detail {
 
-Mesh BuildTwoSidedHull(std::string name, const std::vector<double>& xs, const std::vector<std::vector<Vector2d>>& sec) {
+Mesh BuildTwoSidedHull(std::string name, const std::vector<double>& xs, const std::vector<std::vector<Vector2d>>& sec,
+                       int end_columns) {
   const int n = static_cast<int>(xs.size()) - 1;
   const int ng = static_cast<int>(sec.front().size()) - 1;
   MeshBuilder b(std::move(name));
@@ -53,11 +54,24 @@ Mesh BuildTwoSidedHull(std::string name, const std::vector<double>& xs, const st
   };
   const double tiny = 1e-9 * std::max(1.0, std::abs(xs.back() - xs.front()));
   const bool aft_open = breadth(0) > tiny, fwd_open = breadth(n) > tiny;
+  // The end patches: m panels across (their vertices on the straight line between the two sides' ones), so that the
+  // cross flow round a bluff end (a bulb cut at the FP, a transom) is resolved across its width, not one panel.
+  const int m = std::max(1, end_columns);
+  auto across = [&](const std::vector<int>& side_sb, const std::vector<int>& side_pt, int k, int i, int c) {
+    if (c == 0) return side_sb[at(k, i)];
+    if (c == m) return side_pt[at(k, i)];
+    const Vector2d q = sec[k][i];
+    return b.Vertex({xs[k], -q.x() + 2.0 * q.x() * c / m, q.y()});
+  };
   for (int i = 0; i < ng && aft_open; ++i) {  // seen from astern: starboard on the right
-    b.Add(sb[at(0, i + 1)], sb[at(0, i)], pt[at(0, i)], pt[at(0, i + 1)]);
+    for (int c = 0; c < m; ++c)
+      b.Add(across(sb, pt, 0, i + 1, c), across(sb, pt, 0, i, c), across(sb, pt, 0, i, c + 1),
+            across(sb, pt, 0, i + 1, c + 1));
   }
   for (int i = 0; i < ng && fwd_open; ++i) {  // seen from ahead: port on the right
-    b.Add(sb[at(n, i)], sb[at(n, i + 1)], pt[at(n, i + 1)], pt[at(n, i)]);
+    for (int c = 0; c < m; ++c)
+      b.Add(across(sb, pt, n, i, c), across(sb, pt, n, i + 1, c), across(sb, pt, n, i + 1, c + 1),
+            across(sb, pt, n, i, c + 1));
   }
   return b.Finish(ng, cols, !aft_open && !fwd_open, grid_complete);
 }
@@ -174,10 +188,10 @@ std::vector<double> Stations(const std::vector<double>& knots, int n) {
 
 }  // namespace
 
-Mesh MakeShipHull(const HullOffsets& offsets, double draft_m, int n_length, int n_girth) {
+Mesh MakeShipHull(const HullOffsets& offsets, double draft_m, int n_length, int n_girth, int end_columns) {
   const std::string who = "MakeShipHull(" + (offsets.name.empty() ? std::string("hull") : offsets.name) + "): ";
-  if (!(draft_m > 0) || n_length < 1 || n_girth < 1) {
-    throw std::invalid_argument(who + "needs draft > 0, n_length >= 1, n_girth >= 1");
+  if (!(draft_m > 0) || n_length < 1 || n_girth < 1 || end_columns < 1) {
+    throw std::invalid_argument(who + "needs draft > 0, n_length >= 1, n_girth >= 1, end_columns >= 1");
   }
   if (offsets.sections.size() < 2) throw std::invalid_argument(who + "needs at least 2 sections");
   std::vector<HullOffsets::Section> s = offsets.sections;
@@ -249,7 +263,7 @@ Mesh MakeShipHull(const HullOffsets& offsets, double draft_m, int n_length, int 
     }
     sec.push_back(std::move(st));
   }
-  return BuildTwoSidedHull(offsets.name.empty() ? "ship hull" : offsets.name, xs, sec);
+  return BuildTwoSidedHull(offsets.name.empty() ? "ship hull" : offsets.name, xs, sec, end_columns);
 }
 
 }  // namespace shipsim::panel

@@ -14,8 +14,11 @@ namespace shipsim::panel {
 // lengths), so the mesh follows the ruled surface between the sections exactly; across the girth the panels are
 // chords, so the volume converges from below as n_girth grows. A section whose keel lies above the draft is dry:
 // the wetted hull then ends where the keel line crosses the draft. An end section with wetted area (a transom, or
-// the bluff section at the FP of a table that stops there) is closed by a flat patch of panels after the grid; an
-// end of zero breadth closes on the centreline and the grid is then periodic.
-Mesh MakeShipHull(const HullOffsets& offsets, double draft_m, int n_length, int n_girth);
+// the bluff section at the FP of a table that stops there) is closed by a flat patch of panels after the grid,
+// end_columns panels across (their vertices evenly spaced on the section's chords, so the patch is the same plane
+// and the volume does not change); an end of zero breadth closes on the centreline and the grid is then periodic.
+// One panel across (the default, the mesh of the Capytaine peer data) cannot resolve the flow round such an end in
+// beam seas, where it carries most of the near-field surge drift (docs/seakeeping.md, "The bluff bow face").
+Mesh MakeShipHull(const HullOffsets& offsets, double draft_m, int n_length, int n_girth, int end_columns = 1);
 
 }  // namespace shipsim::panel

@@ -89,9 +89,10 @@ class MeshBuilder {
 // A hull described by stations (x, aft to fore) each with the same number of points (half-breadth y >= 0, z in the
 // mesh frame) from the waterline down to the keel, the last on the centreline. Builds both sides as one grid
 // (starboard aft to fore, then port fore to aft: counter-clockwise from above) and closes an end of finite
-// breadth with a flat ladder of panels. Used by the Wigley hull and the ship hulls; defined in hull_mesh.cc.
+// breadth with a flat ladder of panels, end_columns across. Used by the Wigley hull and the ship hulls; defined in
+// hull_mesh.cc.
 Mesh BuildTwoSidedHull(std::string name, const std::vector<double>& xs,
-                       const std::vector<std::vector<Eigen::Vector2d>>& sec);
+                       const std::vector<std::vector<Eigen::Vector2d>>& sec, int end_columns = 1);
 
 // The edges of a mesh's panels, each once (lower vertex index first), with how the panels use it.
 struct EdgeUse {

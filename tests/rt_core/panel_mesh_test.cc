@@ -370,6 +370,42 @@ TEST(S175, MeshIsClosedAndOutward) {
   EXPECT_FALSE(qf.problems.empty());
 }
 
+// The bluff ends (the bulb cut at the FP, the transom) split across: the same closed, outward hull, the same
+// volume and waterplane (the patch stays in its plane), the waterline loop longer by the added edges, and a free
+// surface built on it.
+TEST(S175, BluffEndsSplitAcross) {
+  const Mesh one = MakeShipHull(S175Offsets(), 9.5, 40, 8);
+  const Mesh three = MakeShipHull(S175Offsets(), 9.5, 40, 8, 3);
+  EXPECT_EQ(one.size(), 40 * 2 * 8 + 2 * 8);
+  EXPECT_EQ(three.size(), 40 * 2 * 8 + 2 * 8 * 3);
+  EXPECT_EQ(three.rows, one.rows);
+  EXPECT_EQ(three.cols, one.cols);
+  const MeshQuality q = CheckQuality(three, 1e9);
+  EXPECT_EQ(q.inward_normals, 0);
+  EXPECT_TRUE(q.closed_waterline);
+  EXPECT_GT(q.min_area_m2, 0);
+  EXPECT_TRUE(q.problems.empty()) << q.problems.front();
+  const Hydrostatics h1 = ComputeHydrostatics(one, kRho, kG, 0.05), h3 = ComputeHydrostatics(three, kRho, kG, 0.05);
+  EXPECT_NEAR(h3.volume_m3, h1.volume_m3, 1e-9 * h1.volume_m3);
+  EXPECT_NEAR(h3.waterplane_area_m2, h1.waterplane_area_m2, 1e-9 * h1.waterplane_area_m2);
+  EXPECT_NEAR(h3.centre_of_buoyancy_m.x(), h1.centre_of_buoyancy_m.x(), 1e-9);
+  EXPECT_EQ(WaterlineLoop(three).size(), WaterlineLoop(one).size() + 2 * 2);
+  // every end-patch panel faces fore or aft and lies in its end's plane
+  double x_fwd = -1e9, x_aft = 1e9;
+  for (const auto& v : three.vertices) x_fwd = std::max(x_fwd, v.x()), x_aft = std::min(x_aft, v.x());
+  for (int i = three.rows * three.cols; i < three.size(); ++i) {
+    const Panel& p = three.panels[static_cast<std::size_t>(i)];
+    EXPECT_NEAR(std::abs(p.normal.x()), 1.0, 1e-12) << "end panel " << i;
+    EXPECT_TRUE(std::abs(p.centroid.x() - (p.normal.x() > 0 ? x_fwd : x_aft)) < 1e-9) << "end panel " << i;
+  }
+  FreeSurfaceSpec fs;
+  fs.max_panel_m = 10.0;
+  fs.outer_distance_m = 300.0;
+  fs.beach_width_m = 100.0;
+  EXPECT_NO_THROW(MakeFreeSurface(three, fs));
+  EXPECT_THROW(MakeShipHull(S175Offsets(), 9.5, 40, 8, 0), std::invalid_argument);
+}
+
 TEST(S175, ErrorsNameTheSection) {
   HullOffsets o = S175Offsets();
   EXPECT_THROW(MakeShipHull(o, 12.0, 40, 8), std::invalid_argument);  // above the 11 m the offsets reach

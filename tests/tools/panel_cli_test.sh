@@ -67,6 +67,23 @@ assert abs(j["kg_m"] - 9.55) < 1e-9
 assert abs(j["hydrostatics"]["gm_t_m"] - 0.996) < 0.3, j["hydrostatics"]["gm_t_m"]
 PY
 
+# --n-end: the S-175's bluff ends (the bulb cut at the FP, the transom) three panels across: 2 x 2 more end panels
+# per girth row, the same volume
+"$bin" panel mesh "$root/config/ships/s175.yaml" --panels 40 --n-end 3 --no-free-surface --json --out "$tmp/s3" \
+  > "$tmp/s3.json" 2>/dev/null || fail "s175 --n-end 3"
+"$bin" panel mesh "$root/config/ships/s175.yaml" --panels 40 --no-free-surface --json --out "$tmp/s1" \
+  > "$tmp/s1.json" 2>/dev/null || fail "s175 --panels 40"
+python3 - "$tmp/s1.json" "$tmp/s3.json" <<'PY'
+import json, sys
+one, three = (json.load(open(f)) for f in sys.argv[1:])
+ng = one["parameters"]["n_girth"]
+assert one["parameters"]["n_end"] == 1 and three["parameters"]["n_end"] == 3, three["parameters"]
+assert three["panels"]["body"] == one["panels"]["body"] + 2 * 2 * ng, (one["panels"], three["panels"], ng)
+v1, v3 = one["hydrostatics"]["volume_m3"], three["hydrostatics"]["volume_m3"]
+assert abs(v3 / v1 - 1) < 1e-9, (v1, v3)
+assert three["quality"]["closed_waterline"] and three["quality"]["inward_normals"] == 0
+PY
+
 # legacy VTK on request
 "$bin" panel mesh box --vtk-format legacy --out "$tmp/b" > "$tmp/b.txt" 2>/dev/null
 head -1 "$tmp/b/box_body.vtk" | grep -q '^# vtk DataFile Version 3.0$' || fail "legacy vtk"
@@ -87,6 +104,8 @@ expect_bad "kvlcc2.yaml: the ship file has no \`hull_geometry:\`" "$root/config/
 expect_bad "--radius" hemisphere --radius -1
 expect_bad "--radius" hemisphere --radius nan
 expect_bad "--n-polar does not apply to box" box --n-polar 4
+expect_bad "--n-end does not apply to hemisphere" hemisphere --n-end 2
+expect_bad "--n-end: expected 1 to" "$root/config/ships/s175.yaml" --n-end 0
 expect_bad "--wigley-c" wigley --wigley-c 1,2
 expect_bad "--beach-width" hemisphere --fs-distance 1 --beach-width 3
 expect_bad "give one" hemisphere --shortest-wavelength 3 --fs-panel 1

@@ -126,6 +126,7 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
       {"--n-radial", opt.n_radial.has_value(), {"cylinder"}},
       {"--n-length", opt.n_length.has_value(), {"box", "wigley", "ship"}},
       {"--n-girth", opt.n_girth.has_value(), {"ship"}},
+      {"--n-end", opt.n_end.has_value(), {"ship"}},
       {"--n-beam", opt.n_beam.has_value(), {"box"}},
       {"--n-depth", opt.n_depth.has_value(), {"box", "wigley"}},
       {"--radius", opt.radius_m.has_value(), {"hemisphere", "cylinder"}},
@@ -144,7 +145,7 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
   for (const auto& [flag, v] : {std::pair{"--panels", opt.panels}, {"--n-azimuth", opt.n_azimuth},
                                 {"--n-polar", opt.n_polar}, {"--n-vertical", opt.n_vertical},
                                 {"--n-radial", opt.n_radial}, {"--n-length", opt.n_length}, {"--n-girth", opt.n_girth},
-                                {"--n-beam", opt.n_beam}, {"--n-depth", opt.n_depth}}) {
+                                {"--n-end", opt.n_end}, {"--n-beam", opt.n_beam}, {"--n-depth", opt.n_depth}}) {
     if (v && (*v < 1 || *v > kMaxCount)) {
       return Bad(fmt::format("{}: expected 1 to {} panels, got {}", flag, kMaxCount, *v));
     }
@@ -287,7 +288,8 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
       const int nl = Count(opt.n_length, n, 4);
       const int ng = Count(opt.n_girth, 2.0 * n * (p.draft_m + 0.5 * p.breadth_m) / p.lpp_m, 4);
       par = {{"ship", ship->name}, {"ship_file", opt.body}, {"offsets", offsets->name}, {"lpp_m", p.lpp_m},
-             {"draft_m", p.draft_m}, {"sections", offsets->sections.size()}, {"n_length", nl}, {"n_girth", ng}};
+             {"draft_m", p.draft_m}, {"sections", offsets->sections.size()}, {"n_length", nl}, {"n_girth", ng},
+             {"n_end", opt.n_end.value_or(1)}};
       r.reference = {{"source", "ship file particulars"},
                      {"displacement_m3", p.displacement_m3},
                      {"gm_m", p.gm_m},
@@ -297,7 +299,7 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
       say(fmt::format("meshing {} (T {} m) from {} sections: {} x {} panels a side", ship->name, p.draft_m,
                       offsets->sections.size(), nl, ng));
       r.title = ship->name;
-      r.body = panel::MakeShipHull(*offsets, p.draft_m, nl, ng);
+      r.body = panel::MakeShipHull(*offsets, p.draft_m, nl, ng, opt.n_end.value_or(1));
       if (r.body.name.empty()) r.body.name = ship->name;
     }
   } catch (const std::exception& e) {
@@ -568,6 +570,9 @@ void AddPanelBodyOptions(CLI::App* c, PanelMeshOptions* opt) {
   c->add_option("--n-radial", opt->n_radial, "bottom rings (cylinder)")->group(g);
   c->add_option("--n-length", opt->n_length, "panels along the length (box, wigley, ship)")->group(g);
   c->add_option("--n-girth", opt->n_girth, "panels per side from the waterline to the keel (ship)")->group(g);
+  c->add_option("--n-end", opt->n_end,
+                "panels across a bluff end: a transom, or a section cut at the FP like the S-175's bulb (ship; 1)")
+      ->group(g);
   c->add_option("--n-beam", opt->n_beam, "panels across (box)")->group(g);
   c->add_option("--n-depth", opt->n_depth, "panels down (box, wigley)")->group(g);
   auto* d = "body (analytic bodies; a ship file has its own)";

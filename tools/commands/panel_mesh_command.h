@@ -25,6 +25,7 @@ struct PanelMeshOptions {
   std::string vtk_format = "xml";  // xml (.vtp) | legacy (.vtk)
   // panel density: `panels` per characteristic direction, or the generator's counts explicitly
   std::optional<int> panels, n_azimuth, n_polar, n_vertical, n_radial, n_length, n_girth, n_beam, n_depth;
+  std::optional<int> n_end;  // ship: panels across a bluff end (the S-175's bulb cut at the FP, a transom); default 1
   // analytic bodies' dimensions [m]
   std::optional<double> radius_m, draft_over_radius, length_m, beam_m, draft_m;
   std::optional<std::vector<double>> wigley_c;  // c1, c2, c3
