@@ -146,11 +146,14 @@ void RunCase(const Expect& c, bool assert_raos) {
 
 GTEST_TEST(S175DriftTest, HeadSeasLambdaOverL10) { RunCase(kCases[0], true); }
 
-// Near field = far field in beam seas, the ship held fixed (the waves reflected off the side dominate). Measured
-// 2026-12-18 (this test's 14 periods): near sigma_Y 16.93; the momentum flux 16.35 half a wavelength out (-3.4 %),
-// asserted at 5 %; Maruo's form 16.08 (-5.0 %), asserted at 6 %; the 3 % not met. The near field's
-// sigma_X of -1.2 (-1.3 on 60 x 12 panels a side), where both far-field forms give +0.05, is reported, not
-// asserted: open (docs/seakeeping.md).
+// Near field = far field in beam seas, the ship held fixed (the waves reflected off the side dominate), at 60 steps
+// per period: the near field's sigma_Y converges at second order in dt (16.93, 16.74, 16.67 at 40, 60, 80 steps)
+// while both far fields hold still (16.35 and 16.08 to 0.05 %). Measured 2026-12-23: near sigma_Y 16.74; the
+// momentum flux 16.35 half a wavelength out (-2.3 %), asserted at the 3 %; Maruo's form 16.08 (-3.9 %),
+// asserted at 5 %. The yaw moment, a small difference of the bow's and the stern's shares (sigma_N 0.097 near,
+// 0.118-0.134 on the contours), and the near field's sigma_X are reported, not asserted: sigma_X (-1.2 near, +0.05
+// far) is the suction on the bulb's flat face where the offsets stop at the FP, one panel across; split in 2 or 4 it
+// is +0.70 and +0.72, the far field unchanged (docs/seakeeping.md, "The bluff bow face").
 GTEST_TEST(S175DriftTest, FixedInBeamSeasNearFieldEqualsFarField) {
   const Ship& s = S175();
   WaveResponseSettings st;
@@ -161,18 +164,20 @@ GTEST_TEST(S175DriftTest, FixedInBeamSeasNearFieldEqualsFarField) {
   st.domain_wavelengths = 3.0;
   st.beach_wavelengths = 1.5;
   st.far_field_wavelengths = 0.5;
+  st.steps_per_period = 60;
   auto r = RunWaveResponse(s.body, st);
   ASSERT_TRUE(r.has_value()) << r.error();
-  const double sf = kRho * kG * kB * kB / kL;
+  const double sf = kRho * kG * kB * kB / kL, sn = kRho * kG * kB * kB;
   const double near = r->drift.total(1) / sf, far = r->far_field.fy_n / sf, maruo = r->far_field_maruo.fy_n / sf;
   std::printf("S-175 fixed, beam seas, lambda/L 0.6: sigma_Y near %.3f, far %.3f (%+.1f %%), Maruo %.3f (%+.1f %%); "
-              "sigma_X near %.3f, far %.3f, Maruo %.3f\n",
+              "sigma_X near %.3f, far %.3f, Maruo %.3f; sigma_N near %.4f, far %.4f\n",
               near, far, 100 * (far / near - 1), maruo, 100 * (maruo / near - 1), -r->drift.total(0) / sf,
-              -r->far_field.fx_n / sf, -r->far_field_maruo.fx_n / sf);
+              -r->far_field.fx_n / sf, -r->far_field_maruo.fx_n / sf, -r->drift.total(5) / sn,
+              -r->far_field.mz_nm / sn);
   EXPECT_GT(near, 5.0);  // down-wave and large: the fixed hull reflects
   EXPECT_LT(near, 0.5 * (kL / kB) * (kL / kB));
-  EXPECT_NEAR(far, near, 0.05 * near);
-  EXPECT_NEAR(maruo, near, 0.06 * near);
+  EXPECT_NEAR(far, near, 0.03 * near);
+  EXPECT_NEAR(maruo, near, 0.05 * near);
   EXPECT_EQ(r->far_field_maruo.dissipated_power_w, 0.0);
 }
 GTEST_TEST(S175DriftTest, BeamSeasLambdaOverL06) { RunCase(kCases[1], true); }
