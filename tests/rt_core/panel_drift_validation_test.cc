@@ -6,7 +6,8 @@
 //  * a freely floating hemisphere in head waves (surge and heave free; CG at the centre, m = rho 2/3 pi a^3, C33 =
 //    rho g pi a^2) against the table of 1b(ii): drift and surge and heave amplitudes computed with Capytaine 2.0
 //    and an exact far-field momentum flux on 1,536 panels [M] (a peer computation, not a literature value);
-//  * near field = far field: the same run's drift from the momentum flux through a control surface (far_field.h).
+//  * near field = far field: the same run's drift from the momentum flux through a control surface (far_field.h),
+//    also on a fixed Wigley I hull in head seas, a slender ship whose drift is a small difference of large terms.
 // Label `slow`: each case assembles and factorises N = 3,000-5,000 and runs 500-900 time steps.
 #include <gtest/gtest.h>
 
@@ -215,6 +216,50 @@ INSTANTIATE_TEST_SUITE_P(CapytaineFarField, HemisphereDriftTest, ::testing::Valu
                          [](const auto& info) {
                            return "ka" + std::to_string(static_cast<int>(std::lround(info.param.ka * 100)));
                          });
+
+// ---- fixed Wigley I hull in head seas ------------------------------------------------------------------------------
+
+// A slender ship held fixed in head seas, lambda/L 1, where the drift is the small difference of the bow's waterline
+// and velocity-squared shares (1.14 and -0.41 in sigma_X): near field = far field (Maruo's form on every contour) within
+// the 3 %. Wigley I (panel_method_reference.md 1c: c = (0.2, 0, 1), wall-sided at the waterline, pointed
+// ends) at ship scale, L = 175 m, L/B 10, B/T 1.6, 40 x 8 panels a side. The free surface needs 30 panels per
+// wavelength and 60 steps per period for it (measured 2026-12-23, sigma_X, near / Maruo 0.5, 1, 1.5 lambda out):
+//   40 x 8, 20 per lambda, 40 steps: 0.735 / 0.708 0.706 0.705 (-3.7 %)     80 x 16, 20, 40: 0.737 / 0.713 0.709
+//   40 x 8, 30, 60 (this test):      0.733 / 0.719 0.718 0.715 (-1.8 ... -2.3 %)
+//   60 x 12, 30, 60: 0.731 / 0.720 0.717 0.714                              80 x 16, 30, 60: 0.730 / 0.721 0.717 0.714
+// The momentum flux (1.01-1.29 here) carries the free surface's phase error in its cross term (docs/seakeeping.md):
+// reported. The S-175 in the same case keeps a 5-8 % gap (panel_s175_drift_test.cc).
+GTEST_TEST(WigleyDriftTest, FixedInHeadSeasNearFieldEqualsFarField) {
+  const double L = 175.0, B = L / 10, lambda = L;
+  WigleyForm form;  // Wigley I
+  form.length_m = L;
+  form.beam_m = B;
+  form.draft_m = L / 16;
+  const Mesh body = MakeWigley(form, 40, 8);
+  WaveResponseSettings s;
+  s.omega_radps = std::sqrt(kG * 2 * kPi / lambda);
+  s.direction_rad = kPi;
+  s.min_domain_m = 1.2 * L;
+  s.domain_wavelengths = 3.0;
+  s.beach_wavelengths = 1.5;
+  s.far_field_wavelengths = 0.5;
+  s.panels_per_wavelength = 30;
+  s.steps_per_period = 60;
+  auto r = RunWaveResponse(body, s);
+  ASSERT_TRUE(r.has_value()) << r.error();
+  const double sf = kRho * kG * B * B / L;
+  const double near = -r->drift.total(0) / sf;
+  std::printf("Wigley I fixed, head seas, lambda/L 1: sigma_X near %.4f; N %d+%d\n", near, r->n_body, r->n_fs);
+  PrintTerms(*r, sf);
+  EXPECT_GT(near, 0.0);  // added resistance
+  ASSERT_GE(r->far_field_maruo_contours.size(), 2u);
+  for (const auto& [d, m] : r->far_field_maruo_contours) {
+    const double maruo = -m.fx_n / sf;
+    std::printf("Wigley I: Maruo %.1f wavelengths out sigma_X %.4f (%+.1f %% of near)\n", d, maruo,
+                100 * (maruo / near - 1));
+    EXPECT_NEAR(maruo, near, 0.03 * near) << d << " wavelengths out";
+  }
+}
 
 }  // namespace
 }  // namespace shipsim::panel
