@@ -3,6 +3,7 @@
 #   session/   a run of the loop (RunSession) and its attachments: CAN, DDS, trace, telemetry file, status line
 #   output/    file writers: CSV, JSON, plots (SVG and PNG through cairo), mesh PNG renderings, VTK
 #   common/    what several commands share: scenario loading, DDS settings, stop signals, the raw terminal
+#   station/   `shipsim station`'s HTTP and WebSocket server and the page it serves (web/, built into the binary)
 add_library(shipsim_tools_lib STATIC
   commands/check_config_command.cc
   commands/command.cc
@@ -16,7 +17,9 @@ add_library(shipsim_tools_lib STATIC
   commands/panel_drift_command.cc
   commands/panel_radiation_command.cc
   commands/run_command.cc
+  commands/station_command.cc
   common/dds_common.cc
+  common/instructor_args.cc
   common/load_scenario.cc
   common/load_seakeeping.cc
   common/raw_terminal.cc
@@ -48,6 +51,26 @@ set_source_files_properties(common/dds_common.cc PROPERTIES
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg fontconfig)
 target_link_libraries(shipsim_tools_lib PUBLIC PkgConfig::CAIRO)
+
+# station/: the HTTP and WebSocket server on Boost.Beast (header-only, Debian's libboost-dev 1.74; docs/station.md
+# says why), in a library of its own so that only web_server.cc sees Boost's headers (~25 s to compile), and the
+# page's files from station/web/ built in as byte arrays by a CMake step (nothing is read from disk at run time)
+find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers)
+find_package(Threads REQUIRED)
+set(station_web_files index.html station.css station.js)
+list(TRANSFORM station_web_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/station/web/ OUTPUT_VARIABLE station_web_paths)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/station_assets.cc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/station_assets.cc
+          -DBASE=${CMAKE_CURRENT_SOURCE_DIR}/station/web "-DFILES=${station_web_files}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/station/embed_assets.cmake
+  DEPENDS ${station_web_paths} ${CMAKE_CURRENT_SOURCE_DIR}/station/embed_assets.cmake
+  COMMENT "Embedding the station page (tools/station/web)"
+  VERBATIM)
+add_library(shipsim_station STATIC station/web_server.cc ${CMAKE_CURRENT_BINARY_DIR}/station_assets.cc)
+target_include_directories(shipsim_station PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shipsim_station PRIVATE Boost::headers Threads::Threads fmt::fmt)
+target_link_libraries(shipsim_tools_lib PUBLIC shipsim_station)
 
 add_executable(shipsim shipsim.cc)
 target_link_libraries(shipsim PRIVATE shipsim_tools_lib CLI11::CLI11)

@@ -12,6 +12,7 @@
 #include "tools/commands/maneuver_command.h"
 #include "tools/commands/panel_command.h"
 #include "tools/commands/run_command.h"
+#include "tools/commands/station_command.h"
 
 int main(int argc, char** argv) {
   namespace t = shipsim::tools;
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   // in this order in --help
   const t::CommandHandler command = t::AddCommandTable(
       &app, {t::AddManeuverCommand, t::AddCheckConfigCommand, t::AddRunCommand, t::AddDdsEchoCommand,
-             t::AddInstructorCommand, t::AddConsoleCommand, t::AddHelmCommand, t::AddPanelCommand, t::AddHydroCommand});
+             t::AddInstructorCommand, t::AddConsoleCommand, t::AddStationCommand, t::AddHelmCommand, t::AddPanelCommand, t::AddHydroCommand});
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

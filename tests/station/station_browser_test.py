@@ -1,0 +1,238 @@
+#!/usr/bin/env python3
+"""Drives `shipsim station`'s page in headless Chromium (python3-selenium, Debian's chromium-driver) and checks it
+against what the simulator publishes (dds-echo's JSON lines, TMP/echo.jsonl). Run by station_browser_test.sh,
+which starts the simulator, the witness and two stations (127.0.0.1:8080; 0.0.0.0:8081 with a token)."""
+import argparse, json, math, os, socket, sys, time, urllib.error, urllib.request
+
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--tmp", required=True)
+ap.add_argument("--artefacts", required=True)
+ap.add_argument("--token", required=True)
+ap.add_argument("--station-pid", type=int, required=True)
+a = ap.parse_args()
+BASE, REMOTE = "http://127.0.0.1:8080/", "http://127.0.0.1:8081/"
+
+
+def step(msg):
+    print(f"--- {msg}", flush=True)
+
+
+def wait_for(what, fn, timeout=15.0, every=0.1):
+    t0 = time.time()
+    while True:
+        try:
+            v = fn()
+        except Exception:  # the page may not have drawn yet
+            v = None
+        if v:
+            return v
+        if time.time() - t0 > timeout:
+            raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+        time.sleep(every)
+
+
+def witness(topic):
+    """Every sample of `topic` dds-echo has printed so far."""
+    out = []
+    with open(os.path.join(a.tmp, "echo.jsonl")) as f:
+        for line in f:
+            if not line.endswith("\n"):
+                break  # a line being written
+            j = json.loads(line)
+            if j["topic"] == topic:
+                out.append(j["data"])
+    return out
+
+
+def states_by_tick():
+    return {s["tick"]: s for s in witness("ship_state")}
+
+
+def browser():
+    o = webdriver.ChromeOptions()
+    for arg in ["--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1400,860",
+                "--disable-background-networking", "--disable-component-update", "--no-first-run",
+                f"--user-data-dir={a.tmp}/chromium-{time.time_ns()}"]:
+        o.add_argument(arg)
+    return webdriver.Chrome(service=Service("/usr/bin/chromedriver", log_path=os.path.join(a.tmp, "chromedriver.log")),
+                            options=o)
+
+
+def http_status(url, headers=None):
+    try:
+        with urllib.request.urlopen(urllib.request.Request(url, headers=headers or {}), timeout=5) as r:
+            return r.status, r.read().decode()
+    except urllib.error.HTTPError as e:
+        return e.code, e.read().decode()
+
+
+def ws_handshake(port, path, origin=None):
+    """The HTTP status of a WebSocket upgrade request (a raw one: no client library needed)."""
+    s = socket.create_connection(("127.0.0.1", port), timeout=5)
+    req = (f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+           "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n")
+    if origin:
+        req += f"Origin: {origin}\r\n"
+    s.sendall((req + "\r\n").encode())
+    status = int(s.recv(4096).split(b"\r\n")[0].split(b" ")[1])
+    s.close()
+    return status
+
+
+def field(name):
+    """A value of ship1's conning panel (redrawn on every ShipState: read in one script)."""
+    return d.execute_script(f"return document.querySelector('#card-ship1 [data-field={name}]').textContent")
+
+
+d = browser()
+try:
+    # ---- the page loads from the station alone, and draws the ship ------------------------------------------------
+    step("page loads and connects")
+    d.get(BASE)
+    drawn = wait_for("the ship drawn", lambda: d.execute_script("return window.station.drawn().ship1"), 20)
+    link = wait_for("the link line", lambda: "simulator on DDS domain 0" in d.find_element(By.ID, "link").text and
+                    d.find_element(By.ID, "link").text)
+    print("link:", link)
+    urls = d.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
+    assert all(u.startswith(BASE) or u.startswith("ws://127.0.0.1:8080/") for u in urls), urls
+    for path in ["/", "/station.js", "/station.css"]:
+        code, _ = http_status(BASE.rstrip("/") + path)
+        assert code == 200, (path, code)
+    assert http_status(BASE + "nothing.html")[0] == 404
+
+    # ---- the drawn position follows ShipState ---------------------------------------------------------------------
+    step("the drawn position follows ShipState")
+    info = d.execute_script("return window.station.state.ships.get('ship1').info")
+    assert info and info["lpp_m"] == 175.0, info
+    scale = 1.5  # px per m
+    d.execute_script("window.station.setView({follow: false, x_m: arguments[0], y_m: arguments[1], scale: arguments[2]})",
+                     drawn["x_m"] + 40, drawn["y_m"], scale)
+
+    def snap():
+        """The tick the chart drew last and the reference mark's centre on the screen, in one frame."""
+        return d.execute_script("""
+          const s = window.station.drawn().ship1, r = document.getElementById('ref-ship1').getBoundingClientRect();
+          const g = document.getElementById('ship-ship1').getBoundingClientRect();
+          return {tick: s.tick, cx: r.left + r.width / 2, cy: r.top + r.height / 2, hull_w: g.width, hull_h: g.height,
+                  tick_attr: Number(document.getElementById('ship-ship1').dataset.tick)};""")
+
+    time.sleep(0.5)
+    s1 = snap()
+    time.sleep(2.5)
+    s2 = snap()
+    by_tick = wait_for("the witness has both ticks",
+                       lambda: (lambda m: m if s1["tick"] in m and s2["tick"] in m else None)(states_by_tick()))
+    w1, w2 = by_tick[s1["tick"]], by_tick[s2["tick"]]
+    assert s1["tick_attr"] == s1["tick"] and s2["tick"] > s1["tick"], (s1, s2)
+    # screen: east to the right, north up
+    want_dx, want_dy = (w2["y_m"] - w1["y_m"]) * scale, -(w2["x_m"] - w1["x_m"]) * scale
+    got_dx, got_dy = s2["cx"] - s1["cx"], s2["cy"] - s1["cy"]
+    print(f"ticks {s1['tick']} -> {s2['tick']}: moved ({got_dx:.1f}, {got_dy:.1f}) px, ShipState says "
+          f"({want_dx:.1f}, {want_dy:.1f}) px")
+    assert abs(want_dy) > 30, "the ship should have moved tens of metres"
+    assert abs(got_dx - want_dx) < 1.0 and abs(got_dy - want_dy) < 1.0
+    # to scale: heading north, the hull's box is Lpp by B
+    assert abs(w2["heading_rad"]) < 0.01, w2["heading_rad"]
+    assert abs(s2["hull_h"] - 175.0 * scale) < 2 and abs(s2["hull_w"] - info["breadth_m"] * scale) < 2, s2
+    # the conning panel shows the state's numbers
+    sog = field("sog")
+    assert abs(float(sog.split()[0]) - w2["sog_mps"] / (1852 / 3600)) < 0.1, sog
+    d.execute_script("window.station.setView({follow: true, scale: 0.9})")
+
+    # ---- a sea state from the page reaches the simulator's WaveField ----------------------------------------------
+    step("sea state from the page")
+    def fill(id_, text):
+        e = d.find_element(By.ID, id_)
+        e.clear()
+        e.send_keys(text)
+    fill("wave-h", "2.5"); fill("wave-t", "9"); fill("wave-dir", "30")
+    d.find_element(By.ID, "apply-waves").click()
+    res = wait_for("the command result", lambda: d.find_element(By.ID, "last-result").text)
+    assert res.startswith("sent to ship1: waves H 2.5 m, T 9 s, from 30 deg"), res
+    wf = wait_for("a WaveField of the new sea in the witness",
+                  lambda: [w for w in witness("wave_field") if abs(w["height_m"] - 2.5) < 1e-9])
+    w = wf[-1]
+    assert w["spectrum"] == 0 and abs(w["period_s"] - 9) < 1e-9 and abs(math.degrees(w["direction_rad"]) - 30) < 1e-6, w
+    wait_for("the page's wave legend", lambda: float(d.find_element(By.ID, "wave-legend").get_attribute("data-height"))
+             == 2.5)
+    wait_for("a wave field with waves in it on the page", lambda: d.execute_script(
+        "const w = window.station.state.ships.get('ship1').waves; return w.height_m == 2.5 && w.ramp == 1 && "
+        "w.elevation_m.some(z => Math.abs(z) > 0.3)"), 20)
+
+    # ---- bad values: the station's parse error, the simulator's own reason -----------------------------------------
+    step("bad values")
+    fill("rudder-deg", "abc")
+    d.find_element(By.ID, "order-rudder").click()
+    wait_for("the station's refusal",
+             lambda: d.find_element(By.ID, "last-result").text == "not sent: rudder: 'abc' is not a number")
+    fill("wave-h", "40")
+    d.find_element(By.ID, "apply-waves").click()
+    li = wait_for("the simulator's rejection on the page", lambda: [r for r in d.execute_script(
+        "return [...document.querySelectorAll('#rejections li')].map(e => e.dataset.reason || '')")
+        if r.startswith("SET_WAVES")], 15)
+    reasons = {r["reason"] for s in witness("sim_status") for r in s["recent_rejections"] if r["source"] == "dds"}
+    print("rejected, as the page shows it:", li[0])
+    assert li[0] in reasons and "height" in li[0], (li, reasons)
+    fill("wave-h", "2.5")
+
+    # ---- a turn: rudder from the page; the screenshot ---------------------------------------------------------------
+    step("rudder order and a turn")
+    fill("rudder-deg", "35")
+    d.find_element(By.ID, "order-rudder").click()
+    wait_for("rudder ordered in ShipState",
+             lambda: any(abs(s["rudder_ordered_rad"] - math.radians(35)) < 1e-9 for s in witness("ship_state")))
+    wait_for("30 degrees of turn", lambda: witness("ship_state")[-1]["heading_rad"] > math.radians(30), 30, 0.5)
+    d.execute_script("window.station.setView({follow: false, x_m: arguments[0], y_m: arguments[1], scale: 0.8})",
+                     witness("ship_state")[-1]["x_m"] - 60, witness("ship_state")[-1]["y_m"] - 150)
+    time.sleep(0.6)
+    rud = field("rudder_ordered")
+    assert rud == "35.0°", rud
+    shot = os.path.join(a.artefacts, "station_turn.png")
+    assert d.save_screenshot(shot) and os.path.getsize(shot) > 20000, shot
+    print("screenshot:", shot)
+
+    # ---- reload and close: nothing reaches the simulator, it runs on ------------------------------------------------
+    step("reload and close")
+    before = witness("sim_status")[-1]
+    d.refresh()
+    wait_for("the reloaded page draws the ship", lambda: d.execute_script("return window.station.drawn().ship1"), 20)
+    npts = d.execute_script("return document.getElementById('track-ship1').points.numberOfItems")
+    assert npts > 20, f"the reloaded page got the track from the station ({npts} points)"
+finally:
+    d.quit()
+t_closed = time.time()
+after = wait_for("two SimStatus after the close", lambda: (lambda st: st[-1] if len(st) >= 1 and st[-1]["sim_time_s"] >
+                 before["sim_time_s"] + 8 else None)(witness("sim_status")), 15)
+for k in ["dds_commands_accepted", "dds_commands_rejected"]:
+    assert after[k] == before[k], (k, before[k], after[k])
+assert not after["paused"] and after["sim_time_s"] > before["sim_time_s"]
+os.kill(a.station_pid, 0)  # the station is still up
+print(f"after reload and close: sim time {before['sim_time_s']:.1f} -> {after['sim_time_s']:.1f} s, DDS commands "
+      f"accepted {after['dds_commands_accepted']}, rejected {after['dds_commands_rejected']} (unchanged)")
+
+# ---- beyond loopback: the token --------------------------------------------------------------------------------
+step("the token of a station beyond loopback")
+assert http_status(REMOTE)[0] == 401
+assert http_status(REMOTE + "station.js")[0] == 401
+assert http_status(REMOTE + "?token=" + "0" * 32)[0] == 401
+assert http_status(REMOTE + "?token=" + a.token)[0] == 200
+assert http_status(REMOTE + "station.js?token=" + a.token)[0] == 200
+assert http_status(REMOTE + "station.js", {"Cookie": "shipsim_station_token=" + a.token})[0] == 200
+assert http_status(REMOTE + "station.js", {"Cookie": "shipsim_station_token=" + "1" * 32})[0] == 401
+assert ws_handshake(8081, "/ws") == 401
+assert ws_handshake(8081, "/ws?token=" + "f" * 32) == 401
+assert ws_handshake(8081, "/ws?token=" + a.token) == 101
+# another site's page in the same browser may not use the station (on loopback as well)
+assert ws_handshake(8080, "/ws", origin="http://other.invalid") == 403
+assert ws_handshake(8080, "/ws", origin="http://127.0.0.1:8080") == 101
+d = browser()
+try:
+    d.get(REMOTE + "?token=" + a.token)
+    wait_for("the page with the token draws the ship", lambda: d.execute_script("return window.station.drawn().ship1"))
+finally:
+    d.quit()
+print("browser checks passed")

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# `shipsim station` in a real browser (Debian's headless Chromium driven by python3-selenium), inside a private
+# network namespace (only lo; re-executes itself under `unshare -n`, or `unshare -rn` without root): a simulator
+# (`shipsim run` of tests/testdata/scenarios/s175_station.yaml, 4x real time, DDS on), `dds-echo` as the witness of
+# what the simulator publishes, and the station. tests/station/station_browser_test.py drives the page and checks
+# it against the witness; this script checks the command line and, at the end, the simulator's own counters.
+# Keeps the page's screenshot in a turn as ARTEFACTS/station_turn.png. Exit 77 (skip) when no namespace can be made.
+# Usage: tests/station/station_browser_test.sh BIN REPO ARTEFACTS
+set -euo pipefail
+bin=$1
+root=$2
+artefacts=$3
+if [[ -z ${SHIPSIM_STATION_NETNS:-} ]]; then
+  export SHIPSIM_STATION_NETNS=1
+  if unshare -n true 2>/dev/null; then exec unshare -n -- "$0" "$@"; fi
+  if unshare -rn true 2>/dev/null; then exec unshare -rn -- "$0" "$@"; fi
+  echo "station_browser: SKIP: cannot create a network namespace (unshare -n / -rn refused)"
+  exit 77
+fi
+ip link set lo up multicast on
+for tool in chromium chromedriver; do
+  command -v $tool >/dev/null || { echo "FAIL: $tool not installed (run tools/setup)"; exit 1; }
+done
+# Debian's python3-selenium is in Debian's python3, which another python3 earlier on PATH (pyenv) does not see
+py=/usr/bin/python3
+"$py" -c "import selenium" 2>/dev/null || { echo "FAIL: python3-selenium not installed (run tools/setup)"; exit 1; }
+
+tmp=$(mktemp -d)
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+fail() {
+  echo "FAIL: $*"
+  for f in "$tmp"/*.err "$tmp"/*.out; do [[ -s $f ]] && { echo "--- $f"; tail -20 "$f"; }; done
+  exit 1
+}
+mkdir -p "$artefacts"
+
+# ---- the command line: bad --listen, a non-loopback address without --allow-remote ---------------------------
+"$bin" station --help | grep -q -- "--allow-remote" || fail "station --help lists --allow-remote"
+set +e
+"$bin" station --listen 127.0.0.1 --duration 1 >/dev/null 2>"$tmp/e1.txt"; rc1=$?
+"$bin" station --listen nowhere:80 --duration 1 >/dev/null 2>"$tmp/e2.txt"; rc2=$?
+"$bin" station --listen 127.0.0.1:70000 --duration 1 >/dev/null 2>"$tmp/e3.txt"; rc3=$?
+"$bin" station --listen 0.0.0.0:8081 --duration 1 >/dev/null 2>"$tmp/e4.txt"; rc4=$?
+set -e
+[[ $rc1 -eq 2 && $rc2 -eq 2 && $rc3 -eq 2 && $rc4 -eq 2 ]] || fail "bad --listen exits $rc1 $rc2 $rc3 $rc4 (want 2)"
+grep -q "expected ADDR:PORT" "$tmp/e1.txt" || fail "no port: $(cat "$tmp/e1.txt")"
+grep -q "'nowhere' is not a numeric IP address" "$tmp/e2.txt" || fail "bad host: $(cat "$tmp/e2.txt")"
+grep -q "port '70000'" "$tmp/e3.txt" || fail "bad port: $(cat "$tmp/e3.txt")"
+grep -q "not a loopback address.*--allow-remote" "$tmp/e4.txt" || fail "remote without flag: $(cat "$tmp/e4.txt")"
+
+# ---- the live session ------------------------------------------------------------------------------------------
+sc="$root/tests/testdata/scenarios/s175_station.yaml"
+"$bin" run "$sc" --speed 4 --duration 200 --no-status --telemetry "$tmp/tel.json" >"$tmp/run.out" 2>"$tmp/run.err" &
+pids+=($!); run_pid=$!
+"$bin" dds-echo >"$tmp/echo.jsonl" 2>"$tmp/echo.err" &
+pids+=($!); echo_pid=$!
+"$bin" station --listen 127.0.0.1:8080 >"$tmp/station.out" 2>"$tmp/station.err" &
+pids+=($!); station_pid=$!
+# the same station beyond loopback: every address of the namespace (lo only), so it needs the token
+"$bin" station --listen 0.0.0.0:8081 --allow-remote >"$tmp/remote.out" 2>"$tmp/remote.err" &
+pids+=($!); remote_pid=$!
+for _ in $(seq 100); do
+  grep -q "serving" "$tmp/station.out" 2>/dev/null && grep -q "^shipsim station: token" "$tmp/remote.out" 2>/dev/null \
+    && break
+  sleep 0.1
+done
+grep -q "serving http://127.0.0.1:8080/ (loopback only" "$tmp/station.out" || fail "station did not start"
+token=$(sed -n 's/^shipsim station: token \([0-9a-f]*\)$/\1/p' "$tmp/remote.out")
+[[ ${#token} -eq 32 ]] || fail "no 32-digit token printed: $(cat "$tmp/remote.out")"
+
+"$py" "$root/tests/station/station_browser_test.py" --tmp "$tmp" --artefacts "$artefacts" --token "$token" \
+  --station-pid "$station_pid" || fail "browser checks"
+
+# ---- afterwards: the simulator ran on undisturbed and counted exactly the page's commands -----------------------
+wait "$run_pid" || fail "shipsim run exit $?"
+kill -TERM "$station_pid" "$remote_pid"
+wait "$station_pid" || fail "station exit $? on SIGTERM"
+wait "$remote_pid" || fail "remote station exit $? on SIGTERM"
+kill -INT "$echo_pid"; wait "$echo_pid" || true
+python3 - "$tmp" <<'PY' || fail "the simulator's counters"
+import json, sys
+tmp = sys.argv[1]
+tel = json.load(open(f"{tmp}/tel.json"))
+d = tel["dds"]
+# accepted: the page's sea state and its rudder order; rejected: its 40 m waves. The unparsable rudder order, the
+# reload and the closing sent nothing.
+assert d["commands_accepted"] == 2 and d["commands_rejected"] == 1, d
+assert tel["ticks"] == 20000 and tel["stopped_by_signal"] is False, tel["ticks"]
+print("simulator: DDS commands accepted", d["commands_accepted"], "rejected", d["commands_rejected"],
+      "ticks", tel["ticks"], "overruns", tel["overruns"], "(reported, not judged)")
+PY
+grep -q "page .* gone" "$tmp/station.err" || fail "the station did not see the page go"
+grep -q "stopped; HTTP requests" "$tmp/station.err" || fail "station summary"
+grep -Eq "unauthorized [1-9]" "$tmp/remote.err" || fail "the remote station refused nothing: $(tail -1 "$tmp/remote.err")"
+echo "station browser tests passed"
