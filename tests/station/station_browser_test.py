@@ -7,6 +7,7 @@ import argparse, json, math, os, socket, sys, time, urllib.error, urllib.request
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
+from selenium.webdriver.support.ui import Select
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--tmp", required=True)
@@ -48,8 +49,20 @@ def witness(topic):
     return out
 
 
-def states_by_tick():
-    return {s["tick"]: s for s in witness("ship_state")}
+def states_by_tick(ship_id="ship1"):
+    return {s["tick"]: s for s in witness("ship_state") if s["ship_id"] == ship_id}
+
+
+def last_state(ship_id="ship1"):
+    return [s for s in witness("ship_state") if s["ship_id"] == ship_id][-1]
+
+
+def wgs84_offset(lat0, lon0, lat, lon):
+    """North and east metres of (lat, lon) from (lat0, lon0) on the tangent plane at lat0 (WGS-84 radii)."""
+    a, e2 = 6378137.0, 6.69437999014e-3
+    s = math.sin(math.radians(lat0))
+    w = math.sqrt(1 - e2 * s * s)
+    return (math.radians(lat - lat0) * a * (1 - e2) / w**3, math.radians(lon - lon0) * a / w * math.cos(math.radians(lat0)))
 
 
 def browser():
@@ -97,6 +110,11 @@ try:
     link = wait_for("the link line", lambda: "simulator on DDS domain 0" in d.find_element(By.ID, "link").text and
                     d.find_element(By.ID, "link").text)
     print("link:", link)
+    # both ships of the exercise; the instructor works on ship1
+    wait_for("both ships on the page", lambda: d.execute_script(
+        "const d = window.station.drawn(); return d.ship1 && d.ship2 && document.getElementById('card-ship2')"))
+    Select(d.find_element(By.ID, "ship-select")).select_by_value("ship1")
+    assert d.find_element(By.ID, "controls-ship").text == "ship1"
     urls = d.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
     assert all(u.startswith(BASE) or u.startswith("ws://127.0.0.1:8080/") for u in urls), urls
     for path in ["/", "/station.js", "/station.css"]:
@@ -141,6 +159,16 @@ try:
     # the conning panel shows the state's numbers
     sog = field("sog")
     assert abs(float(sog.split()[0]) - w2["sog_mps"] / (1852 / 3600)) < 0.1, sog
+    # the second ship, from its own origin, on ship1's chart
+    i1 = d.execute_script("return window.station.state.ships.get('ship1').info")
+    i2 = d.execute_script("return window.station.state.ships.get('ship2').info")
+    dn, de = wgs84_offset(i1["origin_lat_deg"], i1["origin_lon_deg"], i2["origin_lat_deg"], i2["origin_lon_deg"])
+    dr2 = d.execute_script("return window.station.drawn().ship2")
+    print(f"ship2: origin {dn:.1f} m north, {de:.1f} m east of ship1's; drawn at chart x {dr2['chart_x_m']:.1f} m, "
+          f"y {dr2['chart_y_m']:.1f} m from its x {dr2['x_m']:.1f} m, y {dr2['y_m']:.1f} m")
+    assert 100 < dn < 120 and 100 < de < 125, (dn, de)
+    assert abs(dr2["chart_x_m"] - (dr2["x_m"] + dn)) < 0.05 and abs(dr2["chart_y_m"] - (dr2["y_m"] + de)) < 0.05
+    assert dr2["tick"] in states_by_tick("ship2")
     d.execute_script("window.station.setView({follow: true, scale: 0.9})")
 
     # ---- a sea state from the page reaches the simulator's WaveField ----------------------------------------------
@@ -183,11 +211,17 @@ try:
     step("rudder order and a turn")
     fill("rudder-deg", "35")
     d.find_element(By.ID, "order-rudder").click()
-    wait_for("rudder ordered in ShipState",
-             lambda: any(abs(s["rudder_ordered_rad"] - math.radians(35)) < 1e-9 for s in witness("ship_state")))
-    wait_for("30 degrees of turn", lambda: witness("ship_state")[-1]["heading_rad"] > math.radians(30), 30, 0.5)
-    d.execute_script("window.station.setView({follow: false, x_m: arguments[0], y_m: arguments[1], scale: 0.8})",
-                     witness("ship_state")[-1]["x_m"] - 60, witness("ship_state")[-1]["y_m"] - 150)
+    at_order = wait_for("rudder ordered in ShipState", lambda: [
+        s for s in witness("ship_state") if s["ship_id"] == "ship1" and abs(s["rudder_ordered_rad"] - math.radians(35)) < 1e-9])[0]
+    turned = lambda: math.degrees((last_state()["heading_rad"] - at_order["heading_rad"] + math.pi) % (2 * math.pi) - math.pi)
+    wait_for("40 degrees of turn to starboard", lambda: turned() > 40, 40, 0.5)
+    print(f"turned {turned():.1f} deg since the order")
+    # the whole track and the ship in the picture
+    track = d.execute_script("return window.station.state.ships.get('ship1').track")
+    xs, ys = [p[1] for p in track], [p[2] for p in track]
+    span = max(max(xs) - min(xs), max(ys) - min(ys), 200)
+    d.execute_script("window.station.setView({follow: false, x_m: arguments[0], y_m: arguments[1], scale: arguments[2]})",
+                     (max(xs) + min(xs)) / 2, (max(ys) + min(ys)) / 2 + 40, min(1.2, 420 / span))
     time.sleep(0.6)
     rud = field("rudder_ordered")
     assert rud == "35.0°", rud

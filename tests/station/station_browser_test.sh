@@ -57,6 +57,10 @@ grep -q "not a loopback address.*--allow-remote" "$tmp/e4.txt" || fail "remote w
 sc="$root/tests/testdata/scenarios/s175_station.yaml"
 "$bin" run "$sc" --speed 4 --duration 200 --no-status --telemetry "$tmp/tel.json" >"$tmp/run.out" 2>"$tmp/run.err" &
 pids+=($!); run_pid=$!
+# a second ship of the exercise on the same domain, from another origin; stopped by SIGTERM at the end
+"$bin" run "$root/tests/testdata/scenarios/s175_station_ship2.yaml" --ship-id ship2 --duration 3600 --no-status \
+  --telemetry "$tmp/tel2.json" >"$tmp/run2.out" 2>"$tmp/run2.err" &
+pids+=($!); run2_pid=$!
 "$bin" dds-echo >"$tmp/echo.jsonl" 2>"$tmp/echo.err" &
 pids+=($!); echo_pid=$!
 "$bin" station --listen 127.0.0.1:8080 >"$tmp/station.out" 2>"$tmp/station.err" &
@@ -78,6 +82,8 @@ token=$(sed -n 's/^shipsim station: token \([0-9a-f]*\)$/\1/p' "$tmp/remote.out"
 
 # ---- afterwards: the simulator ran on undisturbed and counted exactly the page's commands -----------------------
 wait "$run_pid" || fail "shipsim run exit $?"
+kill -TERM "$run2_pid"
+wait "$run2_pid" || fail "shipsim run (ship2) exit $? on SIGTERM"
 kill -TERM "$station_pid" "$remote_pid"
 wait "$station_pid" || fail "station exit $? on SIGTERM"
 wait "$remote_pid" || fail "remote station exit $? on SIGTERM"
@@ -93,6 +99,12 @@ assert d["commands_accepted"] == 2 and d["commands_rejected"] == 1, d
 assert tel["ticks"] == 20000 and tel["stopped_by_signal"] is False, tel["ticks"]
 print("simulator: DDS commands accepted", d["commands_accepted"], "rejected", d["commands_rejected"],
       "ticks", tel["ticks"], "overruns", tel["overruns"], "(reported, not judged)")
+tel2 = json.load(open(f"{tmp}/tel2.json"))
+# the page commanded ship1 only. The commands are on one topic for every ship: ship2's bridge sees the three sent
+# to ship1 and counts them as rejected ("ship_id 'ship1' is not this simulator's 'ship2'"), changing nothing
+assert tel2["dds"]["commands_accepted"] == 0 and tel2["dds"]["commands_rejected"] == 3, tel2["dds"]
+assert tel2["final_state"]["rudder_order_deg"] == 0, tel2["final_state"]
+assert tel2["stopped_by_signal"] is True and tel2["ticks"] > 1000, tel2["ticks"]
 PY
 grep -q "page .* gone" "$tmp/station.err" || fail "the station did not see the page go"
 grep -q "stopped; HTTP requests" "$tmp/station.err" || fail "station summary"

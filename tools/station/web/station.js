@@ -330,16 +330,28 @@ function drawGrid(w, h, own) {
   svg.appendChild(g);
 }
 
+// Each ship's x/y are from its own scenario's geodetic origin; the chart's frame is the selected ship's. Another
+// origin is placed by its latitude and longitude on the selected ship's tangent plane (exact when they agree).
+function offsetOf(s) {
+  const ref = S.ships.get(S.selected);
+  const a = ref && ref.info, b = s.info;
+  if (!a || !b || s === ref || (a.origin_lat_deg === b.origin_lat_deg && a.origin_lon_deg === b.origin_lon_deg))
+    return [0, 0];
+  const gs = geoScale(a.origin_lat_deg);
+  return [(b.origin_lat_deg - a.origin_lat_deg) * DEG * gs.m, (b.origin_lon_deg - a.origin_lon_deg) * DEG * gs.n];
+}
+
 function drawShip(s) {
+  const [ox, oy] = offsetOf(s);
   if (s.track.length > 1 || s.state) {
-    const pts = s.track.map((p) => toScreen(p[1], p[2]));
-    if (s.state) pts.push(toScreen(s.state.x_m, s.state.y_m));
+    const pts = s.track.map((p) => toScreen(p[1] + ox, p[2] + oy));
+    if (s.state) pts.push(toScreen(s.state.x_m + ox, s.state.y_m + oy));
     svg.appendChild(el("polyline", {class: "track", stroke: s.colour, id: "track-" + s.id,
                                     points: pts.map((p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`).join(" ")}));
   }
   const d = s.state;
   if (!d) return;
-  const [sx, sy] = toScreen(d.x_m, d.y_m);
+  const [sx, sy] = toScreen(d.x_m + ox, d.y_m + oy);
   const L = (s.info && s.info.lpp_m) || 100, B = (s.info && s.info.breadth_m) || L / 7;
   const k = S.view.scale, hl = L / 2 * k, hb = B / 2 * k;
   // the hull to scale about the reference point (midship), bow up, then turned to the heading
@@ -352,17 +364,18 @@ function drawShip(s) {
   // one minute ahead on the course over ground, in the chart's frame (so outside the rotation)
   svg.appendChild(g);
   const ahead = 60 * d.sog_mps;
-  const [vx, vy] = toScreen(d.x_m + ahead * Math.cos(d.cog_rad), d.y_m + ahead * Math.sin(d.cog_rad));
+  const [vx, vy] = toScreen(d.x_m + ox + ahead * Math.cos(d.cog_rad), d.y_m + oy + ahead * Math.sin(d.cog_rad));
   svg.appendChild(el("line", {class: "vector", stroke: s.colour, x1: sx, y1: sy, x2: vx, y2: vy}));
   svg.appendChild(el("circle", {class: "ref", id: "ref-" + s.id, cx: sx, cy: sy, r: 3}));
   svg.appendChild(el("text", {x: sx + Math.max(hb, 6) + 6, y: sy}, s.id));
   S.drawn[s.id] = {tick: d.tick, sim_time_s: d.sim_time_s, x_m: d.x_m, y_m: d.y_m, heading_rad: d.heading_rad,
-                   sx, sy};
+                   chart_x_m: d.x_m + ox, chart_y_m: d.y_m + oy, sx, sy};
 }
 
 function drawScaleBar(h) {
   const len_m = nice(120 / S.view.scale), px = len_m * S.view.scale;
-  const x0 = 14, y0 = h - 8;
+  const x0 = 14, y0 = h - 44;
+  svg.appendChild(el("rect", {class: "scale-back", x: x0 - 6, y: y0 - 24, width: px + 12, height: 30, rx: 3}));
   svg.appendChild(el("path", {class: "scale-bar", id: "scale-bar", d: `M${x0},${y0 - 6} V${y0} H${x0 + px} V${y0 - 6}`}));
   svg.appendChild(el("text", {x: x0 + 4, y: y0 - 8, id: "scale-label"},
                      len_m >= 1000 ? `${len_m / 1000} km` : `${len_m} m`));
