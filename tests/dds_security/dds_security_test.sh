@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # DDS Security end to end (docs/dds_security.md): a simulator with the secure configuration serves a permitted
-# console, and refuses an authenticated-but-unpermitted intruder, an intruder with forged permissions (signed by a
-# CA nobody trusts) and an unsecured participant. Also checks, from a capture on lo, that topic names and sample
+# console and a permitted instructor station (`shipsim station`, with its own identity), and refuses an
+# authenticated-but-unpermitted intruder, an intruder with forged permissions (signed by a CA nobody trusts) and
+# an unsecured participant. Also checks, from a capture on lo, that topic names and sample
 # keys never cross the wire in clear.
 #   tests/dds_security/dds_security_test.sh BUILD_DIR REPO_DIR
 # Runs in its own network namespace (only lo, nothing leaves the machine); needs root for that (else exit 77,
@@ -129,6 +130,20 @@ for try in 1 2 3 4 5; do
 done
 [[ $resumed == yes ]] && ok "running again (bit 2 clear)" || bad "still paused after resume"
 
+step "(a) station.xml: shipsim station relays ShipState and takes pause and resume from a page"
+"$bin" station --listen 127.0.0.1:8090 --dds-config "$pki/station.xml" --dds-domain $domain \
+  > "$tmp/station.out" 2> "$tmp/station.err" &
+station_pid=$!
+rc=0
+timeout 40 "$py" "$repo/tests/station/station_ws.py" 8090 --timeout 30 --command pause --command resume \
+  > "$tmp/station_ws.out" 2>&1 || rc=$?
+kill -TERM $station_pid 2>/dev/null; wait $station_pid 2>/dev/null
+show "$tmp/station_ws.out"
+[[ $rc == 0 ]] && grep -q ship_state_tick "$tmp/station_ws.out" && ok "the station's page gets ShipState" \
+  || { bad "no ShipState through the station (exit $rc)"; show "$tmp/station.err"; }
+[[ $(grep -c '"ok": true' "$tmp/station_ws.out") == 2 ]] && ok "pause and resume sent with the station's identity" \
+  || bad "the station did not send pause and resume"
+
 # stop the capture: from here on, non-secure participants join
 if [[ -n $cap_pid ]]; then kill -INT "$cap_pid" 2>/dev/null; wait "$cap_pid" 2>/dev/null; cap_pid=""; captured=yes; fi
 
@@ -184,8 +199,8 @@ timeout 20 "$bin" dds-echo sim_status --count 1 --timeout 8 --dds-config "$pki/c
 acc=$("$py" -c "import json,sys; r=[json.loads(l) for l in open(sys.argv[1]) if l.strip()]; d=r[-1]['data']; \
 print(d['dds_commands_accepted'], d['dds_commands_rejected'])" "$tmp/st" 2>/dev/null || echo "? ?")
 echo "   accepted rejected: $acc"
-[[ $acc == "2 0" ]] && ok "exactly the console's pause and resume reached the simulator" \
-  || bad "expected 2 accepted, 0 rejected; got $acc"
+[[ $acc == "4 0" ]] && ok "exactly the console's and the station's pause and resume reached the simulator" \
+  || bad "expected 4 accepted, 0 rejected; got $acc"
 
 step "simulator exit (SIGTERM)"
 kill -TERM "$sim_pid" 2>/dev/null

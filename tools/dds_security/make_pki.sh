@@ -4,19 +4,20 @@
 #
 # Writes into OUT_DIR (fixed file names; docs/dds_security.md describes every file):
 #   ca.key.pem, ca.cert.pem              the test CA: identity CA and permissions CA at once (EC P-256)
-#   {simulator,console,intruder}.key.pem / .cert.pem
+#   {simulator,console,station,intruder}.key.pem / .cert.pem
 #                                        identities, all signed by the CA (the intruder authenticates)
 #   governance.xml  -> governance.p7s    join access control, no unauthenticated participants, rt/shipsim/*
 #                                        with read/write access control and ENCRYPT data and metadata
 #   permissions.xml -> permissions.p7s   simulator publishes ship_state/ship_info/sim_status/wave_field and
-#                                        subscribes instructor_command; console the reverse; intruder may join the
-#                                        domain but is granted nothing on rt/shipsim/* (default DENY)
+#                                        subscribes instructor_command; console and station the reverse;
+#                                        intruder may join the domain but is granted nothing on rt/shipsim/*
+#                                        (default DENY)
 #   rogue_ca.key.pem, rogue_ca.cert.pem  a second CA, trusted by no config but intruder_forged.xml
 #   governance_rogue.xml -> .p7s         the same governance, signed by the rogue CA (for intruder_forged.xml)
 #   permissions_forged.xml -> .p7s       the intruder's forged permissions (console's rights) signed by the rogue
 #                                        CA; intruder_forged.xml trusts the rogue CA locally, so only the peers'
 #                                        check of the signature can keep it out
-#   simulator.xml, console.xml, intruder.xml, intruder_forged.xml
+#   simulator.xml, console.xml, station.xml, intruder.xml, intruder_forged.xml
 #                                        Cyclone configs: config/dds/loopback.xml plus the <Security> section
 #
 # Idempotent: keys and certificates that exist and verify against the CA are kept (so a config made earlier keeps
@@ -59,7 +60,7 @@ for p in auth ac crypto; do
 done
 
 if ((force)); then
-  rm -f "$out"/{ca,rogue_ca,simulator,console,intruder}.{key,cert}.pem "$out"/*.p7s "$out"/*.xml "$out"/*.srl
+  rm -f "$out"/{ca,rogue_ca,simulator,console,station,intruder}.{key,cert}.pem "$out"/*.p7s "$out"/*.xml "$out"/*.srl
 fi
 
 DAYS=3650
@@ -82,7 +83,7 @@ make_ca() {
   openssl req -new -x509 -key "$key" -out "$crt" -days $DAYS -sha256 -subj "$SUBJ_O/CN=$cn" \
     -addext "basicConstraints=critical,CA:TRUE" -addext "keyUsage=critical,keyCertSign,cRLSign,digitalSignature" 2>/dev/null
   # everything signed by an old CA is now invalid
-  [[ $name != ca ]] || rm -f "$out"/{simulator,console,intruder}.cert.pem "$out"/governance.p7s "$out"/permissions.p7s
+  [[ $name != ca ]] || rm -f "$out"/{simulator,console,station,intruder}.cert.pem "$out"/governance.p7s "$out"/permissions.p7s
 }
 
 # An identity certificate signed by the CA, kept if it verifies and matches its key.
@@ -122,7 +123,7 @@ write_signed() {
 
 make_ca ca "shipsim test CA"
 make_ca rogue_ca "rogue CA"
-for who in simulator console intruder; do make_identity "$who"; done
+for who in simulator console station intruder; do make_identity "$who"; done
 chmod 644 "$out"/*.cert.pem
 
 # Domains the documents cover: every id Cyclone accepts (0..230; 231 or more makes the plugin reject the whole
@@ -206,6 +207,8 @@ EOF
 {
   grant shipsim_simulator simulator "$PUB_SIM" "$SUB_SIM"
   grant shipsim_console console "$SUB_SIM" "$PUB_SIM"
+  # `shipsim station` (docs/station.md): the console's rights, under an identity of its own
+  grant shipsim_station station "$SUB_SIM" "$PUB_SIM"
   # May join the domain (so it is authenticated and discovered) but publishes and subscribes to nothing of ours.
   grant shipsim_intruder intruder "<topics><topic>rt/intruder/none</topic></topics>" \
     "<topics><topic>rt/intruder/none</topic></topics>"
@@ -265,12 +268,13 @@ EOF
 }
 config simulator simulator ca permissions.p7s governance.p7s "the simulator"
 config console console ca permissions.p7s governance.p7s "a bridge console / instructor station"
+config station station ca permissions.p7s governance.p7s "the instructor station in the browser (shipsim station)"
 config intruder intruder ca permissions.p7s governance.p7s "authenticated, granted nothing on rt/shipsim/*"
 config intruder_forged intruder rogue_ca permissions_forged.p7s governance_rogue.p7s \
   "forged permissions from an untrusted CA, trusted only by itself"
 
 # Self-check: every certificate and document verifies against its CA.
-for who in simulator console intruder; do
+for who in simulator console station intruder; do
   openssl verify -CAfile "$out/ca.cert.pem" "$out/$who.cert.pem" >/dev/null
 done
 openssl smime -verify -in "$out/governance.p7s" -CAfile "$out/ca.cert.pem" -out /dev/null 2>/dev/null
