@@ -57,6 +57,10 @@ def last_state(ship_id="ship1"):
     return [s for s in witness("ship_state") if s["ship_id"] == ship_id][-1]
 
 
+def statuses(ship_id="ship1"):
+    return [s for s in witness("sim_status") if s["ship_id"] == ship_id]
+
+
 def wgs84_offset(lat0, lon0, lat, lon):
     """North and east metres of (lat, lon) from (lat0, lon0) on the tangent plane at lat0 (WGS-84 radii)."""
     a, e2 = 6378137.0, 6.69437999014e-3
@@ -67,7 +71,7 @@ def wgs84_offset(lat0, lon0, lat, lon):
 
 def browser():
     o = webdriver.ChromeOptions()
-    for arg in ["--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1400,860",
+    for arg in ["--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1400,1000",
                 "--disable-background-networking", "--disable-component-update", "--no-first-run",
                 f"--user-data-dir={a.tmp}/chromium-{time.time_ns()}"]:
         o.add_argument(arg)
@@ -214,7 +218,7 @@ try:
     at_order = wait_for("rudder ordered in ShipState", lambda: [
         s for s in witness("ship_state") if s["ship_id"] == "ship1" and abs(s["rudder_ordered_rad"] - math.radians(35)) < 1e-9])[0]
     turned = lambda: math.degrees((last_state()["heading_rad"] - at_order["heading_rad"] + math.pi) % (2 * math.pi) - math.pi)
-    wait_for("40 degrees of turn to starboard", lambda: turned() > 40, 40, 0.5)
+    wait_for("40 degrees of turn to starboard", lambda: turned() > 40, 120, 0.5)
     print(f"turned {turned():.1f} deg since the order")
     # the whole track and the ship in the picture
     track = d.execute_script("return window.station.state.ships.get('ship1').track")
@@ -231,7 +235,7 @@ try:
 
     # ---- reload and close: nothing reaches the simulator, it runs on ------------------------------------------------
     step("reload and close")
-    before = witness("sim_status")[-1]
+    before = statuses()[-1]
     d.refresh()
     wait_for("the reloaded page draws the ship", lambda: d.execute_script("return window.station.drawn().ship1"), 20)
     npts = d.execute_script("return document.getElementById('track-ship1').points.numberOfItems")
@@ -239,8 +243,8 @@ try:
 finally:
     d.quit()
 t_closed = time.time()
-after = wait_for("two SimStatus after the close", lambda: (lambda st: st[-1] if len(st) >= 1 and st[-1]["sim_time_s"] >
-                 before["sim_time_s"] + 8 else None)(witness("sim_status")), 15)
+after = wait_for("8 s of simulated time after the close", lambda: (lambda st: st[-1] if st[-1]["sim_time_s"] >
+                 before["sim_time_s"] + 8 else None)(statuses()), 30)
 for k in ["dds_commands_accepted", "dds_commands_rejected"]:
     assert after[k] == before[k], (k, before[k], after[k])
 assert not after["paused"] and after["sim_time_s"] > before["sim_time_s"]

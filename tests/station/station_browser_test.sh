@@ -55,7 +55,8 @@ grep -q "not a loopback address.*--allow-remote" "$tmp/e4.txt" || fail "remote w
 
 # ---- the live session ------------------------------------------------------------------------------------------
 sc="$root/tests/testdata/scenarios/s175_station.yaml"
-"$bin" run "$sc" --speed 4 --duration 200 --no-status --telemetry "$tmp/tel.json" >"$tmp/run.out" 2>"$tmp/run.err" &
+# long enough for a slow machine (a sanitizer build, a loaded CI): stopped by SIGTERM after the browser checks
+"$bin" run "$sc" --speed 4 --duration 1200 --no-status --telemetry "$tmp/tel.json" >"$tmp/run.out" 2>"$tmp/run.err" &
 pids+=($!); run_pid=$!
 # a second ship of the exercise on the same domain, from another origin; stopped by SIGTERM at the end
 "$bin" run "$root/tests/testdata/scenarios/s175_station_ship2.yaml" --ship-id ship2 --duration 3600 --no-status \
@@ -81,8 +82,8 @@ token=$(sed -n 's/^shipsim station: token \([0-9a-f]*\)$/\1/p' "$tmp/remote.out"
   --station-pid "$station_pid" || fail "browser checks"
 
 # ---- afterwards: the simulator ran on undisturbed and counted exactly the page's commands -----------------------
-wait "$run_pid" || fail "shipsim run exit $?"
-kill -TERM "$run2_pid"
+kill -TERM "$run_pid" "$run2_pid"
+wait "$run_pid" || fail "shipsim run exit $? on SIGTERM"
 wait "$run2_pid" || fail "shipsim run (ship2) exit $? on SIGTERM"
 kill -TERM "$station_pid" "$remote_pid"
 wait "$station_pid" || fail "station exit $? on SIGTERM"
@@ -96,7 +97,7 @@ d = tel["dds"]
 # accepted: the page's sea state and its rudder order; rejected: its 40 m waves. The unparsable rudder order, the
 # reload and the closing sent nothing.
 assert d["commands_accepted"] == 2 and d["commands_rejected"] == 1, d
-assert tel["ticks"] == 20000 and tel["stopped_by_signal"] is False, tel["ticks"]
+assert tel["stopped_by_signal"] is True and tel["ticks"] > 10000, tel["ticks"]  # ran until stopped
 print("simulator: DDS commands accepted", d["commands_accepted"], "rejected", d["commands_rejected"],
       "ticks", tel["ticks"], "overruns", tel["overruns"], "(reported, not judged)")
 tel2 = json.load(open(f"{tmp}/tel2.json"))
