@@ -195,6 +195,20 @@ try:
         "const w = window.station.state.ships.get('ship1').waves; return w.height_m == 2.5 && w.ramp == 1 && "
         "w.elevation_m.some(z => Math.abs(z) > 0.3)"), 20)
 
+    # ---- an irregular sea: the page's JONSWAP fields, the simulator's sea state -----------------------------------
+    step("an irregular sea from the page")
+    Select(d.find_element(By.ID, "wave-spectrum")).select_by_value("jonswap")
+    fill("wave-gamma", "2"); fill("wave-spreading", "0"); fill("wave-seed", "7")
+    d.find_element(By.ID, "apply-waves").click()
+    res = wait_for("the command result", lambda: (lambda t: t if "JONSWAP" in t else None)(
+        d.find_element(By.ID, "last-result").text))
+    assert res.startswith("sent to ship1: waves JONSWAP Hs 2.5 m, Tp 9 s, from 30 deg, gamma 2, spreading 0"), res
+    w = wait_for("a JONSWAP WaveField in the witness",
+                 lambda: [w for w in witness("wave_field") if w["ship_id"] == "ship1" and w["spectrum"] == 1])[-1]
+    assert (w["height_m"], w["period_s"], w["gamma"], w["seed"]) == (2.5, 9, 2, 7), w
+    wait_for("the page's legend", lambda: "JONSWAP Hs 2.50 m Tp 9.00 s from 30°" in d.find_element(By.ID, "wave-legend").text)
+    Select(d.find_element(By.ID, "wave-spectrum")).select_by_value("regular")
+
     # ---- bad values: the station's parse error, the simulator's own reason -----------------------------------------
     step("bad values")
     fill("rudder-deg", "abc")
