@@ -7,6 +7,7 @@ import argparse, json, math, os, socket, sys, time, urllib.error, urllib.request
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
+from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.support.ui import Select
 
 ap = argparse.ArgumentParser()
@@ -163,6 +164,22 @@ try:
     # the conning panel shows the state's numbers
     sog = field("sog")
     assert abs(float(sog.split()[0]) - w2["sog_mps"] / (1852 / 3600)) < 0.1, sog
+    # free pan with the mouse, zoom with the wheel and the buttons, back to following the ship
+    view = lambda: d.execute_script("return window.station.view()")
+    v0 = view()
+    chart = d.find_element(By.ID, "chart")
+    ActionChains(d).move_to_element(chart).click_and_hold().move_by_offset(120, 60).release().perform()
+    v1 = view()
+    assert not v1["follow"]
+    assert abs((v0["y_m"] - v1["y_m"]) * scale - 120) < 1 and abs((v1["x_m"] - v0["x_m"]) * scale - 60) < 1, (v0, v1)
+    d.find_element(By.ID, "btn-zoom-in").click()
+    assert abs(view()["scale"] / scale - 1.5) < 1e-9
+    ActionChains(d).scroll_to_element(chart).scroll_by_amount(0, 100).perform()  # wheel down: out, x 0.8
+    wait_for("the wheel's zoom", lambda: abs(view()["scale"] / scale - 1.2) < 1e-9, 5)
+    d.find_element(By.ID, "btn-follow").click()
+    time.sleep(0.3)
+    v2, dr = view(), d.execute_script("return window.station.drawn().ship1")
+    assert v2["follow"] and abs(v2["x_m"] - dr["x_m"]) < 1e-6 and abs(v2["y_m"] - dr["y_m"]) < 1e-6, (v2, dr)
     # the second ship, from its own origin, on ship1's chart
     i1 = d.execute_script("return window.station.state.ships.get('ship1').info")
     i2 = d.execute_script("return window.station.state.ships.get('ship2').info")
