@@ -178,7 +178,8 @@ try:
     wait_for("the wheel's zoom", lambda: abs(view()["scale"] / scale - 1.2) < 1e-9, 5)
     d.find_element(By.ID, "btn-follow").click()
     time.sleep(0.3)
-    v2, dr = view(), d.execute_script("return window.station.drawn().ship1")
+    # one script, so both are of the same frame
+    v2, dr = d.execute_script("return [window.station.view(), window.station.drawn().ship1]")
     assert v2["follow"] and abs(v2["x_m"] - dr["x_m"]) < 1e-6 and abs(v2["y_m"] - dr["y_m"]) < 1e-6, (v2, dr)
     # the second ship, from its own origin, on ship1's chart
     i1 = d.execute_script("return window.station.state.ships.get('ship1').info")
