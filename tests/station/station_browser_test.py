@@ -227,6 +227,20 @@ try:
     wait_for("the page's legend", lambda: "JONSWAP Hs 2.50 m Tp 9.00 s from 30°" in d.find_element(By.ID, "wave-legend").text)
     Select(d.find_element(By.ID, "wave-spectrum")).select_by_value("regular")
 
+    # ---- pause and resume from the page --------------------------------------------------------------------------
+    step("pause and resume")
+    d.find_element(By.ID, "btn-pause").click()
+    wait_for("ShipState paused (status_flags bit 2)", lambda: last_state()["status_flags"] & 4)
+    wait_for("PAUSED on the page", lambda: d.execute_script("return !!document.querySelector('#card-ship1 [data-flag=paused]')"))
+    t_paused = last_state()["sim_time_s"]
+    time.sleep(1.0)
+    assert last_state()["sim_time_s"] == t_paused, "simulated time stands still while paused"
+    d.find_element(By.ID, "btn-resume").click()
+    wait_for("ShipState running again", lambda: not last_state()["status_flags"] & 4 and
+             last_state()["sim_time_s"] > t_paused)
+    wait_for("PAUSED gone from the page", lambda: d.execute_script(
+        "return !document.querySelector('#card-ship1 [data-flag=paused]')"))
+
     # ---- bad values: the station's parse error, the simulator's own reason -----------------------------------------
     step("bad values")
     fill("rudder-deg", "abc")
