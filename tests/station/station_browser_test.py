@@ -106,6 +106,12 @@ def field(name):
     return d.execute_script(f"return document.querySelector('#card-ship1 [data-field={name}]').textContent")
 
 
+def fill(id_, text):
+    e = d.find_element(By.ID, id_)
+    e.clear()
+    e.send_keys(text)
+
+
 d = browser()
 try:
     # ---- the page loads from the station alone, and draws the ship ------------------------------------------------
@@ -193,12 +199,21 @@ try:
     assert dr2["tick"] in states_by_tick("ship2")
     d.execute_script("window.station.setView({follow: true, scale: 0.9})")
 
+    # ---- the instructor's orders go to the selected ship ------------------------------------------------------------
+    step("an order to the other ship")
+    rps1 = last_state("ship1")["rps_ordered"]
+    Select(d.find_element(By.ID, "ship-select")).select_by_value("ship2")
+    assert d.find_element(By.ID, "controls-ship").text == "ship2"
+    fill("telegraph-rpm", "60")
+    d.find_element(By.ID, "order-telegraph").click()
+    wait_for("the command result", lambda: d.find_element(By.ID, "last-result").text == "sent to ship2: telegraph 60 rpm")
+    wait_for("ship2's telegraph in its ShipState", lambda: last_state("ship2")["rps_ordered"] == 1.0)
+    assert all(s["rps_ordered"] == rps1 for s in witness("ship_state") if s["ship_id"] == "ship1"), "ship1 unchanged"
+    Select(d.find_element(By.ID, "ship-select")).select_by_value("ship1")
+    assert d.find_element(By.ID, "controls-ship").text == "ship1"
+
     # ---- a sea state from the page reaches the simulator's WaveField ----------------------------------------------
     step("sea state from the page")
-    def fill(id_, text):
-        e = d.find_element(By.ID, id_)
-        e.clear()
-        e.send_keys(text)
     fill("wave-h", "2.5"); fill("wave-t", "9"); fill("wave-dir", "30")
     d.find_element(By.ID, "apply-waves").click()
     res = wait_for("the command result", lambda: d.find_element(By.ID, "last-result").text)
