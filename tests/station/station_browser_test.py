@@ -19,8 +19,11 @@ a = ap.parse_args()
 BASE, REMOTE = "http://127.0.0.1:8080/", "http://127.0.0.1:8081/"
 
 
+T0 = time.time()
+
+
 def step(msg):
-    print(f"--- {msg}", flush=True)
+    print(f"--- [{time.time() - T0:5.1f} s] {msg}", flush=True)
 
 
 def wait_for(what, fn, timeout=15.0, every=0.1):
@@ -67,7 +70,8 @@ def wgs84_offset(lat0, lon0, lat, lon):
     a, e2 = 6378137.0, 6.69437999014e-3
     s = math.sin(math.radians(lat0))
     w = math.sqrt(1 - e2 * s * s)
-    return (math.radians(lat - lat0) * a * (1 - e2) / w**3, math.radians(lon - lon0) * a / w * math.cos(math.radians(lat0)))
+    return (math.radians(lat - lat0) * a * (1 - e2) / w**3,
+            math.radians(lon - lon0) * a / w * math.cos(math.radians(lat0)))
 
 
 def browser():
@@ -106,6 +110,11 @@ def field(name):
     return d.execute_script(f"return document.querySelector('#card-ship1 [data-field={name}]').textContent")
 
 
+def set_view(**v):
+    """The chart's view through the page's own pan/zoom state (follow, x_m, y_m, scale)."""
+    d.execute_script("window.station.setView(arguments[0])", v)
+
+
 def fill(id_, text):
     e = d.find_element(By.ID, id_)
     e.clear()
@@ -138,8 +147,7 @@ try:
     info = d.execute_script("return window.station.state.ships.get('ship1').info")
     assert info and info["lpp_m"] == 175.0, info
     scale = 1.5  # px per m
-    d.execute_script("window.station.setView({follow: false, x_m: arguments[0], y_m: arguments[1], scale: arguments[2]})",
-                     drawn["x_m"] + 40, drawn["y_m"], scale)
+    set_view(follow=False, x_m=drawn["x_m"] + 40, y_m=drawn["y_m"], scale=scale)
 
     def snap():
         """The tick the chart drew last and the reference mark's centre on the screen, in one frame."""
@@ -197,7 +205,7 @@ try:
     assert 100 < dn < 120 and 100 < de < 125, (dn, de)
     assert abs(dr2["chart_x_m"] - (dr2["x_m"] + dn)) < 0.05 and abs(dr2["chart_y_m"] - (dr2["y_m"] + de)) < 0.05
     assert dr2["tick"] in states_by_tick("ship2")
-    d.execute_script("window.station.setView({follow: true, scale: 0.9})")
+    set_view(follow=True, scale=0.9)
 
     # ---- the instructor's orders go to the selected ship ------------------------------------------------------------
     step("an order to the other ship")
@@ -206,7 +214,8 @@ try:
     assert d.find_element(By.ID, "controls-ship").text == "ship2"
     fill("telegraph-rpm", "60")
     d.find_element(By.ID, "order-telegraph").click()
-    wait_for("the command result", lambda: d.find_element(By.ID, "last-result").text == "sent to ship2: telegraph 60 rpm")
+    wait_for("the command result",
+             lambda: d.find_element(By.ID, "last-result").text == "sent to ship2: telegraph 60 rpm")
     wait_for("ship2's telegraph in its ShipState", lambda: last_state("ship2")["rps_ordered"] == 1.0)
     assert all(s["rps_ordered"] == rps1 for s in witness("ship_state") if s["ship_id"] == "ship1"), "ship1 unchanged"
     Select(d.find_element(By.ID, "ship-select")).select_by_value("ship1")
@@ -239,14 +248,16 @@ try:
     w = wait_for("a JONSWAP WaveField in the witness",
                  lambda: [w for w in witness("wave_field") if w["ship_id"] == "ship1" and w["spectrum"] == 1])[-1]
     assert (w["height_m"], w["period_s"], w["gamma"], w["seed"]) == (2.5, 9, 2, 7), w
-    wait_for("the page's legend", lambda: "JONSWAP Hs 2.50 m Tp 9.00 s from 30°" in d.find_element(By.ID, "wave-legend").text)
+    wait_for("the page's legend",
+             lambda: "JONSWAP Hs 2.50 m Tp 9.00 s from 30°" in d.find_element(By.ID, "wave-legend").text)
     Select(d.find_element(By.ID, "wave-spectrum")).select_by_value("regular")
 
     # ---- pause and resume from the page --------------------------------------------------------------------------
     step("pause and resume")
     d.find_element(By.ID, "btn-pause").click()
     wait_for("ShipState paused (status_flags bit 2)", lambda: last_state()["status_flags"] & 4)
-    wait_for("PAUSED on the page", lambda: d.execute_script("return !!document.querySelector('#card-ship1 [data-flag=paused]')"))
+    wait_for("PAUSED on the page",
+             lambda: d.execute_script("return !!document.querySelector('#card-ship1 [data-flag=paused]')"))
     t_paused = last_state()["sim_time_s"]
     time.sleep(1.0)
     assert last_state()["sim_time_s"] == t_paused, "simulated time stands still while paused"
@@ -277,16 +288,19 @@ try:
     fill("rudder-deg", "35")
     d.find_element(By.ID, "order-rudder").click()
     at_order = wait_for("rudder ordered in ShipState", lambda: [
-        s for s in witness("ship_state") if s["ship_id"] == "ship1" and abs(s["rudder_ordered_rad"] - math.radians(35)) < 1e-9])[0]
-    turned = lambda: math.degrees((last_state()["heading_rad"] - at_order["heading_rad"] + math.pi) % (2 * math.pi) - math.pi)
+        s for s in witness("ship_state")
+        if s["ship_id"] == "ship1" and abs(s["rudder_ordered_rad"] - math.radians(35)) < 1e-9])[0]
+
+    def turned():  # degrees to starboard since the order, across the 360 wrap
+        dpsi = last_state()["heading_rad"] - at_order["heading_rad"]
+        return math.degrees((dpsi + math.pi) % (2 * math.pi) - math.pi)
     wait_for("40 degrees of turn to starboard", lambda: turned() > 40, 120, 0.5)
     print(f"turned {turned():.1f} deg since the order")
     # the whole track and the ship in the picture
     track = d.execute_script("return window.station.state.ships.get('ship1').track")
     xs, ys = [p[1] for p in track], [p[2] for p in track]
     span = max(max(xs) - min(xs), max(ys) - min(ys), 200)
-    d.execute_script("window.station.setView({follow: false, x_m: arguments[0], y_m: arguments[1], scale: arguments[2]})",
-                     (max(xs) + min(xs)) / 2, (max(ys) + min(ys)) / 2 + 40, min(1.2, 420 / span))
+    set_view(follow=False, x_m=(max(xs) + min(xs)) / 2, y_m=(max(ys) + min(ys)) / 2 + 40, scale=min(1.2, 420 / span))
     time.sleep(0.6)
     rud = field("rudder_ordered")
     assert rud == "35.0°", rud

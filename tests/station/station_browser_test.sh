@@ -110,5 +110,6 @@ assert tel2["stopped_by_signal"] is True and tel2["ticks"] > 1000, tel2["ticks"]
 PY
 grep -q "page .* gone" "$tmp/station.err" || fail "the station did not see the page go"
 grep -q "stopped; HTTP requests" "$tmp/station.err" || fail "station summary"
-grep -Eq "unauthorized [1-9]" "$tmp/remote.err" || fail "the remote station refused nothing: $(tail -1 "$tmp/remote.err")"
+grep -Eq "unauthorized [1-9]" "$tmp/remote.err" \
+  || fail "the remote station refused nothing: $(tail -1 "$tmp/remote.err")"
 echo "station browser tests passed"

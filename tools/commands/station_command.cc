@@ -185,7 +185,8 @@ int StationMain(const StationOptions& opt) {
   std::fflush(stdout);
 
   const auto start = Clock::now();
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.display_rate_hz));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.display_rate_hz));
   auto next_display = start, next_link = start;
   while (!StopFlag().load()) {
     const auto now = Clock::now();
@@ -199,7 +200,9 @@ int StationMain(const StationOptions& opt) {
           const double t = s.data.value("sim_time_s", 0.0);
           if (!v.track.empty() && t < v.track.back()[0]) v.track.clear();  // a reset: the track starts again
           if (v.track.empty() || t >= v.track.back()[0] + kTrackInterval_s) {
-            if (v.track.size() >= kMaxTrackPoints) v.track.erase(v.track.begin(), v.track.begin() + kMaxTrackPoints / 10);
+            if (v.track.size() >= kMaxTrackPoints) {
+              v.track.erase(v.track.begin(), v.track.begin() + kMaxTrackPoints / 10);
+            }
             v.track.push_back({t, s.data.value("x_m", 0.0), s.data.value("y_m", 0.0)});
           }
           v.state = std::move(s.data);

@@ -333,7 +333,9 @@ bool IsLoopbackAddress(const std::string& address) {
   beast::error_code ec;
   const auto a = asio::ip::make_address(address, ec);
   if (ec) return false;
-  if (a.is_v6() && a.to_v6().is_v4_mapped()) return asio::ip::make_address_v4(asio::ip::v4_mapped, a.to_v6()).is_loopback();
+  if (a.is_v6() && a.to_v6().is_v4_mapped()) {  // ::ffff:127.0.0.1
+    return asio::ip::make_address_v4(asio::ip::v4_mapped, a.to_v6()).is_loopback();
+  }
   return a.is_loopback();
 }
 

@@ -358,7 +358,8 @@ function drawShip(s) {
   const hull = [[-hb, hl * 0.55], [-hb, hl], [hb, hl], [hb, hl * 0.55], [hb, -hl * 0.45], [0, -hl],
                 [-hb, -hl * 0.45]];
   const g = el("g", {id: "ship-" + s.id, class: "ship",
-                     transform: `translate(${sx.toFixed(2)},${sy.toFixed(2)}) rotate(${(d.heading_rad / DEG).toFixed(3)})`});
+                     transform: `translate(${sx.toFixed(2)},${sy.toFixed(2)}) ` +
+                                `rotate(${(d.heading_rad / DEG).toFixed(3)})`});
   g.dataset.tick = d.tick; g.dataset.xM = d.x_m; g.dataset.yM = d.y_m; g.dataset.headingRad = d.heading_rad;
   g.appendChild(el("polygon", {class: "hull", fill: s.colour, points: hull.map((p) => p.join(",")).join(" ")}));
   // one minute ahead on the course over ground, in the chart's frame (so outside the rotation)
@@ -376,7 +377,8 @@ function drawScaleBar(h) {
   const len_m = nice(120 / S.view.scale), px = len_m * S.view.scale;
   const x0 = 14, y0 = h - 44;
   svg.appendChild(el("rect", {class: "scale-back", x: x0 - 6, y: y0 - 24, width: px + 12, height: 30, rx: 3}));
-  svg.appendChild(el("path", {class: "scale-bar", id: "scale-bar", d: `M${x0},${y0 - 6} V${y0} H${x0 + px} V${y0 - 6}`}));
+  svg.appendChild(el("path", {class: "scale-bar", id: "scale-bar",
+                              d: `M${x0},${y0 - 6} V${y0} H${x0 + px} V${y0 - 6}`}));
   svg.appendChild(el("text", {x: x0 + 4, y: y0 - 8, id: "scale-label"},
                      len_m >= 1000 ? `${len_m / 1000} km` : `${len_m} m`));
 }
