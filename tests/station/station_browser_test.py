@@ -40,17 +40,22 @@ def wait_for(what, fn, timeout=15.0, every=0.1):
         time.sleep(every)
 
 
+_seen = {"offset": 0, "by_topic": {}, "last": {}}
+
+
 def witness(topic):
-    """Every sample of `topic` dds-echo has printed so far."""
-    out = []
-    with open(os.path.join(a.tmp, "echo.jsonl")) as f:
-        for line in f:
-            if not line.endswith("\n"):
-                break  # a line being written
-            j = json.loads(line)
-            if j["topic"] == topic:
-                out.append(j["data"])
-    return out
+    """Every sample of `topic` dds-echo has printed so far (read on from where the last call stopped: the file
+    grows by some 400 lines a second)."""
+    with open(os.path.join(a.tmp, "echo.jsonl"), "rb") as f:
+        f.seek(_seen["offset"])
+        chunk = f.read()
+    end = chunk.rfind(b"\n") + 1  # whole lines only: the last may be being written
+    for line in chunk[:end].splitlines():
+        j = json.loads(line)
+        _seen["by_topic"].setdefault(j["topic"], []).append(j["data"])
+        _seen["last"][(j["topic"], j["data"]["ship_id"])] = j["data"]
+    _seen["offset"] += end
+    return _seen["by_topic"].get(topic, [])
 
 
 def states_by_tick(ship_id="ship1"):
@@ -58,7 +63,8 @@ def states_by_tick(ship_id="ship1"):
 
 
 def last_state(ship_id="ship1"):
-    return [s for s in witness("ship_state") if s["ship_id"] == ship_id][-1]
+    witness("ship_state")
+    return _seen["last"][("ship_state", ship_id)]
 
 
 def statuses(ship_id="ship1"):
