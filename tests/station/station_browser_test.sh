@@ -56,10 +56,12 @@ grep -q "not a loopback address.*--allow-remote" "$tmp/e4.txt" || fail "remote w
 # ---- the live session ------------------------------------------------------------------------------------------
 sc="$root/tests/testdata/scenarios/s175_station.yaml"
 # long enough for a slow machine (a sanitizer build, a loaded CI): stopped by SIGTERM after the browser checks
-"$bin" run "$sc" --speed 4 --duration 1200 --no-status --telemetry "$tmp/tel.json" >"$tmp/run.out" 2>"$tmp/run.err" &
+# ShipState at 10 Hz of simulated time (40 a second at 4x; the default 50 Hz would make 200): the station shows
+# 10 a second anyway, and the witness, the station and the browser have less to do on a slow machine
+"$bin" run "$sc" --speed 4 --duration 1200 --dds-state-rate 10 --no-status --telemetry "$tmp/tel.json" >"$tmp/run.out" 2>"$tmp/run.err" &
 pids+=($!); run_pid=$!
 # a second ship of the exercise on the same domain, from another origin; stopped by SIGTERM at the end
-"$bin" run "$root/tests/testdata/scenarios/s175_station_ship2.yaml" --ship-id ship2 --duration 3600 --no-status \
+"$bin" run "$root/tests/testdata/scenarios/s175_station_ship2.yaml" --ship-id ship2 --duration 3600 --dds-state-rate 10 --no-status \
   --telemetry "$tmp/tel2.json" >"$tmp/run2.out" 2>"$tmp/run2.err" &
 pids+=($!); run2_pid=$!
 "$bin" dds-echo >"$tmp/echo.jsonl" 2>"$tmp/echo.err" &
