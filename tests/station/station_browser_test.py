@@ -314,13 +314,26 @@ try:
     assert d.save_screenshot(shot) and os.path.getsize(shot) > 20000, shot
     print("screenshot:", shot)
 
+    # ---- reset from the page: the simulator starts over (time, position, the rudder order), the page's track too ----
+    step("reset")
+    t_before = last_state()["sim_time_s"]
+    d.find_element(By.ID, "btn-reset").click()
+    s0 = wait_for("ShipState from the start again",
+                  lambda: (lambda s: s if s["sim_time_s"] < min(5.0, t_before / 2) else None)(last_state()))
+    assert abs(s0["rudder_ordered_rad"]) < 1e-12, s0  # the initial order: amidships
+    assert math.hypot(s0["x_m"], s0["y_m"]) < 5.0 * 8.0, s0  # back at the origin (under 8 m/s for at most 5 s)
+    wait_for("the page's track restarted with the simulator", lambda: d.execute_script(
+        "const t = window.station.state.ships.get('ship1').track; return t.length > 0 && t[0][0] < 5.0"))
+    wait_for("rudder amidships on the page", lambda: field("rudder_ordered") == "0.0°")
+    wait_for("5 s of simulated time since the reset", lambda: last_state()["sim_time_s"] > 5.0, 30)
+
     # ---- reload and close: nothing reaches the simulator, it runs on ------------------------------------------------
     step("reload and close")
     before = statuses()[-1]
     d.refresh()
     wait_for("the reloaded page draws the ship", lambda: d.execute_script("return window.station.drawn().ship1"), 20)
     npts = d.execute_script("return document.getElementById('track-ship1').points.numberOfItems")
-    assert npts > 20, f"the reloaded page got the track from the station ({npts} points)"
+    assert npts >= 4, f"the reloaded page got the track since the reset from the station ({npts} points)"
 finally:
     d.quit()
 t_closed = time.time()

@@ -8,7 +8,16 @@ import argparse, base64, json, os, socket, struct, sys, time
 
 class StationSocket:
     def __init__(self, port, path="/ws", timeout=10.0):
-        self.s = socket.create_connection(("127.0.0.1", port), timeout=timeout)
+        # the station may still be starting (DDS Security's handshake, a loaded machine): retry until the timeout
+        deadline = time.time() + timeout
+        while True:
+            try:
+                self.s = socket.create_connection(("127.0.0.1", port), timeout=timeout)
+                break
+            except ConnectionRefusedError:
+                if time.time() > deadline:
+                    raise
+                time.sleep(0.1)
         key = base64.b64encode(os.urandom(16)).decode()
         self.s.sendall((f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nUpgrade: websocket\r\n"
                         f"Connection: Upgrade\r\nSec-WebSocket-Key: {key}\r\n"
