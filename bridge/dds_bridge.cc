@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <numbers>
 #include <vector>
 
 #include "bridge/dds_common.h"
@@ -19,7 +18,6 @@ namespace shipsim::bridge {
 using namespace detail;
 
 namespace {
-constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr size_t kMaxRejections = 16;
 constexpr int kMaxWaveGrid = 64;  // 64 x 64 = 4096, the IDL's bound
 
