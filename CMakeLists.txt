@@ -7,6 +7,9 @@ option(SHIPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(SHIPSIM_TSAN "Build with ThreadSanitizer (-O1 -g; the threads tests: ctest -L threads)" OFF)
 option(SHIPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHIPSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# tests/fuzz: only the libFuzzer targets and the libraries they need, with ASan + UBSan (clang 16: CC=clang-16
+# CXX=clang++-16 in a build directory of their own; tools/fuzz does it). docs/fuzzing.md.
+option(SHIPSIM_FUZZ "Build only the libFuzzer targets (tests/fuzz), with clang" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -33,6 +36,28 @@ if(SHIPSIM_TSAN)
   # -O1 after the build type's flags, so that it wins over RelWithDebInfo's -O2 or Debug's -O0
   add_compile_options(-fsanitize=thread -O1 -g -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+
+if(SHIPSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR CMAKE_CXX_COMPILER_VERSION VERSION_LESS 16)
+    message(FATAL_ERROR "SHIPSIM_FUZZ needs clang >= 16 (libFuzzer; CC=clang-16 CXX=clang++-16), "
+                        "not ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+  endif()
+  if(SHIPSIM_SANITIZE OR SHIPSIM_TSAN)
+    message(FATAL_ERROR "SHIPSIM_FUZZ brings its own sanitizers: leave SHIPSIM_SANITIZE and SHIPSIM_TSAN off")
+  endif()
+  set(SHIPSIM_BUILD_TESTS OFF)
+  set(SHIPSIM_BUILD_BENCHMARKS OFF)
+  # Every object gets libFuzzer's coverage instrumentation (fuzzer-no-link; the targets link -fsanitize=fuzzer,
+  # tests/fuzz/CMakeLists.txt), ASan and UBSan (any report aborts), libstdc++'s bounds assertions, -O1 -g after the
+  # build type's flags so that they win.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -O1 -g -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
+  # libstdc++ 12 offers <expected> only when __cpp_concepts >= 202002L (it needs P0848, conditionally trivial
+  # special members). clang 16 implements P0848 but still reports 201907L (clang 14 implements neither, so no
+  # clang 14 build of this tree: docs/fuzzing.md). Say what clang 16 does; undefined first, so no redefinition.
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-U__cpp_concepts;-D__cpp_concepts=202002L>")
 endif()
 
 # ---- dependencies (all Debian 12 packages; tools/setup installs them) ------------------------------------------
@@ -69,7 +94,11 @@ add_subdirectory(rt_core)   # shipsim_rt_core (std, Eigen), shipsim_analysis, sh
 add_subdirectory(io)        # -> rt_core
 add_subdirectory(bridge)    # -> rt_core
 add_subdirectory(config)    # -> rt_core (the only yaml-cpp user)
-add_subdirectory(tools)     # -> everything
+if(SHIPSIM_FUZZ)
+  add_subdirectory(tests/fuzz)  # -> io, config, bridge (no tools: nothing of the executable is fuzzed)
+else()
+  add_subdirectory(tools)     # -> everything
+endif()
 
 if(SHIPSIM_BUILD_TESTS)
   enable_testing()
