@@ -21,15 +21,17 @@ std::string FormatLogLine(double t_s, std::string_view interface, const can_fram
   long long sec = static_cast<long long>(whole);
   long usec = std::lround((t_s - whole) * 1e6);
   if (usec >= 1000000) ++sec, usec -= 1000000;
-  char buf[96];
-  int n = std::snprintf(buf, sizeof buf, "(%010lld.%06ld) %.*s ", sec, usec, static_cast<int>(interface.size()),
-                        interface.data());
+  // the interface name is appended, not formatted into the buffer: any length fits (ParseLogLine takes any)
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "(%010lld.%06ld) ", sec, usec);
+  std::string s = buf;
+  s.append(interface);
   if (f.can_id & CAN_EFF_FLAG) {
-    n += std::snprintf(buf + n, sizeof buf - n, "%08X#", f.can_id & CAN_EFF_MASK);
+    std::snprintf(buf, sizeof buf, " %08X#", f.can_id & CAN_EFF_MASK);
   } else {
-    n += std::snprintf(buf + n, sizeof buf - n, "%03X#", f.can_id & CAN_SFF_MASK);
+    std::snprintf(buf, sizeof buf, " %03X#", f.can_id & CAN_SFF_MASK);
   }
-  std::string s(buf, static_cast<size_t>(n));
+  s += buf;
   if (f.can_id & CAN_RTR_FLAG) return s + "R";
   for (int i = 0; i < f.len && i < 8; ++i) {
     std::snprintf(buf, sizeof buf, "%02X", f.data[i]);
@@ -48,6 +50,9 @@ std::expected<LogLine, std::string> ParseLogLine(std::string_view line) {
   char* end = nullptr;
   out.t_s = std::strtod(ts.c_str(), &end);
   if (end == ts.c_str() || *end != '\0' || !std::isfinite(out.t_s)) return std::unexpected("bad timestamp '" + ts + "'");
+  // candump writes 10 digits of seconds (%010lld); FormatLogLine converts the seconds to an integer
+  if (!(out.t_s >= 0 && out.t_s < kMaxLogTimeS))
+    return std::unexpected("timestamp '" + ts + "' outside 0 .. 9999999999.999999 s");
   size_t p = close + 1;
   while (p < line.size() && line[p] == ' ') ++p;
   const size_t sp = line.find(' ', p);

@@ -16,8 +16,11 @@ struct LogLine {
   can_frame frame{};
 };
 
+// Timestamps are 0 <= t < 1e10 s (candump's ten digits of seconds); ParseLogLine rejects others.
+inline constexpr double kMaxLogTimeS = 1e10;
+
 std::string FormatLogLine(double t_s, std::string_view interface, const can_frame& frame);
-// Parses one line; the message says what is wrong.
+// Parses one line; the message says what is wrong (a time outside [0, kMaxLogTimeS) is an error).
 std::expected<LogLine, std::string> ParseLogLine(std::string_view line);
 
 }  // namespace shipsim::io

@@ -1,7 +1,7 @@
 // libFuzzer target: the candump -l log format (io/candump_log.h) and the replay loader that reads a whole log
 // (io/can_node.h LoadReplay). Every line of the input goes through ParseLogLine: an error must say something; a
 // line that parses must format back (FormatLogLine) to a line that parses to the same frame and interface, and
-// formats again to the same text. Then the whole input, as a file, goes through LoadReplay: an error must name
+// formats again to the same text (below 2^32 s). Then the whole input, as a file, goes through LoadReplay: an error must name
 // the file; every command it returns must have a finite time.
 #include <cmath>
 #include <cstdint>
@@ -36,7 +36,9 @@ void CheckLine(std::string_view line) {
   if (!again) Fail("FormatLogLine wrote a line ParseLogLine rejects: " + text + " (" + again.error() + ")");
   if (!SameFrame(again->frame, l->frame) || again->interface != l->interface)
     Fail("ParseLogLine -> FormatLogLine -> ParseLogLine changed the frame: " + text);
-  if (FormatLogLine(again->t_s, again->interface, again->frame) != text)
+  // the text must not drift on a second pass where a double resolves microseconds (below 2^32 s, ulp <= 1 us;
+  // above it a time's last digit may round either way: no loss that a real log, epoch seconds, can show)
+  if (l->t_s < 4294967296.0 && FormatLogLine(again->t_s, again->interface, again->frame) != text)
     Fail("FormatLogLine is not stable: " + text);
 }
 

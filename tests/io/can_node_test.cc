@@ -186,6 +186,37 @@ GTEST_TEST(CandumpLogTest, FormatAndParseRoundTrip) {
   EXPECT_TRUE(ParseLogLine("(1.0) vcan0 123#DEADBEEF"));
 }
 
+// Found by tests/fuzz (candump target; the inputs are in tests/fuzz/corpus/candump/crash-*): a time that does not
+// fit candump's ten digits of seconds was accepted and then converted to long long in FormatLogLine (UB for 1e300);
+// now it is an error that names the timestamp. Negative times likewise.
+GTEST_TEST(CandumpLogTest, RejectsATimeOutsideTenDigitsOfSeconds) {
+  for (const char* line : {"(1e300) vcan0 123#00", "(-5.5) vcan0 123#00", "(10000000000.0) vcan0 123#00"}) {
+    const auto p = ParseLogLine(line);
+    ASSERT_FALSE(p) << line;
+    EXPECT_NE(p.error().find("timestamp"), std::string::npos) << p.error();
+    EXPECT_NE(p.error().find("outside 0 .. 9999999999.999999 s"), std::string::npos) << p.error();
+  }
+  const auto top = ParseLogLine("(9999999999.999998) vcan0 123#00");
+  ASSERT_TRUE(top) << top.error();
+  EXPECT_EQ(FormatLogLine(top->t_s, top->interface, top->frame).substr(0, 19), "(9999999999.999998)");
+}
+
+// Found by tests/fuzz: an interface name longer than FormatLogLine's 96-byte buffer (ParseLogLine takes any
+// length) made it write past the buffer. Now any name formats, and the line parses back.
+GTEST_TEST(CandumpLogTest, FormatsAnInterfaceNameOfAnyLength) {
+  const std::string name(300, 'v');
+  can_frame f{};
+  f.can_id = 0x123;
+  f.len = 1;
+  f.data[0] = 0xAB;
+  const std::string line = FormatLogLine(1.5, name, f);
+  EXPECT_EQ(line, "(0000000001.500000) " + name + " 123#AB");
+  const auto p = ParseLogLine(line);
+  ASSERT_TRUE(p) << p.error();
+  EXPECT_EQ(p->interface, name);
+  EXPECT_EQ(p->frame.data[0], 0xAB);
+}
+
 // The rudder watchdog lives in the loop (so that a replay trips it at the same tick) and watches the inboxes
 // attached with watchdog = true, whatever transport fills them.
 // A deterministic loop with a 0.5 s rudder watchdog of the given policy.
