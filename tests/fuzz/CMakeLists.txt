@@ -9,7 +9,7 @@ endfunction()
 shipsim_fuzz_target(n2k shipsim_io)            # NMEA 2000 command decoding and fast-packet reassembly
 shipsim_fuzz_target(candump shipsim_io)        # the candump -l log parser and the replay loader
 shipsim_fuzz_target(config shipsim_config)     # ship and scenario YAML files through LoadShipFile/CheckFile
-shipsim_fuzz_target(hydro_db shipsim_config)   # the hydrodynamic database (NetCDF) loader
+shipsim_fuzz_target(hydro_db shipsim_config PkgConfig::NETCDF)  # the hydrodynamic database (NetCDF) loader
 shipsim_fuzz_target(dds_command shipsim_bridge)  # the DDS instructor command validation
 # the config target resolves a scenario's ../ships/*.yaml against the repository's config/ (config_fuzz.cc)
 target_compile_definitions(fuzz_config PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -76,8 +76,57 @@ for p in sorted((root / "tests/testdata/config").glob("*.yaml")):
 put("config", "scenario_can.yaml", (root / "tests/testdata/scenarios/s175_can.yaml").read_bytes())
 
 # ---- hydro_db: the Capytaine BEM result (plain Capytaine layout, NetCDF-4), 40 kB
-put("hydro_db", "s175_capytaine_bem.nc", (root / "config/hydro/s175_capytaine_bem.nc").read_bytes())
-put("hydro_db", "not_netcdf", b"CDF\x01\x00\x00\x00\x00")
+# ---- hydro_db (hydro_db_fuzz.cc): odd first byte + a classic NetCDF file; even first byte + the ops that write a
+# NetCDF-4 file. The classic seed is the ncgen output of classic.cdl (tests/fuzz/corpus_src), kept as bytes.
+classic = (root / "tests/fuzz/corpus_src/classic.nc").read_bytes()
+put("hydro_db", "classic_char_dofs", b"\x01" + classic)
+put("hydro_db", "classic_truncated", b"\x01" + classic[:200])
+DIMS = ["forward_speed", "wave_direction", "omega", "radiating_dof", "influenced_dof", "complex", "three", "other"]
+VARS = ["forward_speed", "wave_direction", "omega", "radiating_dof", "influenced_dof", "complex", "added_mass",
+        "radiation_damping", "excitation_force", "rao", "drift_force", "rho", "g", "water_depth", "inertia_matrix",
+        "hydrostatic_stiffness", "body_name", "motion_reference"]
+T_DOUBLE, T_STRING = 0, 5
+
+
+def dim(name, n):
+    return bytes([0, DIMS.index(name), n])
+
+
+def var(name, t, *dims):
+    return bytes([1, VARS.index(name), t, len(dims)] + [DIMS.index(d) for d in dims])
+
+
+def capytaine_like(with_speed):
+    """A plain Capytaine dataset: 2 frequencies, 1 direction, 6 dofs, no rao: the loader computes the RAOs."""
+    ops = dim("omega", 2) + dim("wave_direction", 1) + dim("radiating_dof", 6) + dim("influenced_dof", 6)
+    ops += dim("complex", 2)
+    defs = [("omega", T_DOUBLE, ["omega"]), ("wave_direction", T_DOUBLE, ["wave_direction"]),
+            ("radiating_dof", T_STRING, ["radiating_dof"]), ("influenced_dof", T_STRING, ["influenced_dof"]),
+            ("complex", T_STRING, ["complex"]),
+            ("added_mass", T_DOUBLE, ["omega", "radiating_dof", "influenced_dof"]),
+            ("radiation_damping", T_DOUBLE, ["omega", "radiating_dof", "influenced_dof"]),
+            ("excitation_force", T_DOUBLE, ["complex", "omega", "wave_direction", "influenced_dof"]),
+            ("rho", T_DOUBLE, []), ("g", T_DOUBLE, []), ("water_depth", T_DOUBLE, []),
+            ("inertia_matrix", T_DOUBLE, ["influenced_dof", "radiating_dof"]),
+            ("hydrostatic_stiffness", T_DOUBLE, ["influenced_dof", "radiating_dof"])]
+    if with_speed:
+        defs.append(("forward_speed", T_DOUBLE, []))
+    for name, t, dims in defs:
+        ops += var(name, t, *dims)
+    # values in definition order; Number(): k < 200 picks kMenu[k % 16] * (1 + (k // 16) * 0.25)
+    one, one25, zero, pi, g, rho, big, inf = 1, 17, 0, 4, 5, 6, 7, 192 + 11  # 203: raw bytes follow; not used
+    vals = bytes([one, one25]) + bytes([pi]) + bytes(range(6)) + bytes(range(6)) + bytes([6, 7])
+    vals += bytes([big if i % 7 == 0 else zero for i in range(36)]) * 2            # added mass, damping
+    vals += bytes([one] * 24)                                                    # excitation
+    vals += bytes([rho, g, 11])                                                  # rho, g, water_depth (inf)
+    vals += bytes([big if i % 7 == 0 else zero for i in range(36)]) * 2          # inertia, stiffness
+    if with_speed:
+        vals += bytes([zero])
+    return b"\x00" + ops + b"\xff" + vals
+
+
+put("hydro_db", "structured_capytaine", capytaine_like(True))
+put("hydro_db", "structured_capytaine_no_speed", capytaine_like(False))
 
 
 # ---- dds_command: InstructorFields in dds_command_fuzz.cc's layout
