@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -234,6 +235,21 @@ TEST(HydroDbFile, MissingFileAndNotNetcdf) {
   const std::string text = dir.File("text.nc");
   std::ofstream(text) << "this is not a NetCDF file\n";
   ExpectError(text, "", "not a readable NetCDF file");
+}
+
+// Found by tests/fuzz (hydro_db target): a classic-format header whose name length says 4 GiB makes libnetcdf 4.9.0
+// calloc that much in nc_open (lazily: a normal process stays small; libFuzzer flags the size). The loader must
+// come back with an error naming the file, not crash. The input is the fuzz corpus's file minus its mode byte.
+TEST(HydroDbFile, ClassicHeaderWithAHugeNameLength) {
+  TempDir dir;
+  std::ifstream in(std::string(SHIPSIM_SOURCE_DIR) + "/tests/fuzz/corpus/hydro_db/crash-classic-name-length-4GiB",
+                   std::ios::binary);
+  ASSERT_TRUE(in);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const std::string file = dir.File("huge_name.nc");
+  std::ofstream(file, std::ios::binary) << bytes.substr(1);
+  ExpectError(file, "", "not a readable NetCDF file");
 }
 
 TEST(HydroDbFile, UnsupportedVersion) {

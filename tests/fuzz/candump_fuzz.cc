@@ -1,8 +1,8 @@
 // libFuzzer target: the candump -l log format (io/candump_log.h) and the replay loader that reads a whole log
 // (io/can_node.h LoadReplay). Every line of the input goes through ParseLogLine: an error must say something; a
 // line that parses must format back (FormatLogLine) to a line that parses to the same frame and interface, and
-// formats again to the same text (below 2^32 s). Then the whole input, as a file, goes through LoadReplay: an error must name
-// the file; every command it returns must have a finite time.
+// formats again to the same text (below 2^32 s). Then the whole input, as a file, goes through LoadReplay: an error
+// must name the file; every command it returns must have a finite time.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -60,7 +60,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const CommandLimits limits{0.6108652381980153, 2.5};
   const auto replay = LoadReplay(path, cfg, limits);
   if (!replay) {
-    if (replay.error().rfind(path + ":", 0) != 0) Fail("LoadReplay: the error does not name the file: " + replay.error());
+    if (replay.error().rfind(path + ":", 0) != 0)
+      Fail("LoadReplay: the error does not name the file: " + replay.error());
     return 0;
   }
   for (const auto& c : replay->commands) {

@@ -95,7 +95,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       BuildSeaState(w, lim.g_mps2, &sea);
       break;
     }
-    default: break;
+    default:
+      break;
   }
   return 0;
 }

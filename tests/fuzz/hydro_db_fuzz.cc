@@ -38,8 +38,22 @@ class Bytes {
   uint8_t U8() { return p_ < n_ ? d_[p_++] : 0; }
   double Number() {  // a menu of meaningful values, or 8 raw bytes
     static constexpr double kInf = std::numeric_limits<double>::infinity();
-    static constexpr double kMenu[] = {0,    1,    -1,  0.5, 3.14159265358979, 9.81, 1025, 1e6, 1e-12, 1e300,
-                                       -kInf, kInf, std::numeric_limits<double>::quiet_NaN(), 2, 0.1, 6.28318530717959};
+    static constexpr double kMenu[] = {0,
+                                       1,
+                                       -1,
+                                       0.5,
+                                       3.14159265358979,
+                                       9.81,
+                                       1025,
+                                       1e6,
+                                       1e-12,
+                                       1e300,
+                                       -kInf,
+                                       kInf,
+                                       std::numeric_limits<double>::quiet_NaN(),
+                                       2,
+                                       0.1,
+                                       6.28318530717959};
     const uint8_t k = U8();
     if (k < 200) return kMenu[k % (sizeof kMenu / sizeof kMenu[0])] * (1 + (k / 16) * 0.25);
     double v = 0;
@@ -52,15 +66,28 @@ class Bytes {
   size_t n_, p_ = 0;
 };
 
-constexpr const char* kDims[] = {"forward_speed", "wave_direction", "omega", "radiating_dof", "influenced_dof",
-                                 "complex", "three", "other"};
-constexpr const char* kVars[] = {"forward_speed",  "wave_direction",   "omega",         "radiating_dof",
-                                 "influenced_dof", "complex",          "added_mass",    "radiation_damping",
-                                 "excitation_force", "rao",            "drift_force",   "rho",
-                                 "g",              "water_depth",      "inertia_matrix", "hydrostatic_stiffness",
-                                 "body_name",      "motion_reference"};
-constexpr const char* kAtts[] = {"shipsim_format_version", "provenance", "body_name", "source", "motion_reference_m",
-                                 "capytaine_version", "creation_of_dataset"};
+constexpr const char* kDims[] = {"forward_speed",  "wave_direction", "omega", "radiating_dof",
+                                 "influenced_dof", "complex",        "three", "other"};
+constexpr const char* kVars[] = {"forward_speed",
+                                 "wave_direction",
+                                 "omega",
+                                 "radiating_dof",
+                                 "influenced_dof",
+                                 "complex",
+                                 "added_mass",
+                                 "radiation_damping",
+                                 "excitation_force",
+                                 "rao",
+                                 "drift_force",
+                                 "rho",
+                                 "g",
+                                 "water_depth",
+                                 "inertia_matrix",
+                                 "hydrostatic_stiffness",
+                                 "body_name",
+                                 "motion_reference"};
+constexpr const char* kAtts[] = {"shipsim_format_version", "provenance",        "body_name",          "source",
+                                 "motion_reference_m",     "capytaine_version", "creation_of_dataset"};
 constexpr const char* kStrings[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw", "re", "im", "", "surge"};
 constexpr nc_type kTypes[] = {NC_DOUBLE, NC_DOUBLE, NC_DOUBLE, NC_FLOAT, NC_INT, NC_STRING, NC_CHAR, NC_INT64};
 
@@ -161,7 +188,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
   std::string path;
   if (data[0] & 1) {
-    const bool classic = size >= 5 && std::memcmp(data + 1, "CDF", 3) == 0 && (data[4] == 1 || data[4] == 2 || data[4] == 5);
+    const bool classic =
+        size >= 5 && std::memcmp(data + 1, "CDF", 3) == 0 && (data[4] == 1 || data[4] == 2 || data[4] == 5);
     if (!classic) return 0;
     path = in.Write(data + 1, size - 1);
   } else {
