@@ -70,6 +70,11 @@ add_custom_command(
 add_library(shipsim_station STATIC station/web_server.cc ${CMAKE_CURRENT_BINARY_DIR}/station_assets.cc)
 target_include_directories(shipsim_station PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shipsim_station PRIVATE Boost::headers Threads::Threads fmt::fmt)
+if(SHIPSIM_TSAN)
+  # GCC 12 warns (-Wtsan, an error under -Werror) that ThreadSanitizer does not model the stand-alone fences inside
+  # Boost.Asio; the station's server runs on one thread and no `threads` test runs it
+  target_compile_options(shipsim_station PRIVATE -Wno-tsan)
+endif()
 target_link_libraries(shipsim_tools_lib PUBLIC shipsim_station)
 
 add_executable(shipsim shipsim.cc)
