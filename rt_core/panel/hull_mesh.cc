@@ -57,21 +57,19 @@ Mesh BuildTwoSidedHull(std::string name, const std::vector<double>& xs, const st
   // The end patches: m panels across (their vertices on the straight line between the two sides' ones), so that the
   // cross flow round a bluff end (a bulb cut at the FP, a transom) is resolved across its width, not one panel.
   const int m = std::max(1, end_columns);
-  auto across = [&](const std::vector<int>& side_sb, const std::vector<int>& side_pt, int k, int i, int c) {
-    if (c == 0) return side_sb[at(k, i)];
-    if (c == m) return side_pt[at(k, i)];
+  auto across = [&](int k, int i, int c) {  // vertex c of m across station k's girth point i
+    if (c == 0) return sb[at(k, i)];
+    if (c == m) return pt[at(k, i)];
     const Vector2d q = sec[k][i];
     return b.Vertex({xs[k], -q.x() + 2.0 * q.x() * c / m, q.y()});
   };
   for (int i = 0; i < ng && aft_open; ++i) {  // seen from astern: starboard on the right
     for (int c = 0; c < m; ++c)
-      b.Add(across(sb, pt, 0, i + 1, c), across(sb, pt, 0, i, c), across(sb, pt, 0, i, c + 1),
-            across(sb, pt, 0, i + 1, c + 1));
+      b.Add(across(0, i + 1, c), across(0, i, c), across(0, i, c + 1), across(0, i + 1, c + 1));
   }
   for (int i = 0; i < ng && fwd_open; ++i) {  // seen from ahead: port on the right
     for (int c = 0; c < m; ++c)
-      b.Add(across(sb, pt, n, i, c), across(sb, pt, n, i + 1, c), across(sb, pt, n, i + 1, c + 1),
-            across(sb, pt, n, i, c + 1));
+      b.Add(across(n, i, c), across(n, i + 1, c), across(n, i + 1, c + 1), across(n, i, c + 1));
   }
   return b.Finish(ng, cols, !aft_open && !fwd_open, grid_complete);
 }

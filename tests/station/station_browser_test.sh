@@ -10,14 +10,8 @@ set -euo pipefail
 bin=$1
 root=$2
 artefacts=$3
-if [[ -z ${SHIPSIM_STATION_NETNS:-} ]]; then
-  export SHIPSIM_STATION_NETNS=1
-  if unshare -n true 2>/dev/null; then exec unshare -n -- "$0" "$@"; fi
-  if unshare -rn true 2>/dev/null; then exec unshare -rn -- "$0" "$@"; fi
-  echo "station_browser: SKIP: cannot create a network namespace (unshare -n / -rn refused)"
-  exit 77
-fi
-ip link set lo up multicast on
+source "$(dirname "$0")/../netns.sh"
+in_private_netns station_browser "$0" "$@"
 for tool in chromium chromedriver; do
   command -v $tool >/dev/null || { echo "FAIL: $tool not installed (run tools/setup)"; exit 1; }
 done

@@ -9,14 +9,8 @@
 set -euo pipefail
 bin=$1
 root=$2
-if [[ -z ${SHIPSIM_DDS_NETNS:-} ]]; then
-  export SHIPSIM_DDS_NETNS=1
-  if unshare -n true 2>/dev/null; then exec unshare -n -- "$0" "$@"; fi
-  if unshare -rn true 2>/dev/null; then exec unshare -rn -- "$0" "$@"; fi
-  echo "dds_cli: SKIP: cannot create a network namespace (unshare -n / -rn refused)"
-  exit 77
-fi
-ip link set lo up multicast on
+source "$(dirname "$0")/../netns.sh"
+in_private_netns dds_cli "$0" "$@"
 command -v tshark >/dev/null || { echo "FAIL: tshark not installed (run tools/setup)"; exit 1; }
 
 tmp=$(mktemp -d)
