@@ -231,7 +231,9 @@ try:
     step("sea state from the page")
     fill("wave-h", "2.5"); fill("wave-t", "9"); fill("wave-dir", "30")
     d.find_element(By.ID, "apply-waves").click()
-    res = wait_for("the command result", lambda: d.find_element(By.ID, "last-result").text)
+    # the previous order's result stays shown until this one's arrives: wait for a waves result
+    res = wait_for("the command result", lambda: (lambda t: t if "waves" in t else None)(
+        d.find_element(By.ID, "last-result").text))
     assert res.startswith("sent to ship1: waves H 2.5 m, T 9 s, from 30 deg"), res
     wf = wait_for("a WaveField of the new sea in the witness",
                   lambda: [w for w in witness("wave_field") if abs(w["height_m"] - 2.5) < 1e-9])
