@@ -12,12 +12,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <numbers>
 
-#include "config/hull_offsets.h"
-#include "rt_core/panel/free_decay.h"
-#include "rt_core/panel/mesh.h"
 #include "rt_core/panel/wave_response.h"
+#include "tests/support/s175_panel.h"
 
 using namespace shipsim::panel;
 using Clock = std::chrono::steady_clock;
@@ -28,30 +27,16 @@ double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 int main(int argc, char** argv) {
   const double lol = argc > 1 ? std::atof(argv[1]) : 1.0, heading = argc > 2 ? std::atof(argv[2]) : 180.0;
-  auto offsets = shipsim::config::LoadShipxMgf(SHIPSIM_SOURCE_DIR "/config/hulls/s175_shipx_geometry.mgf");
-  if (!offsets) {
-    std::fprintf(stderr, "bench_drift: cannot read config/hulls/s175_shipx_geometry.mgf\n");
+  namespace t = shipsim::panel::testing;
+  t::S175PanelShip ship;
+  try {
+    ship = t::MakeS175PanelShip(40, 8);  // the Capytaine run's mass properties, as tests/rt_core/panel_s175_drift_test
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_drift: %s\n", e.what());
     return 1;
   }
-  const Mesh body = MakeShipHull(*offsets, 9.5, 40, 8);
-  const Hydrostatics h = ComputeHydrostatics(body, 1025.0, 9.81, 0.05);
-  const double m = 1025.0 * h.volume_m3;
-  WaveResponseSettings s;
-  const double k = 2 * std::numbers::pi / (lol * 175.0);
-  s.omega_radps = std::sqrt(9.81 * k);
-  s.direction_rad = heading * std::numbers::pi / 180.0;
-  s.free = true;
-  s.motion.mass = RigidBodyMassMatrix(m, Eigen::Vector3d(h.centre_of_buoyancy_m.x(), 0, 0.05),
-                                      m * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal());
-  s.motion.restoring = RestoringMatrix(h);
-  s.motion.extra_damping(3, 3) = 6.8411e7;
-  s.motion.free = {true, true, true, true, true, true};
-  s.min_domain_m = 1.2 * 175.0;
-  s.domain_wavelengths = 3.0;
-  s.beach_wavelengths = 1.5;
-  s.periods = 18;
-  s.ramp_periods = 4;
-  s.analysis_periods = 6;
+  const Mesh& body = ship.body;
+  const WaveResponseSettings s = t::S175WaveSettings(ship, lol, heading, true);
   const auto t0 = Clock::now();
   auto r = RunWaveResponse(body, s);
   const double total = Since(t0);

@@ -9,37 +9,26 @@
 #include <cstdio>
 #include <numbers>
 
-#include "config/hull_offsets.h"
 #include "rt_core/panel/free_decay.h"
 #include "rt_core/panel/mesh.h"
+#include "tests/support/s175_panel.h"
 
 namespace shipsim::panel {
 namespace {
 
 struct S175 {
-  Mesh body, fs;
-  Hydrostatics h;
-  Matrix6d mass, restoring;
+  testing::S175PanelShip ship;  // 40 x 8 a side, the Capytaine run's mass properties
+  Mesh fs;
 };
 
 const S175& Ship() {
   static const S175 ship = [] {
-    S175 s;
-    auto offsets = config::LoadShipxMgf(SHIPSIM_SOURCE_DIR "/config/hulls/s175_shipx_geometry.mgf");
-    EXPECT_TRUE(offsets.has_value());
-    s.body = MakeShipHull(*offsets, 9.5, 40, 8);
-    const double z_g = 9.55 - 9.5;  // KG - T (S4 VCG 9.55 m)
-    s.h = ComputeHydrostatics(s.body, 1025.0, 9.81, z_g);
-    const double m = 1025.0 * s.h.volume_m3;  // in equilibrium with the mesh's own displacement
-    const Eigen::Vector3d r_g(s.h.centre_of_buoyancy_m.x(), 0.0, z_g);
-    const Eigen::Matrix3d inertia = m * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal();
-    s.mass = RigidBodyMassMatrix(m, r_g, inertia);
-    s.restoring = RestoringMatrix(s.h);
+    S175 s{testing::MakeS175PanelShip(40, 8), {}};
     FreeSurfaceSpec spec;
     spec.outer_distance_m = 230;
     spec.beach_width_m = 90;
     spec.max_panel_m = 7.0;
-    s.fs = MakeFreeSurface(s.body, spec);
+    s.fs = MakeFreeSurface(s.ship.body, spec);
     return s;
   }();
   return ship;
@@ -53,13 +42,13 @@ void Decay(int mode, double offset, double expected_s, const char* name) {
   st.free = {false, false, mode == 2, false, mode == 4, false};
   st.duration_s = 40;
   st.dt_s = 0.2;
-  auto r = RunFreeDecay(s.body, s.fs, s.mass, s.restoring, st);
+  auto r = RunFreeDecay(s.ship.body, s.fs, s.ship.motion.mass, s.ship.motion.restoring, st);
   ASSERT_TRUE(r.has_value()) << r.error();
-  const double dry = 2 * std::numbers::pi * std::sqrt(s.mass(mode, mode) / s.restoring(mode, mode));
+  const double dry = 2 * std::numbers::pi * std::sqrt(s.ship.motion.mass(mode, mode) / s.ship.motion.restoring(mode, mode));
   std::printf("S-175 %s decay: natural period %.3f s (reference %.2f s, %+.1f %%), damped %.3f s, zeta %.3f, "
               "without added mass %.2f s, A_inf/M %.3f, N %d+%d\n",
               name, r->analysis.natural_period_s, expected_s, 100 * (r->analysis.natural_period_s / expected_s - 1),
-              r->analysis.damped_period_s, r->analysis.damping_ratio, dry, r->a_inf(mode, mode) / s.mass(mode, mode),
+              r->analysis.damped_period_s, r->analysis.damping_ratio, dry, r->a_inf(mode, mode) / s.ship.motion.mass(mode, mode),
               r->n_body, r->n_fs);
   EXPECT_NEAR(r->analysis.natural_period_s, expected_s, 0.05 * expected_s);
 }

@@ -24,40 +24,18 @@
 #include <cstdio>
 #include <numbers>
 
-#include "config/hull_offsets.h"
-#include "rt_core/panel/free_decay.h"
-#include "rt_core/panel/mesh.h"
 #include "rt_core/panel/wave_response.h"
+#include "tests/support/s175_panel.h"
 
 namespace shipsim::panel {
 namespace {
+using testing::kS175BeamM, testing::kS175GMps2, testing::kS175LppM, testing::kS175RhoKgpm3;
 constexpr double kPi = std::numbers::pi;
-constexpr double kRho = 1025.0, kG = 9.81, kL = 175.0, kB = 25.4;
+constexpr double kRho = kS175RhoKgpm3, kG = kS175GMps2, kL = kS175LppM, kB = kS175BeamM;
 
-struct Ship {
-  Mesh body;
-  Hydrostatics h;
-  FreeMotion motion;
-};
-
-const Ship& S175() {
-  static const Ship ship = [] {
-    Ship s;
-    auto offsets = config::LoadShipxMgf(SHIPSIM_SOURCE_DIR "/config/hulls/s175_shipx_geometry.mgf");
-    EXPECT_TRUE(offsets.has_value());
-    s.body = MakeShipHull(*offsets, 9.5, 40, 8);
-    const double z_g = 9.55 - 9.5;  // KG 9.55 m (ShipX run S4), T 9.5 m
-    s.h = ComputeHydrostatics(s.body, kRho, kG, z_g);
-    const double m = kRho * s.h.volume_m3;
-    const Eigen::Vector3d r_g(s.h.centre_of_buoyancy_m.x(), 0.0, z_g);
-    // radii of gyration as the Capytaine run (kxx 8.331 m from config/ships/s175.yaml, kyy = kzz = 42 m, ShipX S4)
-    const Eigen::Matrix3d inertia = m * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal();
-    s.motion.mass = RigidBodyMassMatrix(m, r_g, inertia);
-    s.motion.restoring = RestoringMatrix(s.h);
-    s.motion.extra_damping(3, 3) = 6.8411e7;  // the Capytaine run's 5 % of critical roll damping
-    s.motion.free = {true, true, true, true, true, true};
-    return s;
-  }();
+// 40 x 8 a side: the Capytaine run's mass properties (tests/support/s175_panel.h)
+const testing::S175PanelShip& S175() {
+  static const testing::S175PanelShip ship = testing::MakeS175PanelShip(40, 8);
   return ship;
 }
 
@@ -75,19 +53,9 @@ constexpr Expect kCases[] = {
 };
 
 void RunCase(const Expect& c, bool assert_raos) {
-  const Ship& s = S175();
-  WaveResponseSettings st;
-  const double lambda = c.lambda_over_l * kL, k = 2 * kPi / lambda;
-  st.omega_radps = std::sqrt(kG * k);
-  st.direction_rad = c.heading_deg * kPi / 180.0;
-  st.free = true;
-  st.motion = s.motion;
-  st.min_domain_m = 1.2 * kL;
-  st.domain_wavelengths = 3.0;
-  st.beach_wavelengths = 1.5;
-  st.periods = 18;
-  st.ramp_periods = 4;
-  st.analysis_periods = 6;
+  const testing::S175PanelShip& s = S175();
+  const WaveResponseSettings st = testing::S175WaveSettings(s, c.lambda_over_l, c.heading_deg, true);
+  const double k = 2 * kPi / (c.lambda_over_l * kL);
   auto r = RunWaveResponse(s.body, st, {});
   ASSERT_TRUE(r.has_value()) << r.error();
   const double sf = kRho * kG * kB * kB / kL, sn = kRho * kG * kB * kB;
@@ -155,14 +123,8 @@ GTEST_TEST(S175DriftTest, HeadSeasLambdaOverL10) { RunCase(kCases[0], true); }
 // far) is the suction on the bulb's flat face where the offsets stop at the FP, one panel across; split in 2 or 4 it
 // is +0.70 and +0.72, the far field unchanged (docs/seakeeping.md, "The bluff bow face").
 GTEST_TEST(S175DriftTest, FixedInBeamSeasNearFieldEqualsFarField) {
-  const Ship& s = S175();
-  WaveResponseSettings st;
-  const double k = 2 * kPi / (0.6 * kL);
-  st.omega_radps = std::sqrt(kG * k);
-  st.direction_rad = kPi / 2;
-  st.min_domain_m = 1.2 * kL;
-  st.domain_wavelengths = 3.0;
-  st.beach_wavelengths = 1.5;
+  const testing::S175PanelShip& s = S175();
+  WaveResponseSettings st = testing::S175WaveSettings(s, 0.6, 90.0, false);
   st.far_field_wavelengths = 0.5;
   st.steps_per_period = 60;
   auto r = RunWaveResponse(s.body, st);
