@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -84,6 +85,59 @@ void ReadAcceptedSources(Reporter& rep, const Entry& raw, bool own_ok, bool own_
   if (ok) *out = std::move(sources);
 }
 
+// `can.allow_sources`: a map from a command PGN's number (127245, 127237, 65305) to the sources obeyed for it, each
+// list as accepted_sources (non-empty, distinct, not our own address).
+void ReadAllowSources(Reporter& rep, const Entry& raw, bool own_ok, bool own_given, uint8_t own,
+                      std::vector<io::PgnSources>* out) {
+  const Entry* e = &raw;  // a map itself: no per-value {value, source} form here
+  if (!e->value.IsMap()) {
+    rep.Error(e->line, e->path,
+              fmt::format("expected a map from a PGN number to its source addresses such as {{127245: [0x23]}}, "
+                          "got {}",
+                          KindOf(e->value)));
+    return;
+  }
+  std::vector<io::PgnSources> lists;
+  bool ok = true;
+  for (auto it = e->value.begin(); it != e->value.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+    const int line = LineOf(it->first) > 0 ? LineOf(it->first) : e->line;
+    const std::string path = JoinPath(e->path, key);
+    uint32_t pgn = 0;
+    const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), pgn);
+    if (key.empty() || ec != std::errc() || end != key.data() + key.size()) {
+      rep.Error(line, path,
+                fmt::format("expected a PGN number (127245 rudder, 127237 heading/track control, 65305 telegraph) "
+                            "as the key, got {}",
+                            it->first.IsScalar() ? "'" + key + "'" : KindOf(it->first)));
+      ok = false;
+      continue;
+    }
+    if (io::CommandPgnIndex(pgn) < 0) {
+      rep.Error(line, path,
+                fmt::format("PGN {} is not one shipsim obeys (127245 rudder, 127237 heading/track control, 65305 "
+                            "telegraph); the PGNs it sends need no allow-list",
+                            pgn));
+      ok = false;
+      continue;
+    }
+    if (std::ranges::find(lists, pgn, &io::PgnSources::pgn) != lists.end()) {
+      rep.Error(line, path, fmt::format("PGN {} is given twice", pgn));
+      ok = false;
+      continue;
+    }
+    io::PgnSources p{pgn, {}};
+    const size_t before = rep.count();
+    ReadAcceptedSources(rep, Entry{key, line, it->second, path}, own_ok, own_given, own, &p.sources);
+    if (rep.count() != before) {
+      ok = false;
+      continue;
+    }
+    lists.push_back(std::move(p));
+  }
+  if (ok) *out = std::move(lists);
+}
+
 // An output interval of `can.rates`: 0 s (off), or a time in [0.01 s, 60 s].
 std::optional<double> ReadOutputInterval(Reporter& rep, const Entry& raw) {
   const auto e = Unwrap(rep, raw);
@@ -119,6 +173,9 @@ void ReadCan(Reporter& rep, const Entry& entry, std::optional<io::CanConfig>* ou
     rep.Error(a->line, a->path,
               fmt::format("{} ({:#04x}) is in the default accepted_sources; give accepted_sources without it",
                           can.source_address, can.source_address));
+  }
+  if (const auto e = s.Find("allow_sources")) {
+    ReadAllowSources(rep, *e, own_ok, s.Has("source_address"), can.source_address, &can.allow_sources);
   }
   code("rudder_instance", kCanInstance, &can.rudder_instance);
   code("engine_instance", kCanInstance, &can.engine_instance);

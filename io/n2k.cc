@@ -145,8 +145,8 @@ bool IsCommandPgn(uint32_t pgn) noexcept {
   return pgn == kPgnRudder || pgn == kPgnHeadingTrackControl || pgn == kPgnTelegraphOrder;
 }
 
-bool SourceAccepted(const CanConfig& cfg, uint8_t source) noexcept {
-  for (const uint8_t s : cfg.accepted_sources) {
+bool SourceIn(const std::vector<uint8_t>& list, uint8_t source) noexcept {
+  for (const uint8_t s : list) {
     if (s == source) return true;
   }
   return false;
@@ -339,13 +339,20 @@ const char* RejectReasonName(RejectReason r) noexcept {
   return "unknown";
 }
 
+bool CommandSourceAccepted(const CanConfig& cfg, uint32_t pgn, uint8_t source) noexcept {
+  for (const PgnSources& p : cfg.allow_sources) {
+    if (p.pgn == pgn) return SourceIn(p.sources, source);
+  }
+  return SourceIn(cfg.accepted_sources, source);
+}
+
 bool SteeringModeCarriesOrder(uint8_t steering_mode) noexcept { return steering_mode == kSteeringModeFollowUp; }
 
 std::optional<DecodedCommand> DecodeCommand(const N2kId& id, const uint8_t* payload, size_t len,
                                             const CanConfig& cfg, const CommandLimits& limits,
                                             RejectReason* why) noexcept {
   if (!IsCommandPgn(id.pgn)) return Reject(RejectReason::kUnknownPgn, why);
-  if (!SourceAccepted(cfg, id.source)) return Reject(RejectReason::kSourceNotAccepted, why);
+  if (!CommandSourceAccepted(cfg, id.pgn, id.source)) return Reject(RejectReason::kSourceNotAccepted, why);
   if (payload == nullptr) return Reject(RejectReason::kWrongLength, why);
 
   switch (id.pgn) {
@@ -393,7 +400,7 @@ std::optional<DecodedCommand> DecodeCommandFrame(const can_frame& frame, FastPac
   const std::optional<N2kId> id = ParseCanId(frame.can_id);
   if (!id) return Reject(RejectReason::kNotN2k, why);
   if (!IsCommandPgn(id->pgn)) return Reject(RejectReason::kUnknownPgn, why);
-  if (!SourceAccepted(cfg, id->source)) return Reject(RejectReason::kSourceNotAccepted, why);
+  if (!CommandSourceAccepted(cfg, id->pgn, id->source)) return Reject(RejectReason::kSourceNotAccepted, why);
   if (frame.len > CAN_MAX_DLEN) return Reject(RejectReason::kWrongLength, why);
   if (!IsFastPacketPgn(id->pgn)) return DecodeCommand(*id, frame.data, frame.len, cfg, limits, why);
 

@@ -86,11 +86,15 @@ bool SteeringModeCarriesOrder(uint8_t steering_mode) noexcept;
 // Decodes a complete N2K message (single frame, or a fast packet after reassembly): 127245 (angle order),
 // 127237 (commanded rudder angle, if its steering mode carries an order), the telegraph PGN. Applies every
 // safety check; on rejection returns nullopt and sets *why (why may be null). Checks, in this order: PGN
-// (kUnknownPgn), source (kSourceNotAccepted), length (kWrongLength: 8 for single frames, >= 21 for 127237),
-// manufacturer/industry (telegraph), instance, n/a (kNotAvailable), error code / limits (kOutOfRange).
+// (kUnknownPgn), source (kSourceNotAccepted: CommandSourceAccepted), length (kWrongLength: 8 for single frames,
+// >= 21 for 127237), manufacturer/industry (telegraph), instance, n/a (kNotAvailable), error code / limits
+// (kOutOfRange).
 std::optional<DecodedCommand> DecodeCommand(const N2kId& id, const uint8_t* payload, size_t len,
                                             const CanConfig& cfg, const CommandLimits& limits,
                                             RejectReason* why) noexcept;
+
+// The source check of a command PGN: the PGN's `can.allow_sources` list if it has one, else accepted_sources.
+bool CommandSourceAccepted(const CanConfig& cfg, uint32_t pgn, uint8_t source) noexcept;
 
 class FastPacketAssembler;
 // The whole receive path for one CAN frame: ParseCanId (kNotN2k), PGN and source filters before any

@@ -38,6 +38,9 @@ initial:
 can:
   source_address: 0x41
   accepted_sources: [0x23, 0x24, 17]
+  allow_sources:
+    127245: [0x23, 0x30]
+    65305: [0x24]
   rudder_instance: 1
   engine_instance: 2
   manufacturer_code: 2045
@@ -79,6 +82,11 @@ TEST_F(ScenarioCan, FullSectionParses) {
   EXPECT_TRUE(can.interface.empty());  // from the command line, never from the file
   EXPECT_EQ(can.source_address, 0x41);
   EXPECT_EQ(can.accepted_sources, (std::vector<uint8_t>{0x23, 0x24, 17}));
+  ASSERT_EQ(can.allow_sources.size(), 2u);
+  EXPECT_EQ(can.allow_sources[0].pgn, io::kPgnRudder);
+  EXPECT_EQ(can.allow_sources[0].sources, (std::vector<uint8_t>{0x23, 0x30}));
+  EXPECT_EQ(can.allow_sources[1].pgn, io::kPgnTelegraphOrder);
+  EXPECT_EQ(can.allow_sources[1].sources, (std::vector<uint8_t>{0x24}));
   EXPECT_EQ(can.rudder_instance, 1);
   EXPECT_EQ(can.engine_instance, 2);
   EXPECT_EQ(can.manufacturer_code, 2045);
@@ -115,6 +123,7 @@ TEST_F(ScenarioCan, EmptySectionGivesDefaults) {
   EXPECT_TRUE(can.interface.empty());
   EXPECT_EQ(can.source_address, defaults.source_address);
   EXPECT_EQ(can.accepted_sources, defaults.accepted_sources);
+  EXPECT_TRUE(can.allow_sources.empty());  // no per-PGN lists: accepted_sources for every PGN
   EXPECT_EQ(can.rudder_instance, defaults.rudder_instance);
   EXPECT_EQ(can.engine_instance, defaults.engine_instance);
   EXPECT_EQ(can.manufacturer_code, defaults.manufacturer_code);
@@ -286,6 +295,71 @@ TEST_F(ScenarioCan, AcceptedSourcesContainDefaultOwnAddress) {
   const std::string text = WithCan("  accepted_sources: [0x40]\n");
   EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "accepted_sources"), "can.accepted_sources[0]",
                                  "64 (0x40) is the simulator's own address (can.source_address, by default)"));
+}
+
+// ---- allow_sources: per command PGN, the only sources obeyed ---------------------------------------------------
+
+constexpr const char* kAllow = "allow_sources:\n    127245: [0x23, 0x30]\n    65305: [0x24]\n";
+
+std::string WithAllow(const std::string& lists) {
+  return Replace(kCan, kAllow, "allow_sources:\n" + lists);
+}
+
+TEST_F(ScenarioCan, AllowSourcesFlowStyleAndDecimal) {
+  const Scenario sc = Ok(Replace(kCan, kAllow, "allow_sources: {127237: [36, 0x25]}\n"));
+  ASSERT_TRUE(sc.can.has_value());
+  ASSERT_EQ(sc.can->allow_sources.size(), 1u);
+  EXPECT_EQ(sc.can->allow_sources[0].pgn, io::kPgnHeadingTrackControl);
+  EXPECT_EQ(sc.can->allow_sources[0].sources, (std::vector<uint8_t>{0x24, 0x25}));
+}
+
+TEST_F(ScenarioCan, AllowSourcesNotAMap) {
+  const std::string text = Replace(kCan, kAllow, "allow_sources: [0x23]\n");
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "allow_sources"), "can.allow_sources",
+                                 "expected a map from a PGN number to its source addresses such as "
+                                 "{127245: [0x23]}, got a sequence"));
+}
+
+TEST_F(ScenarioCan, AllowSourcesPgnNotObeyed) {
+  const std::string text = WithAllow("    127488: [0x23]\n");
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "127488"), "can.allow_sources.127488",
+                                 "PGN 127488 is not one shipsim obeys (127245 rudder, 127237 heading/track control, "
+                                 "65305 telegraph); the PGNs it sends need no allow-list"));
+}
+
+TEST_F(ScenarioCan, AllowSourcesKeyNotANumber) {
+  const std::string text = WithAllow("    rudder: [0x23]\n");
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "rudder: [0x23]"), "can.allow_sources.rudder",
+                                 "expected a PGN number (127245 rudder, 127237 heading/track control, 65305 "
+                                 "telegraph) as the key, got 'rudder'"));
+}
+
+TEST_F(ScenarioCan, AllowSourcesPgnTwice) {
+  const std::string text = WithAllow("    127245: [0x23]\n    127245: [0x24]\n");
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "127245: [0x24]"), "can.allow_sources.127245",
+                                 "PGN 127245 is given twice"));
+}
+
+TEST_F(ScenarioCan, AllowSourcesEmptyList) {
+  const std::string text = WithAllow("    127245: []\n");
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "127245: []"), "can.allow_sources.127245",
+                                 "must name at least one source address whose commands are obeyed"));
+}
+
+TEST_F(ScenarioCan, AllowSourcesBadAddress) {
+  const std::string text = WithAllow("    127245:\n      - 0x23\n      - 0xFF\n");
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "- 0xFF"), "can.allow_sources.127245[1]",
+                                 "must be in [0, 251]"));
+}
+
+TEST_F(ScenarioCan, AllowSourcesDuplicateAndOwnAddress) {
+  const std::string text = WithAllow("    127245: [0x23, 35]\n    65305: [0x41]\n");
+  const Diagnostics d = Fail(text);
+  EXPECT_EQ(d.size(), 2u);
+  EXPECT_TRUE(testing::HasDiagnostic(d, path_, LineOf(text, "127245: [0x23, 35]"), "can.allow_sources.127245[1]",
+                                     "duplicate source address 35 (0x23)"));
+  EXPECT_TRUE(testing::HasDiagnostic(d, path_, LineOf(text, "65305: [0x41]"), "can.allow_sources.65305[0]",
+                                     "65 (0x41) is the simulator's own address (can.source_address)"));
 }
 
 TEST_F(ScenarioCan, RudderInstanceOutOfRange) {
