@@ -24,32 +24,24 @@ int64_t MonoNs() {
   return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-// Common decode path for live frames and replayed ones: fast-packet assembly, then the safety checks.
+// Common decode path for live frames and replayed ones: DecodeCommandFrame (PGN and source checked before any
+// fast-packet reassembly, so that a spoofed sender cannot occupy the assembler's streams), counted by reason and,
+// for a rejected source, per PGN.
 std::optional<DecodedCommand> Decode(const can_frame& f, const CanConfig& cfg, const CommandLimits& limits,
                                      FastPacketAssembler* assembler, CanCounters* c) {
-  auto reject = [&](RejectReason r) -> std::optional<DecodedCommand> {
-    ++c->rejected[static_cast<size_t>(r)];
-    return std::nullopt;
-  };
-  const auto id = ParseCanId(f.can_id);
-  if (!id) return reject(RejectReason::kNotN2k);
   RejectReason why = RejectReason::kNone;
-  std::optional<DecodedCommand> cmd;
-  if (IsFastPacketPgn(id->pgn)) {
-    uint8_t buf[kFastPacketMax + 8];
-    size_t len = 0;
-    switch (assembler->Feed(*id, f, buf, &len)) {
-      case FastPacketAssembler::Result::kIncomplete: return std::nullopt;
-      case FastPacketAssembler::Result::kMalformed: return reject(RejectReason::kMalformedFastPacket);
-      case FastPacketAssembler::Result::kInterleaved: return reject(RejectReason::kInterleavedFastPacket);
-      case FastPacketAssembler::Result::kComplete: cmd = DecodeCommand(*id, buf, len, cfg, limits, &why); break;
-    }
-  } else {
-    cmd = DecodeCommand(*id, f.data, f.len, cfg, limits, &why);
+  const std::optional<DecodedCommand> cmd = DecodeCommandFrame(f, assembler, cfg, limits, &why);
+  if (cmd) {
+    ++c->commands_accepted;
+    return cmd;
   }
-  if (!cmd) return reject(why == RejectReason::kNone ? RejectReason::kUnknownPgn : why);
-  ++c->commands_accepted;
-  return cmd;
+  if (why == RejectReason::kNone) return std::nullopt;  // a fast packet still incomplete
+  ++c->rejected[static_cast<size_t>(why)];
+  if (why == RejectReason::kSourceNotAccepted) {
+    const int i = CommandPgnIndex(ParseCanId(f.can_id)->pgn);  // the PGN is a command PGN: checked before the source
+    if (i >= 0) ++c->source_rejected[static_cast<size_t>(i)];
+  }
+  return std::nullopt;
 }
 
 Command ToCommand(const DecodedCommand& d) {
@@ -197,7 +189,8 @@ void CanNode::Poll(int timeout_ms) {
     }
     can_frame f;
     RxInfo info;
-    for (int i = 0; i < 256; ++i) {  // bounded, so outputs still go out under a flood
+    int taken = 0;
+    for (; taken < kRxBurst; ++taken) {  // bounded, so outputs still go out under a flood
       const IoStatus s = transport_->Receive(&f, &info);
       if (s == IoStatus::kOk) {
         HandleFrame(f, info);
@@ -209,6 +202,7 @@ void CanNode::Poll(int timeout_ms) {
       }
       break;
     }
+    if (taken == kRxBurst) ++c_.rx_backlogged;
     SendOutputs();
   } else {
     struct timespec ts{0, timeout_ms * 1'000'000L};

@@ -25,8 +25,14 @@ struct CanCounters {
   uint64_t rx_kernel_dropped = 0;    // SO_RXQ_OVFL
   uint64_t error_frames = 0, bus_off = 0, error_passive = 0, error_warning = 0, restarted = 0, tx_timeout = 0;
   uint64_t interface_down = 0, reopened = 0;
+  // iterations that reached the receive limit (the I/O thread takes at most kRxBurst frames per iteration, so that
+  // the outputs still go out; the rest wait for the next): a bus delivering more than ~128,000 frames/s for a
+  // while, e.g. a babbling node
+  uint64_t rx_backlogged = 0;
   uint64_t commands_accepted = 0, inbox_full = 0;
   std::array<uint64_t, static_cast<size_t>(RejectReason::kCount)> rejected{};
+  // source_not_accepted per command PGN (kCommandPgns order: 127245, 127237, 65305): spoofed or unknown senders
+  std::array<uint64_t, kCommandPgns.size()> source_rejected{};
   uint64_t rejected_total() const {
     uint64_t s = 0;
     for (uint64_t r : rejected) s += r;
@@ -39,6 +45,7 @@ SensorValues SensorValuesFromRecord(const TickRecord& r, const CanConfig& cfg);
 
 class CanNode {
  public:
+  static constexpr int kRxBurst = 256;  // frames taken per iteration at most
   // `log` (may be null): every frame, both directions, in candump -l format on the simulation time line.
   CanNode(const CanConfig& cfg, const CommandLimits& limits, std::unique_ptr<CanTransport> transport,
           CommandInbox* inbox, TripleBuffer<TickRecord>* state, double dt_s, std::FILE* log);
