@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -271,6 +272,26 @@ void DdsBridge::Impl::PublishStatus() {
   s.worker_latency_us_p99 = 1e-3 * static_cast<double>(tel.worker_latency_ns_p99);
   s.can_rx_frames = can_latest.rx_frames, s.can_tx_frames = can_latest.tx_frames;
   s.can_commands_accepted = can_latest.commands_accepted, s.can_rejected = can_latest.rejected;
+  s.can_error_frames = can_latest.error_frames, s.can_bus_off = can_latest.bus_off;
+  s.can_error_passive = can_latest.error_passive, s.can_error_warning = can_latest.error_warning;
+  s.can_restarted = can_latest.restarted, s.can_tx_timeout = can_latest.tx_timeout;
+  s.can_interface_down = can_latest.interface_down, s.can_reopened = can_latest.reopened;
+  s.can_rx_kernel_dropped = can_latest.rx_kernel_dropped, s.can_rx_backlogged = can_latest.rx_backlogged;
+  s.can_inbox_full = can_latest.inbox_full, s.can_tx_queue_full = can_latest.tx_queue_full;
+  shipsim_msgs_msg_dds__CanRejectCount_ reasons[std::tuple_size_v<decltype(can_latest.rejected_by_reason)>];
+  const size_t n_reasons = std::min(can_latest.n_reasons, std::size(reasons));
+  for (size_t i = 0; i < n_reasons; ++i) {
+    reasons[i] = {const_cast<char*>(can_latest.rejected_by_reason[i].name), can_latest.rejected_by_reason[i].count};
+  }
+  s.can_rejected_by_reason._maximum = s.can_rejected_by_reason._length = static_cast<uint32_t>(n_reasons);
+  s.can_rejected_by_reason._buffer = n_reasons == 0 ? nullptr : reasons;
+  s.can_rejected_by_reason._release = false;
+  shipsim_msgs_msg_dds__CanPgnCount_ pgns[std::tuple_size_v<decltype(can_latest.source_rejected)>];
+  const size_t n_pgns = std::min(can_latest.n_source_pgns, std::size(pgns));
+  for (size_t i = 0; i < n_pgns; ++i) pgns[i] = {can_latest.source_rejected[i].pgn, can_latest.source_rejected[i].count};
+  s.can_source_rejected._maximum = s.can_source_rejected._length = static_cast<uint32_t>(n_pgns);
+  s.can_source_rejected._buffer = n_pgns == 0 ? nullptr : pgns;
+  s.can_source_rejected._release = false;
   s.dds_commands_accepted = n_accepted.load(std::memory_order_relaxed);
   s.dds_commands_rejected = n_rejected.load(std::memory_order_relaxed);
   s.rudder_watchdog_trips = tel.watchdog_trips, s.rudder_orders_overridden = tel.rudder_orders_overridden;

@@ -37,8 +37,25 @@ struct StaticInfo {
 };
 
 // CAN figures for SimStatus; tools fill them (bridge never depends on io).
+// The faults (docs/can.md "Faults"): bus status from error frames, interface losses, a flood's traces, the
+// rejected commands by reason (names: io::RejectReasonName, static strings) and the rejected sources per command PGN.
 struct CanSummary {
   uint64_t rx_frames = 0, tx_frames = 0, commands_accepted = 0, rejected = 0;
+  uint64_t error_frames = 0, bus_off = 0, error_passive = 0, error_warning = 0, restarted = 0, tx_timeout = 0;
+  uint64_t interface_down = 0, reopened = 0, rx_kernel_dropped = 0, rx_backlogged = 0, inbox_full = 0,
+           tx_queue_full = 0;
+  struct NamedCount {
+    const char* name = "";
+    uint64_t count = 0;
+  };
+  struct PgnCount {
+    uint32_t pgn = 0;
+    uint64_t count = 0;
+  };
+  std::array<NamedCount, 16> rejected_by_reason{};
+  size_t n_reasons = 0;
+  std::array<PgnCount, 4> source_rejected{};
+  size_t n_source_pgns = 0;
 };
 
 struct DdsCounters {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <thread>
 
 #include "bridge/dds_bridge.h"
@@ -88,6 +89,16 @@ json ToJson(const shipsim_msgs_msg_dds__SimStatus_& s) {
     const auto& r = s.recent_rejections._buffer[i];
     rej.push_back({{"sim_time_s", r.sim_time_s}, {"source", Str(r.source)}, {"reason", Str(r.reason)}});
   }
+  json can_reasons = json::object();  // {"wrong_length": n, ...}, as the telemetry JSON's can.rejected
+  for (uint32_t i = 0; i < s.can_rejected_by_reason._length; ++i) {
+    const auto& r = s.can_rejected_by_reason._buffer[i];
+    can_reasons[Str(r.reason)] = r.count;
+  }
+  json can_sources = json::object();  // {"127245": n, ...}, as the telemetry JSON's can.source_rejected
+  for (uint32_t i = 0; i < s.can_source_rejected._length; ++i) {
+    const auto& r = s.can_source_rejected._buffer[i];
+    can_sources[std::to_string(r.pgn)] = r.count;
+  }
   return json{{"ship_id", Str(s.ship_id)},
               {"mode", Str(s.mode)},
               {"paused", s.paused},
@@ -106,6 +117,20 @@ json ToJson(const shipsim_msgs_msg_dds__SimStatus_& s) {
               {"can_tx_frames", s.can_tx_frames},
               {"can_commands_accepted", s.can_commands_accepted},
               {"can_rejected", s.can_rejected},
+              {"can_error_frames", s.can_error_frames},
+              {"can_bus_off", s.can_bus_off},
+              {"can_error_passive", s.can_error_passive},
+              {"can_error_warning", s.can_error_warning},
+              {"can_restarted", s.can_restarted},
+              {"can_tx_timeout", s.can_tx_timeout},
+              {"can_interface_down", s.can_interface_down},
+              {"can_reopened", s.can_reopened},
+              {"can_rx_kernel_dropped", s.can_rx_kernel_dropped},
+              {"can_rx_backlogged", s.can_rx_backlogged},
+              {"can_inbox_full", s.can_inbox_full},
+              {"can_tx_queue_full", s.can_tx_queue_full},
+              {"can_rejected_by_reason", can_reasons},
+              {"can_source_rejected", can_sources},
               {"dds_commands_accepted", s.dds_commands_accepted},
               {"dds_commands_rejected", s.dds_commands_rejected},
               {"rudder_watchdog_trips", s.rudder_watchdog_trips},

@@ -33,3 +33,5 @@ set_tests_properties(tools_panel_det_dispatch PROPERTIES SKIP_RETURN_CODE 77 TIM
 # the S-175 turn in head waves beside the calm one (tools/run's job): drift keys, down-wave drift, the comparison
 # plot, the run trace's first-order motions
 add_test(NAME tools_waves_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/waves_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+# the CAN counters in the telemetry JSON and in SimStatus's CAN summary (docs/can.md "Faults")
+shipsim_test(tools_can_status_test tools/can_status_test.cc LIBS shipsim_tools_lib)

@@ -139,6 +139,17 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
                               Count(st, "dds_commands_accepted"), Count(st, "dds_commands_rejected"),
                               Count(st, "can_rx_frames"), Count(st, "can_tx_frames"),
                               Count(st, "can_commands_accepted"), Count(st, "can_rejected")));
+    // the CAN faults (docs/can.md "Faults"): spoofed sources over all command PGNs, error frames, losses, floods
+    uint64_t spoofed = 0;
+    if (const auto& src = (*st)["can_source_rejected"]; src.is_object()) {
+      for (const auto& [pgn, n] : src.items()) spoofed += n.is_number() ? n.get<uint64_t>() : 0;
+    }
+    out.push_back(fmt::format("CAN bus    bus-off {}  restarted {}  error frames {}   down {} reopened {}   "
+                              "flood {} dropped {}   spoofed {}",
+                              Count(st, "can_bus_off"), Count(st, "can_restarted"), Count(st, "can_error_frames"),
+                              Count(st, "can_interface_down"), Count(st, "can_reopened"),
+                              Count(st, "can_rx_backlogged"), Count(st, "can_rx_kernel_dropped") +
+                              Count(st, "can_inbox_full"), spoofed));
     const auto& rej = (*st)["recent_rejections"];
     if (!rej.is_array() || rej.empty()) {
       out.push_back("rejected   none");

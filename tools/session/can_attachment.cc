@@ -56,21 +56,32 @@ std::optional<io::CanCounters> CanAttachment::counters() {
   return std::nullopt;
 }
 
-namespace {
-
-bridge::CanSummary SummaryOf(const io::CanCounters& c) {
-  return bridge::CanSummary{c.rx_frames, c.tx_frames, c.commands_accepted, c.rejected_total()};
+bridge::CanSummary CanSummaryOf(const io::CanCounters& c) {
+  bridge::CanSummary s;
+  s.rx_frames = c.rx_frames, s.tx_frames = c.tx_frames;
+  s.commands_accepted = c.commands_accepted, s.rejected = c.rejected_total();
+  s.error_frames = c.error_frames, s.bus_off = c.bus_off, s.error_passive = c.error_passive;
+  s.error_warning = c.error_warning, s.restarted = c.restarted, s.tx_timeout = c.tx_timeout;
+  s.interface_down = c.interface_down, s.reopened = c.reopened;
+  s.rx_kernel_dropped = c.rx_kernel_dropped, s.rx_backlogged = c.rx_backlogged;
+  s.inbox_full = c.inbox_full, s.tx_queue_full = c.tx_queue_full;
+  for (size_t i = 1; i < c.rejected.size() && s.n_reasons < s.rejected_by_reason.size(); ++i) {
+    s.rejected_by_reason[s.n_reasons++] = {io::RejectReasonName(static_cast<io::RejectReason>(i)), c.rejected[i]};
+  }
+  for (size_t i = 0; i < io::kCommandPgns.size() && i < s.source_rejected.size(); ++i) {
+    s.source_rejected[i] = {io::kCommandPgns[i], c.source_rejected[i]};
+    s.n_source_pgns = i + 1;
+  }
+  return s;
 }
 
-}  // namespace
-
 bridge::CanSummary CanAttachment::Summary() {
-  return SummaryOf(node_ ? node_->counters() : replay_counters_.value_or(io::CanCounters{}));
+  return CanSummaryOf(node_ ? node_->counters() : replay_counters_.value_or(io::CanCounters{}));
 }
 
 std::optional<bridge::CanSummary> CanAttachment::ReplaySummary() const {
   if (!replay_counters_) return std::nullopt;
-  return SummaryOf(*replay_counters_);
+  return CanSummaryOf(*replay_counters_);
 }
 
 void CanAttachment::AddTelemetry(nlohmann::json* j) {
@@ -83,6 +94,11 @@ nlohmann::json CanCountersJson(const io::CanCounters& c) {
   for (size_t i = 1; i < c.rejected.size(); ++i) {
     rejected[io::RejectReasonName(static_cast<io::RejectReason>(i))] = c.rejected[i];
   }
+  // per command PGN, keyed by its number: frames dropped because their source is not allowed for that PGN
+  nlohmann::json source_rejected = nlohmann::json::object();
+  for (size_t i = 0; i < io::kCommandPgns.size(); ++i) {
+    source_rejected[std::to_string(io::kCommandPgns[i])] = c.source_rejected[i];
+  }
   return {{"rx_frames", c.rx_frames},         {"tx_frames", c.tx_frames},
           {"tx_queue_full", c.tx_queue_full}, {"rx_kernel_dropped", c.rx_kernel_dropped},
           {"error_frames", c.error_frames},   {"bus_off", c.bus_off},
@@ -90,7 +106,9 @@ nlohmann::json CanCountersJson(const io::CanCounters& c) {
           {"restarted", c.restarted},         {"tx_timeout", c.tx_timeout},
           {"interface_down", c.interface_down}, {"reopened", c.reopened},
           {"commands_accepted", c.commands_accepted}, {"inbox_full", c.inbox_full},
-          {"rejected_total", c.rejected_total()}, {"rejected", rejected}};
+          {"rx_backlogged", c.rx_backlogged},
+          {"rejected_total", c.rejected_total()}, {"rejected", rejected},
+          {"source_rejected", source_rejected}};
 }
 
 }  // namespace shipsim::tools

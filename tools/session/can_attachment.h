@@ -52,5 +52,7 @@ class CanAttachment {
 };
 
 nlohmann::json CanCountersJson(const io::CanCounters& c);
+// The counters as SimStatus carries them (the bridge never sees io's types).
+bridge::CanSummary CanSummaryOf(const io::CanCounters& c);
 
 }  // namespace shipsim::tools
