@@ -22,3 +22,6 @@ set_tests_properties(vcan_smoke vcan_shipsim_in_vm vcan_can_hil vcan_can_recover
                      RESOURCE_LOCK vcan_vm)
 # the HIL run is real time inside an emulated CPU: keep the host quiet meanwhile
 set_tests_properties(vcan_can_hil vcan_can_recovery PROPERTIES RUN_SERIAL TRUE)
+# CAN faults at the node and loop level (docs/can.md "Faults"): a spoofed source, a babbling node, malformed frames,
+# bus-off; its own binary for the counting operator new (tests/rt_core/counting_allocator.h)
+shipsim_test(io_can_faults_test io/can_faults_test.cc LIBS shipsim_io)
