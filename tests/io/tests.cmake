@@ -18,10 +18,13 @@ add_test(NAME vcan_can_hil
          COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_can_vm_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 add_test(NAME vcan_can_recovery
          COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_can_recovery_vm_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(vcan_smoke vcan_shipsim_in_vm vcan_can_hil vcan_can_recovery PROPERTIES LABELS "vcan;slow" TIMEOUT 900
+# spoofed source, malformed frames, bus-off error frames and a cangen flood under a running shipsim, one boot
+add_test(NAME vcan_can_faults
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_can_faults_vm_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(vcan_smoke vcan_shipsim_in_vm vcan_can_hil vcan_can_recovery vcan_can_faults PROPERTIES LABELS "vcan;slow" TIMEOUT 900
                      RESOURCE_LOCK vcan_vm)
 # the HIL run is real time inside an emulated CPU: keep the host quiet meanwhile
-set_tests_properties(vcan_can_hil vcan_can_recovery PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(vcan_can_hil vcan_can_recovery vcan_can_faults PROPERTIES RUN_SERIAL TRUE)
 # CAN faults at the node and loop level (docs/can.md "Faults"): a spoofed source, a babbling node, malformed frames,
 # bus-off; its own binary for the counting operator new (tests/rt_core/counting_allocator.h)
 shipsim_test(io_can_faults_test io/can_faults_test.cc LIBS shipsim_io)

@@ -36,7 +36,7 @@ shift
 # Modules, in load order (vcan needs can-dev: "Unknown symbol" without it).
 modules=(net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko)
 # Programs from the host put in every image (besides busybox).
-base_programs=(/usr/bin/cansend /usr/bin/candump)
+base_programs=(/usr/bin/cansend /usr/bin/candump /usr/bin/cangen)  # cangen: the babbling node of the fault test
 
 items=()
 while (($#)); do
