@@ -288,7 +288,9 @@ void DdsBridge::Impl::PublishStatus() {
   s.can_rejected_by_reason._release = false;
   shipsim_msgs_msg_dds__CanPgnCount_ pgns[std::tuple_size_v<decltype(can_latest.source_rejected)>];
   const size_t n_pgns = std::min(can_latest.n_source_pgns, std::size(pgns));
-  for (size_t i = 0; i < n_pgns; ++i) pgns[i] = {can_latest.source_rejected[i].pgn, can_latest.source_rejected[i].count};
+  for (size_t i = 0; i < n_pgns; ++i) {
+    pgns[i] = {can_latest.source_rejected[i].pgn, can_latest.source_rejected[i].count};
+  }
   s.can_source_rejected._maximum = s.can_source_rejected._length = static_cast<uint32_t>(n_pgns);
   s.can_source_rejected._buffer = n_pgns == 0 ? nullptr : pgns;
   s.can_source_rejected._release = false;
