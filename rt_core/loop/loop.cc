@@ -22,9 +22,34 @@ Loop::Loop(const ShipModel& model, const LoopConfig& config, const ShipState& in
       initial_state_(initial),
       initial_input_(initial_input),
       initial_waves_(initial_waves) {
+  bounds_ = WorkerBounds::For(model);
   inboxes_[n_inboxes_++] = &inbox_;
   config_.worker_period_ticks = std::max(1, config_.worker_period_ticks);
   config_.worker_latency_ticks = std::clamp(config_.worker_latency_ticks, 1, config_.worker_period_ticks);
+}
+
+WorkerBounds WorkerBounds::For(const ShipModel& model) noexcept {
+  WorkerBounds b;
+  b.force_n = kWorkerForceBoundWeights * model.weight_N;
+  b.moment_nm = kWorkerForceBoundWeights * model.weight_N * model.lpp_m();
+  b.translation_m = model.lpp_m();
+  b.angle_rad = std::numbers::pi / 2;
+  return b;
+}
+
+WorkerVerdict CheckWorkerResult(const WorkerResult& r, const WorkerBounds& b) noexcept {
+  if (r.status & kWorkerThrew) return WorkerVerdict::kThrew;
+  bool finite = true;
+  for (int i = 0; i < 4; ++i) finite = finite && std::isfinite(r.wave_forces(i));
+  for (const double m : r.motions) finite = finite && std::isfinite(m);
+  if (!finite) return WorkerVerdict::kNonFinite;
+  const double f = std::max(std::abs(r.wave_forces(0)), std::abs(r.wave_forces(1)));
+  const double m = std::max(std::abs(r.wave_forces(2)), std::abs(r.wave_forces(3)));
+  double tr = 0, an = 0;
+  for (size_t i = 0; i < 3; ++i) tr = std::max(tr, std::abs(r.motions[i]));
+  for (size_t i = 3; i < 6; ++i) an = std::max(an, std::abs(r.motions[i]));
+  if (f > b.force_n || m > b.moment_nm || tr > b.translation_m || an > b.angle_rad) return WorkerVerdict::kImplausible;
+  return WorkerVerdict::kAccepted;
 }
 
 bool Loop::AttachInbox(CommandInbox* inbox, bool watchdog) {
@@ -198,6 +223,7 @@ void Loop::Reset() noexcept {
   last_watched_rudder_t_s_ = 0;
   watchdog_tripped_ = false;
   last_result_late_ = false;
+  last_result_rejected_ = false;
   ++resets_;
 }
 
@@ -220,6 +246,7 @@ void Loop::Apply(const Command& c) noexcept {
 
 void Loop::ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept {
   pending_ = false;
+  stall_counted_ = stalled_ = false;
   if (discard_pending_) {  // requested before a reset: describes a ship that no longer exists
     discard_pending_ = false;
     return;
@@ -231,6 +258,26 @@ void Loop::ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept {
   if (last_result_late_) {
     ++worker_late_;
     lateness_max_ = std::max(lateness_max_, sim_ticks_ - due);
+  }
+  // a bad answer is not applied, and the worker's earlier answer is dropped too: its share of the wave forces is
+  // zero until it answers well again (a solver that just failed is suspect, and a diverging one's last accepted
+  // answer is already on its way up; zero is calm water for the worker's part, the reduced-order drift stays)
+  const WorkerVerdict verdict = CheckWorkerResult(r, bounds_);
+  switch (verdict) {
+    case WorkerVerdict::kAccepted: break;
+    case WorkerVerdict::kThrew: ++worker_exceptions_; break;
+    case WorkerVerdict::kNonFinite: ++worker_nonfinite_; break;
+    case WorkerVerdict::kImplausible: ++worker_implausible_; break;
+  }
+  last_result_rejected_ = verdict != WorkerVerdict::kAccepted;
+  if (last_result_rejected_) {
+    if (rom_) {
+      worker_forces_ = Vector4d::Zero();
+      input_.wave_forces = rom_drift_;
+    } else {
+      input_.wave_forces = Vector4d::Zero();
+    }
+    return;
   }
   // zero-order hold of the wave forces between results (with the reduced-order drift on top, if attached)
   if (rom_) {
@@ -251,7 +298,8 @@ TickRecord Loop::Record() const noexcept {
   t.wave_motions = wave_motions_;
   t.wave_ramp = rom_ ? ramp_ : 1.0;
   t.flags = (last_result_late_ ? kFlagWorkerLate : 0u) | (watchdog_tripped_ ? kFlagRudderWatchdog : 0u) |
-            (paused_ ? kFlagPaused : 0u) | (program_ ? kFlagRudderProgram : 0u);
+            (paused_ ? kFlagPaused : 0u) | (program_ ? kFlagRudderProgram : 0u) |
+            (last_result_rejected_ ? kFlagWorkerRejected : 0u) | (stalled_ ? kFlagWorkerStalled : 0u);
   timespec ts;
   clock_gettime(CLOCK_REALTIME, &ts);
   t.wall_utc_s = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
@@ -274,12 +322,26 @@ void Loop::Tick(int64_t now_ns) noexcept {
     if (worker_ && pending_) {
       WorkerResult r;
       if (config_.mode == LoopMode::kDeterministic) {
-        if ((discard_pending_ || sim_ticks_ == pending_tick_ + static_cast<uint64_t>(config_.worker_latency_ticks)) &&
-            worker_->WaitTake(&r)) {
-          ApplyResult(r, now_ns);
+        if (discard_pending_ || sim_ticks_ == pending_tick_ + static_cast<uint64_t>(config_.worker_latency_ticks)) {
+          // waited for by design, however long (no timeout: a timeout would make the state depend on the
+          // worker's timing); only a stop request ends the wait, and then this tick is not run at all, so that a
+          // stopped run's history is a prefix of the full run's
+          if (worker_->WaitTake(&r, stop_)) {
+            ApplyResult(r, now_ns);
+          } else if (stop_ && stop_->load(std::memory_order_relaxed) && worker_->in_flight()) {
+            return;
+          }
         }
       } else if (worker_->TryTake(&r)) {
         ApplyResult(r, now_ns);
+      } else if (!stall_counted_ &&
+                 static_cast<double>(sim_ticks_) * dt_s_ >=
+                     static_cast<double>(pending_tick_ + static_cast<uint64_t>(config_.worker_latency_ticks)) *
+                             dt_s_ + kWorkerStallS - 1e-9) {
+        // the request is overdue by kWorkerStallS of simulated time: a stall (counted once per request; the loop
+        // goes on with the last good result held, and skips the requests due meanwhile: worker_busy_skips)
+        ++worker_stalls_;
+        stall_counted_ = stalled_ = true;
       }
     }
 
@@ -395,6 +457,8 @@ LoopTelemetry Loop::Telemetry() const noexcept {
   t.worker_latency_ns_p50 = worker_latency_.QuantileNs(0.5), t.worker_latency_ns_p99 = worker_latency_.QuantileNs(0.99);
   t.worker_latency_ns_max = worker_latency_.max_ns();
   t.worker_lateness_ticks_max = lateness_max_;
+  t.worker_rejected_nonfinite = worker_nonfinite_, t.worker_rejected_implausible = worker_implausible_;
+  t.worker_exceptions = worker_exceptions_, t.worker_stalls = worker_stalls_;
   t.seakeeping_speed_clamps = speed_clamps_;
   t.seakeeping_frequency_clamps = frequency_clamps_;
   t.step = state_.counters;

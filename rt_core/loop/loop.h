@@ -34,6 +34,25 @@ inline constexpr size_t kTraceCapacity = 1 << 16;
 inline constexpr size_t kMaxInboxes = 4;
 inline constexpr size_t kPendingCapacity = 512;
 using TraceQueue = SpscQueue<TickRecord, kTraceCapacity>;
+// A request unanswered this long (simulated time) after its due tick k + L is a stall (real-time mode).
+inline constexpr double kWorkerStallS = 1.0;
+// The plausibility bound of a worker result, in multiples of the ship's weight W = rho g displacement (forces) and
+// of W * Lpp (moments); see WorkerBounds.
+inline constexpr double kWorkerForceBoundWeights = 2.0;
+
+// What a worker result may hold before the loop calls it absurd and rejects it. A wave force on a ship cannot
+// exceed the Froude-Krylov pressure of the wave over its lateral area, rho g (H/2) Lpp T, which relative to the
+// weight rho g Cb Lpp B T is H / (2 Cb B): about 1 for the S-175 (Cb 0.57, B 25.4 m) in the 30 m wave the
+// instructor validation allows, less for bigger ships (and much less in fact: pressure decays with depth and the
+// phases along the hull cancel). So |X|, |Y| <= 2 W and |K|, |N| <= 2 W Lpp never reject a physical answer, and a
+// diverging solver (exponential growth) crosses them within a few of its periods. Motions: an amplitude beyond one
+// ship length, or an angle beyond 90 degrees (capsized), is no first-order motion.
+struct WorkerBounds {
+  double force_n = 0, moment_nm = 0, translation_m = 0, angle_rad = 0;
+  static WorkerBounds For(const ShipModel& model) noexcept;
+};
+enum class WorkerVerdict { kAccepted, kThrew, kNonFinite, kImplausible };
+WorkerVerdict CheckWorkerResult(const WorkerResult& r, const WorkerBounds& b) noexcept;
 
 class Loop {
  public:
@@ -131,6 +150,10 @@ class Loop {
   uint64_t pending_tick_ = 0;
   int64_t pending_sent_ns_ = 0;
   bool last_result_late_ = false;
+  bool last_result_rejected_ = false;
+  bool stall_counted_ = false;         // the request in flight has been counted as a stall
+  bool stalled_ = false;               // ... and is still unanswered
+  WorkerBounds bounds_;
   TraceQueue* trace_ = nullptr;
 
   // reduced-order seakeeping: the sea going out [0] and the current one [1] (both components and prepared tables)
@@ -156,6 +179,7 @@ class Loop {
   uint64_t overruns_ = 0, worker_requests_ = 0, worker_results_ = 0, worker_late_ = 0, worker_busy_skips_ = 0;
   uint64_t commands_applied_ = 0, script_applied_ = 0, commands_dropped_ = 0, trace_dropped_ = 0, lateness_max_ = 0;
   uint64_t commands_late_ = 0, watchdog_trips_ = 0, rudder_overridden_ = 0;
+  uint64_t worker_nonfinite_ = 0, worker_implausible_ = 0, worker_exceptions_ = 0, worker_stalls_ = 0;
   LatencyHistogram compute_, wake_, worker_latency_;
   MonotonicClock wall_;                // compute time is always measured on the real clock
 };

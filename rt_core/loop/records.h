@@ -20,6 +20,9 @@ enum TickFlags : uint32_t {
   kFlagPaused = 1u << 3,            // an instructor paused the simulation
   kFlagRudderProgram = 1u << 4,     // a scenario maneuver owns the rudder: other producers' rudder orders are
                                     // overridden (and counted, LoopTelemetry::rudder_orders_overridden)
+  kFlagWorkerRejected = 1u << 5,    // the last worker result was rejected (threw, non-finite, implausible): the
+                                    // worker's share of the wave forces is zero; cleared by the next accepted one
+  kFlagWorkerStalled = 1u << 6,     // real-time mode: the request in flight is overdue by kWorkerStallS or more
 };
 
 // One tick's state as published (outbox, trace): the ship's kinematics and the tick's inputs.
@@ -54,6 +57,12 @@ struct LoopTelemetry {
   int64_t wake_latency_ns_p50 = 0, wake_latency_ns_p99 = 0, wake_latency_ns_p999 = 0, wake_latency_ns_max = 0;
   int64_t worker_latency_ns_p50 = 0, worker_latency_ns_p99 = 0, worker_latency_ns_max = 0;  // request -> applied
   uint64_t worker_lateness_ticks_max = 0;
+  // worker faults (docs/loop.md, "Faults"): results rejected, not applied (the worker's forces go to zero) because
+  // they held a NaN or Inf, or a magnitude beyond the ship's plausibility bound (Loop::WorkerBounds), or because
+  // Compute threw (caught on the worker thread); requests still unanswered kWorkerStallS of simulated time after
+  // their due tick (real-time mode; counted once per request)
+  uint64_t worker_rejected_nonfinite = 0, worker_rejected_implausible = 0, worker_exceptions = 0;
+  uint64_t worker_stalls = 0;
   // reduced-order seakeeping: ticks whose forward speed was outside the database's (clamped), sea-state
   // frequencies outside its frequency range (clamped; counted once per sea state set)
   uint64_t seakeeping_speed_clamps = 0, seakeeping_frequency_clamps = 0;

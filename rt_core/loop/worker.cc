@@ -34,11 +34,24 @@ bool WorkerThread::TryTake(WorkerResult* out) noexcept {
   return true;
 }
 
-bool WorkerThread::WaitTake(WorkerResult* out) noexcept {
+bool WorkerThread::WaitTake(WorkerResult* out, const std::atomic<bool>* stop) noexcept {
   int p = phase_.load(std::memory_order_acquire);
   if (p == kIdle) return false;
-  while (p == kRequested) {
-    phase_.wait(kRequested, std::memory_order_acquire);
+  if (!stop) {
+    while (p == kRequested) {
+      phase_.wait(kRequested, std::memory_order_acquire);
+      p = phase_.load(std::memory_order_acquire);
+    }
+    return TryTake(out);
+  }
+  // std::atomic::wait has no timeout: poll, so that a stop request ends the wait (a stalled worker, a SIGTERM)
+  for (int spins = 0; p == kRequested; ++spins) {
+    if (stop->load(std::memory_order_relaxed)) return false;
+    if (spins < 1000) {
+      std::this_thread::yield();
+    } else {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
     p = phase_.load(std::memory_order_acquire);
   }
   return TryTake(out);
@@ -56,7 +69,15 @@ void WorkerThread::Main() {
     const auto t0 = std::chrono::steady_clock::now();
     WorkerResult r;
     r.request_tick = request_.tick;
-    worker_->Compute(request_, &r);
+    try {
+      worker_->Compute(request_, &r);
+      r.status &= ~kWorkerThrew;  // the bit is the thread's to set
+    } catch (...) {
+      // caught here, on the worker thread: an exception must neither end the process (std::terminate) nor reach
+      // the loop. The answer is marked and emptied; the loop rejects it and counts it.
+      r = WorkerResult{};
+      r.status = kWorkerThrew;
+    }
     r.request_tick = request_.tick;  // the worker cannot mislabel its answer
     r.compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (jitter_max_ms_ > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(jitter(rng_)));

@@ -26,10 +26,17 @@ struct WorkerResult {
   Vector4d wave_forces = Vector4d::Zero();  // X_W, Y_W, K_W, N_W, body axes
   std::array<double, 6> motions{};          // first-order motion amplitudes: surge, sway, heave [m], roll, pitch, yaw [rad]
   double compute_time_s = 0;                // worker-side wall time of Compute()
-  uint32_t status = 0;                      // worker-defined diagnostics bits; 0 = ok
+  uint32_t status = 0;                      // worker-defined diagnostics bits; 0 = ok (bit 31: kWorkerThrew)
 };
 
-// Implemented by the seakeeping computation. Runs on the worker thread only; may allocate and take its time.
+// Set in WorkerResult::status by the WorkerThread (never by a worker) when Compute threw: the exception is caught on
+// the worker thread, the result's forces and motions are zeroed, and the loop rejects it
+// (LoopTelemetry::worker_exceptions). The loop never sees the exception.
+inline constexpr uint32_t kWorkerThrew = 1u << 31;
+
+// Implemented by the seakeeping computation. Runs on the worker thread only; may allocate, take its time and throw
+// (WorkerThread catches: kWorkerThrew). The loop checks every result before it applies it (Loop, docs/loop.md
+// "Faults"): non-finite or physically implausible forces and motions are rejected and counted.
 class SeakeepingWorker {
  public:
   virtual ~SeakeepingWorker() = default;
@@ -51,8 +58,10 @@ class WorkerThread {
   bool TrySubmit(const WorkerSnapshot& s) noexcept;
   // True and the result if the in-flight request has been answered; never blocks.
   bool TryTake(WorkerResult* out) noexcept;
-  // Blocks until the in-flight request is answered (deterministic mode only). False if nothing is in flight.
-  bool WaitTake(WorkerResult* out) noexcept;
+  // Blocks until the in-flight request is answered (deterministic mode only). False if nothing is in flight, or if
+  // `stop` became true while waiting (then the request stays in flight: a worker stalled for good cannot hold the
+  // loop past a stop request; nothing is applied, so a stopped deterministic run is a prefix of the full one).
+  bool WaitTake(WorkerResult* out, const std::atomic<bool>* stop = nullptr) noexcept;
   bool in_flight() const noexcept { return phase_.load(std::memory_order_acquire) != kIdle; }
   bool ready() const noexcept { return phase_.load(std::memory_order_acquire) == kDone; }
 

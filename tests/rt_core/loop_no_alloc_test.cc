@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <chrono>
 #include <new>
+#include <optional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -33,7 +34,10 @@ GTEST_TEST(LoopNoAllocationTest, CounterCountsOnlyWhileArmed) {
   EXPECT_EQ(n, 1);
 }
 
-void ExpectTicksAllocateNothing(LoopMode mode, bool seakeeping = false) {
+// `faulty`: the worker misbehaves (tests/rt_core/test_worker.h FaultWorker) from its third answer on, so the
+// ticks run the rejection path (or, kStall in real time, the stall count) instead of applying results.
+LoopTelemetry ExpectTicksAllocateNothing(LoopMode mode, bool seakeeping = false,
+                                         std::optional<testing::WorkerFault> faulty = std::nullopt) {
   ShipParams params = testing::Kvlcc2Params();
   const ShipModel model = testing::Build(params);
   ShipState init;
@@ -69,8 +73,11 @@ void ExpectTicksAllocateNothing(LoopMode mode, bool seakeeping = false) {
   ManeuverSpec zz;
   zz.type = ManeuverType::kZigzag, zz.rudder_angle_rad = 0.2, zz.heading_change_rad = 0.05;
   loop.SetManeuverProgram(zz);
-  testing::TestWorker w(0.2, 0.5);
-  WorkerThread wt(&w);
+  testing::TestWorker good(0.2, 0.5);
+  std::optional<testing::FaultWorker> bad;
+  if (faulty) bad.emplace(*faulty, 2);
+  SeakeepingWorker* const w = bad ? static_cast<SeakeepingWorker*>(&*bad) : &good;
+  WorkerThread wt(w);
   loop.AttachWorker(&wt);
   auto trace = std::make_unique<TraceQueue>();
   loop.AttachTrace(trace.get());
@@ -92,8 +99,32 @@ void ExpectTicksAllocateNothing(LoopMode mode, bool seakeeping = false) {
     if (i == 2500) loop.inbox().Push(TimedCommand{40.0, {CommandKind::kRpsOrder, CommandSource::kTest, 1.1, {}}});
   }
   EXPECT_EQ(counter.count(), 0);
-  EXPECT_GT(loop.Telemetry().worker_results, 10u);
-  EXPECT_GT(w.calls, 10);
+  const LoopTelemetry t = loop.Telemetry();
+  if (bad) {
+    bad->Release();  // a stalled one, before the WorkerThread's destructor waits for it
+  } else {
+    EXPECT_GT(t.worker_results, 10u);
+    EXPECT_GT(good.calls, 10);
+  }
+  return t;
+}
+
+GTEST_TEST(LoopNoAllocationTest, RejectingBadWorkerResultsAllocatesNothing) {
+  for (const auto mode : {LoopMode::kRealTime, LoopMode::kDeterministic}) {
+    const LoopTelemetry nan = ExpectTicksAllocateNothing(mode, true, testing::WorkerFault::kNanForce);
+    EXPECT_GT(nan.worker_rejected_nonfinite, 10u);
+    const LoopTelemetry big = ExpectTicksAllocateNothing(mode, false, testing::WorkerFault::kImplausibleMotion);
+    EXPECT_GT(big.worker_rejected_implausible, 10u);
+    // the exception is thrown and caught on the worker thread (which may allocate); the loop only sees the mark
+    const LoopTelemetry threw = ExpectTicksAllocateNothing(mode, false, testing::WorkerFault::kThrow);
+    EXPECT_GT(threw.worker_exceptions, 10u);
+  }
+}
+
+GTEST_TEST(LoopNoAllocationTest, CountingAStalledWorkerAllocatesNothing) {
+  const LoopTelemetry t = ExpectTicksAllocateNothing(LoopMode::kRealTime, false, testing::WorkerFault::kStall);
+  EXPECT_EQ(t.worker_stalls, 1u);
+  EXPECT_GT(t.worker_busy_skips, 100u);
 }
 
 GTEST_TEST(LoopNoAllocationTest, RealTimeTicksWithWorkerAllocateNothing) { ExpectTicksAllocateNothing(LoopMode::kRealTime); }

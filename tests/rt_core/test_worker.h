@@ -5,7 +5,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 #include "rt_core/loop/worker.h"
@@ -37,6 +39,59 @@ class TestWorker final : public SeakeepingWorker {
  private:
   double delay_ms_, extra_ms_;
   std::mt19937_64 rng_;
+};
+
+}  // namespace shipsim::testing
+
+namespace shipsim::testing {
+
+// A seakeeping worker that misbehaves on purpose (tests only): its first `good_calls` answers are TestWorker's, then
+// every answer has the fault. kStall blocks Compute (from call `good_calls` on) until Release(): a stall of any
+// length, decided by the test, not by a timer.
+enum class WorkerFault { kNanForce, kInfMotion, kDiverge, kImplausibleMotion, kThrow, kStall };
+
+class FaultWorker final : public SeakeepingWorker {
+ public:
+  FaultWorker(WorkerFault fault, int good_calls) : fault_(fault), good_calls_(good_calls) {}
+  ~FaultWorker() override { Release(); }
+
+  void Compute(const WorkerSnapshot& s, WorkerResult* r) override {
+    const int call = calls.fetch_add(1, std::memory_order_relaxed);
+    r->wave_forces = TestWorker::Forces(s);
+    r->motions = {0.1, 0.1, 0.2, 0.01, 0.01, 0.005};
+    if (fault_ == WorkerFault::kDiverge) {
+      // finite, growing without bound: x4 per answer from 1 MN (a runaway solver); plausible at first
+      const double g = 1e6 * std::pow(4.0, call);
+      r->wave_forces = Vector4d(g, -g, 10 * g, 100 * g);
+      return;
+    }
+    if (call < good_calls_) return;
+    switch (fault_) {
+      case WorkerFault::kNanForce: r->wave_forces(1) = std::numeric_limits<double>::quiet_NaN(); break;
+      case WorkerFault::kInfMotion: r->motions[3] = -std::numeric_limits<double>::infinity(); break;
+      case WorkerFault::kImplausibleMotion: r->motions[2] = 1e4; break;  // a heave amplitude of 10 km
+      case WorkerFault::kThrow: throw std::runtime_error("the panel solver's LU failed");
+      case WorkerFault::kStall: {  // once: after Release() it answers at once
+        if (released_.load()) break;
+        stalled.store(true);
+        while (!released_.load()) released_.wait(false);
+        break;
+      }
+      case WorkerFault::kDiverge: break;
+    }
+  }
+  void Release() {
+    released_.store(true);
+    released_.notify_all();
+  }
+  std::atomic<int> calls{0};
+  std::atomic<bool> stalled{false};  // a stalled Compute has begun
+  bool stalled_now() const { return stalled.load() && !released_.load(); }
+
+ private:
+  WorkerFault fault_;
+  int good_calls_;
+  std::atomic<bool> released_{false};
 };
 
 }  // namespace shipsim::testing

@@ -6,6 +6,7 @@ shipsim_test(rt_core_sr108_linear_test rt_core/sr108_linear_test.cc LIBS shipsim
 shipsim_test(rt_core_maneuver_test rt_core/maneuver_test.cc LIBS shipsim_analysis shipsim_config)
 shipsim_test(rt_core_physics_test rt_core/physics_test.cc LIBS shipsim_analysis shipsim_config)
 shipsim_test(rt_core_loop_test rt_core/loop_test.cc LIBS shipsim_rt_core shipsim_config LABELS threads)
+shipsim_test(rt_core_loop_fault_test rt_core/loop_fault_test.cc LIBS shipsim_rt_core shipsim_config LABELS threads)
 shipsim_test(rt_core_loop_no_alloc_test rt_core/loop_no_alloc_test.cc LIBS shipsim_rt_core shipsim_config LABELS threads)
 shipsim_test(rt_core_panel_spline_gradient_test rt_core/panel_spline_gradient_test.cc LIBS shipsim_panel)
 shipsim_test(rt_core_panel_far_field_test rt_core/panel_far_field_test.cc LIBS shipsim_panel)
