@@ -252,6 +252,8 @@ void DdsBridge::Impl::PublishState(const TickRecord& r) {
   if (r.flags & kFlagPaused) f |= 1u << 2;
   if (r.flags & kFlagNonFinite) f |= 1u << 3;
   if (r.flags & kFlagRudderProgram) f |= 1u << 4;
+  if (r.flags & kFlagWorkerRejected) f |= 1u << 5;
+  if (r.flags & kFlagWorkerStalled) f |= 1u << 6;
   s.status_flags = f;
   Write(w_state, &s, &n_state);
 }
@@ -297,6 +299,9 @@ void DdsBridge::Impl::PublishStatus() {
   s.dds_commands_accepted = n_accepted.load(std::memory_order_relaxed);
   s.dds_commands_rejected = n_rejected.load(std::memory_order_relaxed);
   s.rudder_watchdog_trips = tel.watchdog_trips, s.rudder_orders_overridden = tel.rudder_orders_overridden;
+  s.worker_rejected_nonfinite = tel.worker_rejected_nonfinite;
+  s.worker_rejected_implausible = tel.worker_rejected_implausible;
+  s.worker_exceptions = tel.worker_exceptions, s.worker_stalls = tel.worker_stalls;
   shipsim_msgs_msg_dds__RejectedCommand_ rej[kMaxRejections];
   for (size_t i = 0; i < rejections.size(); ++i)
     rej[i] = {rejections[i].sim_time_s, const_cast<char*>("dds"), C(rejections[i].reason)};

@@ -135,6 +135,10 @@ json ToJson(const shipsim_msgs_msg_dds__SimStatus_& s) {
               {"dds_commands_rejected", s.dds_commands_rejected},
               {"rudder_watchdog_trips", s.rudder_watchdog_trips},
               {"rudder_orders_overridden", s.rudder_orders_overridden},
+              {"worker_rejected_nonfinite", s.worker_rejected_nonfinite},
+              {"worker_rejected_implausible", s.worker_rejected_implausible},
+              {"worker_exceptions", s.worker_exceptions},
+              {"worker_stalls", s.worker_stalls},
               {"recent_rejections", rej}};
 }
 

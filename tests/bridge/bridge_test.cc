@@ -218,7 +218,7 @@ TEST(DdsBridge, PausedStateKeepsFlowingWithFlag) {
   Rig rig(cfg);
   ASSERT_TRUE(rig.bridge);
   TickRecord r = Record(500, 0.01);
-  r.flags = kFlagPaused | kFlagWorkerLate;
+  r.flags = kFlagPaused | kFlagWorkerLate | kFlagWorkerRejected | kFlagWorkerStalled;
   rig.state.Write(r);  // simulated time stands still
   rig.bridge->Start();
   auto client = Client(cfg, {Topic::kShipState});
@@ -228,7 +228,8 @@ TEST(DdsBridge, PausedStateKeepsFlowingWithFlag) {
   while (n < 5 && std::chrono::steady_clock::now() < end)
     for (const Sample& s : client->Poll(20)) {
       EXPECT_EQ(s.data["tick"], 500u);
-      EXPECT_EQ(s.data["status_flags"].get<uint32_t>(), (1u << 1) | (1u << 2));  // degraded seakeeping, paused
+      // degraded seakeeping, paused, worker result rejected, worker stalled
+      EXPECT_EQ(s.data["status_flags"].get<uint32_t>(), (1u << 1) | (1u << 2) | (1u << 5) | (1u << 6));
       ++n;
     }
   EXPECT_GE(n, 5);
@@ -273,6 +274,7 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   t.wake_latency_ns_p99 = 80'000, t.wake_latency_ns_max = 250'000;
   t.worker_results = 1234, t.worker_late = 3, t.worker_latency_ns_p99 = 9'500'000;
   t.watchdog_trips = 2, t.rudder_orders_overridden = 11;
+  t.worker_rejected_nonfinite = 5, t.worker_rejected_implausible = 6, t.worker_exceptions = 8, t.worker_stalls = 9;
   rig.telemetry.Write(t);
   rig.state.Write(Record(12345, 0.005));
   CanSummary can;
@@ -306,6 +308,11 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   EXPECT_EQ(j["worker_results"], 1234u);
   EXPECT_EQ(j["worker_late"], 3u);
   EXPECT_DOUBLE_EQ(j["worker_latency_us_p99"].get<double>(), 9500);
+  // the worker faults (appended at the struct's end)
+  EXPECT_EQ(j["worker_rejected_nonfinite"], 5u);
+  EXPECT_EQ(j["worker_rejected_implausible"], 6u);
+  EXPECT_EQ(j["worker_exceptions"], 8u);
+  EXPECT_EQ(j["worker_stalls"], 9u);
   EXPECT_EQ(j["can_rx_frames"], 100u);
   EXPECT_EQ(j["can_tx_frames"], 200u);
   EXPECT_EQ(j["can_commands_accepted"], 30u);
