@@ -13,6 +13,9 @@ set_tests_properties(tools_run_cli PROPERTIES LABELS threads)  # the loop thread
 # DDS end to end in its own network namespace (unshare -n; lo only): run, dds-echo, instructor, console, tshark
 add_test(NAME tools_dds_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_dds_cli PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 180)
+# SIGTERM and SIGKILL mid-run: complete outputs after SIGTERM; after SIGKILL the trace's complete rows parse
+add_test(NAME tools_run_kill COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_kill_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_run_kill PROPERTIES LABELS threads TIMEOUT 180)
 # `shipsim panel mesh`, its VTK and PNG output
 shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS shipsim_tools_lib)
 # plots (tools/output/plot): the same panels as SVG and PNG

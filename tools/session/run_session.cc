@@ -199,7 +199,7 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   while (!done.load(std::memory_order_acquire)) {
     script_feed.Feed();
     if (can_att) can_att->Feed();
-    if (trace) trace->Drain();
+    if (trace) trace->Drain(/*final=*/true);
     const auto now = std::chrono::steady_clock::now();
     if (dds.active() && live_can && now - last_can_summary > std::chrono::milliseconds(200)) {
       dds.SetCanSummary(can_att->Summary());
@@ -213,7 +213,7 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   if (can_att) can_att->Stop();
   if (live_can) dds.SetCanSummary(can_att->Summary());
   dds.Stop();
-  if (trace) trace->Drain();
+  if (trace) trace->Drain(/*final=*/true);
   status.End();
 
   RunResult result;

@@ -16,14 +16,20 @@ std::string TraceLine(const TickRecord& r) {
 std::expected<std::unique_ptr<TraceWriter>, std::string> TraceWriter::Attach(const std::string& path, Loop& loop) {
   auto f = OpenCsv(path, TraceHeader());
   if (!f) return std::unexpected("--trace " + path + ": cannot open for writing");
+  f->flush();  // the header is there from the start
   std::unique_ptr<TraceWriter> w(new TraceWriter(std::move(*f)));
   loop.AttachTrace(&w->queue_);
   return w;
 }
 
-void TraceWriter::Drain() {
+void TraceWriter::Drain(bool final) {
   TickRecord rec;
   while (queue_.Pop(&rec)) file_ << TraceLine(rec);
+  const auto now = std::chrono::steady_clock::now();
+  if (final || now - last_flush_ >= kTraceFlushInterval) {
+    file_.flush();
+    last_flush_ = now;
+  }
 }
 
 }  // namespace shipsim::tools
