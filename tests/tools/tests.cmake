@@ -13,6 +13,9 @@ set_tests_properties(tools_run_cli PROPERTIES LABELS threads)  # the loop thread
 # DDS end to end in its own network namespace (unshare -n; lo only): run, dds-echo, instructor, console, tshark
 add_test(NAME tools_dds_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_dds_cli PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 180)
+# a DDS console (dds-echo) SIGKILLed and restarted mid-run: state and ShipInfo again, the loop undisturbed
+add_test(NAME tools_dds_restart COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_restart_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_dds_restart PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 120)
 # SIGTERM and SIGKILL mid-run: complete outputs after SIGTERM; after SIGKILL the trace's complete rows parse
 add_test(NAME tools_run_kill COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_kill_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_run_kill PROPERTIES LABELS threads TIMEOUT 180)
