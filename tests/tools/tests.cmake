@@ -41,3 +41,7 @@ set_tests_properties(tools_panel_det_dispatch PROPERTIES SKIP_RETURN_CODE 77 TIM
 add_test(NAME tools_waves_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/waves_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 # the CAN counters in the telemetry JSON and in SimStatus's CAN summary (docs/can.md "Faults")
 shipsim_test(tools_can_status_test tools/can_status_test.cc LIBS shipsim_tools_lib)
+# SIGKILL mid-run on a real vcan in the qemu VM (tests/vcan/README.md): the CAN log's and the trace's complete lines
+# parse (the candump parser replays the log). Label and lock as the other VM tests (tests/io/tests.cmake).
+add_test(NAME vcan_kill COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_kill_vm_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(vcan_kill PROPERTIES LABELS "vcan;slow" TIMEOUT 900 RESOURCE_LOCK vcan_vm)
