@@ -123,7 +123,9 @@ GTEST_TEST(LoopNoAllocationTest, RejectingBadWorkerResultsAllocatesNothing) {
 
 GTEST_TEST(LoopNoAllocationTest, CountingAStalledWorkerAllocatesNothing) {
   const LoopTelemetry t = ExpectTicksAllocateNothing(LoopMode::kRealTime, false, testing::WorkerFault::kStall);
-  EXPECT_EQ(t.worker_stalls, 1u);
+  // at least the one that never returns; on a loaded machine an earlier, slow answer can count too (these ticks
+  // are 100 us apart in wall time, 10 ms in simulated time): the exact count is loop_fault_test's, on simulated time
+  EXPECT_GE(t.worker_stalls, 1u);
   EXPECT_GT(t.worker_busy_skips, 100u);
 }
 
