@@ -3,7 +3,7 @@
 # run` publishes; a `shipsim dds-echo` is SIGKILLed mid-run and a new one started. The restarted one receives state
 # again (newer ticks than the killed one saw) and, as a late joiner, ShipInfo (transient local); the simulator's
 # loop went on meanwhile (SimStatus ticks move on across the gap, telemetry has every tick of the run); no DDS write
-# failed; SimStatus carries the worker-fault counters (zero: no worker). Overruns are printed, not judged (timing on
+# failed; SimStatus carries the worker-fault counters (zero: no worker), and a console shows them. Overruns are printed, not judged (timing on
 # this VM is noisy). Exit 77 (skip) when no namespace can be made.
 # Usage: tests/tools/dds_restart_test.sh BIN REPO
 set -euo pipefail
@@ -49,11 +49,18 @@ pids+=($!); echo2_pid=$!
 wait_topic "$tmp/echo2.jsonl" 10 ship_state || fail "restarted dds-echo: no ShipState"
 wait_topic "$tmp/echo2.jsonl" 10 ship_info || fail "restarted dds-echo: no ShipInfo (late joiner)"
 wait_topic "$tmp/echo2.jsonl" 10 sim_status || fail "restarted dds-echo: no SimStatus"
+# a console (no terminal: a text snapshot per second) shows the worker-fault counters from SimStatus
+"$bin" console >"$tmp/console.txt" 2>"$tmp/console.err" &
+pids+=($!); con_pid=$!
 
 wait "$run_pid" || fail "shipsim run exit $?"
 sleep 0.3
 kill -INT "$echo2_pid"
 wait "$echo2_pid" || fail "restarted dds-echo exit $? on SIGINT"
+kill -TERM "$con_pid"
+wait "$con_pid" || fail "console exit $? on SIGTERM"
+grep -q "^worker     rejected: non-finite 0  implausible 0  threw 0   stalls 0$" "$tmp/console.txt" \
+  || fail "console: no worker-fault line"
 
 python3 - "$tmp" <<'PY' || fail "samples"
 import json, math, sys

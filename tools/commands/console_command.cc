@@ -95,6 +95,8 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
   }
   if (paused) title += "   [PAUSED]";
   if (s && (Count(s, "status_flags") & (1u << 0)) != 0) title += "   [RUDDER WATCHDOG]";
+  if (s && (Count(s, "status_flags") & (1u << 5)) != 0) title += "   [SEAKEEPING RESULT REJECTED]";
+  if (s && (Count(s, "status_flags") & (1u << 6)) != 0) title += "   [SEAKEEPING WORKER STALLED]";
   if (s && (Count(s, "status_flags") & (1u << 4)) != 0) {  // a zig-zag program owns the rudder
     const uint64_t n = v.status ? Count(v.status, "rudder_orders_overridden") : 0;
     title += fmt::format("   [PROGRAM owns the rudder: {} order{} overridden]", n, n == 1 ? "" : "s");
@@ -135,6 +137,9 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
                               Num(st, "tick_compute_us_p50"), Num(st, "tick_compute_us_p99"),
                               Num(st, "wake_latency_us_p99"), Count(st, "overruns"), Count(st, "worker_late"),
                               Count(st, "worker_results"), Num(st, "worker_latency_us_p99")));
+    out.push_back(fmt::format("worker     rejected: non-finite {}  implausible {}  threw {}   stalls {}",
+                              Count(st, "worker_rejected_nonfinite"), Count(st, "worker_rejected_implausible"),
+                              Count(st, "worker_exceptions"), Count(st, "worker_stalls")));
     out.push_back(fmt::format("commands   DDS accepted {} rejected {}   CAN rx {} tx {} accepted {} rejected {}",
                               Count(st, "dds_commands_accepted"), Count(st, "dds_commands_rejected"),
                               Count(st, "can_rx_frames"), Count(st, "can_tx_frames"),
