@@ -9,6 +9,7 @@ find_package(Threads REQUIRED)
 add_library(shipsim_rt_core
   det_math.cc
   geodesy.cc
+  heading_pid.cc
   rudder_program.cc
   sea_state.cc
   seakeeping/reduced_order.cc

@@ -2,23 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "rt_core/kinematics.h"
 
 namespace shipsim {
 
+HeadingPidGains ApproachGains(const ManeuverSpec::ApproachAutopilot& ap) noexcept {
+  return {.kp = ap.kp, .ti_s = ap.ti_s, .kd_s = ap.kd_s, .max_rudder_rad = ap.max_rudder_rad, .max_rate_radps = 0};
+}
+
 RudderProgram::RudderProgram(const ManeuverSpec& spec, double initial_heading_rad)
-    : spec_(spec), psi0_(initial_heading_rad) {
+    : spec_(spec), psi0_(initial_heading_rad), approach_pid_(ApproachGains(spec.approach_autopilot)) {
   execute_times_s_.reserve(kMaxRecordedExecutes);  // Order() then never allocates (it runs inside the loop's tick)
 }
 
 void RudderProgram::Restart(double initial_heading_rad) noexcept {
   psi0_ = initial_heading_rad;
   order_ = 0;
-  integral_rad_s_ = 0;
-  last_t_s_ = 0;
-  started_ = false;
+  approach_pid_.Reset();
   execute_times_s_.clear();  // capacity stays: no allocation
 }
 
@@ -26,18 +27,10 @@ void RudderProgram::RecordExecute(double t_s) noexcept {
   if (execute_times_s_.size() < kMaxRecordedExecutes) execute_times_s_.push_back(t_s);
 }
 
-// PID on the heading error (wrapped to (-pi, pi]); the integral is frozen while the order saturates (anti-windup).
+// The shared heading PID (rt_core/heading_pid.h) on the initial heading; the integral is frozen while the order
+// saturates (anti-windup).
 double RudderProgram::ApproachOrder(double t_s, double psi_rad, double r_radps) noexcept {
-  const auto& ap = spec_.approach_autopilot;
-  const double dt = started_ ? t_s - last_t_s_ : 0.0;
-  started_ = true;
-  last_t_s_ = t_s;
-  const double e = WrapTwoPi(psi_rad - psi0_ + std::numbers::pi) - std::numbers::pi;
-  const double lim = ap.max_rudder_rad;
-  const double integral = ap.ti_s > 0 && dt > 0 ? integral_rad_s_ + e * dt : integral_rad_s_;
-  const double raw = -ap.kp * (e + (ap.ti_s > 0 ? integral / ap.ti_s : 0.0)) - ap.kd_s * r_radps;
-  if (std::abs(raw) < lim) integral_rad_s_ = integral;  // anti-windup: the integral does not grow while saturated
-  return std::clamp(raw, -lim, lim);
+  return approach_pid_.Order(t_s, psi0_, psi_rad, r_radps);
 }
 
 double RudderProgram::Order(double t_s, double psi_rad, bool wave_trough, double r_radps) noexcept {

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "rt_core/heading_pid.h"
+
 namespace shipsim {
 
 enum class ManeuverType { kTurning, kZigzag };
@@ -38,6 +40,9 @@ struct ManeuverSpec {
   } approach_autopilot;
 };
 
+// The approach autopilot's gains in the shared heading PID's terms (no rate limit: the steering gear's own).
+HeadingPidGains ApproachGains(const ManeuverSpec::ApproachAutopilot& ap) noexcept;
+
 // The rudder order a maneuver gives at a state: constant for a turn, bang-bang on heading for a zig-zag.
 // Holds the zig-zag's switching state; feed it every step in time order.
 class RudderProgram {
@@ -59,9 +64,7 @@ class RudderProgram {
   ManeuverSpec spec_;
   double psi0_;
   double order_ = 0;
-  double integral_rad_s_ = 0;      // the approach autopilot's integral of the heading error
-  double last_t_s_ = 0;
-  bool started_ = false;
+  HeadingPid approach_pid_;         // the approach autopilot: the shared heading PID on psi0_
   std::vector<double> execute_times_s_;
 };
 
