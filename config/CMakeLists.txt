@@ -6,6 +6,7 @@ add_library(shipsim_config
   scenario_file.cc  # scenario files: LoadScenarioFile, CheckFile
   can_section.cc    # a scenario's can: section
   dds_section.cc    # a scenario's dds: section
+  autopilot_file.cc # the reference autopilot's gains file
   hull_offsets.cc   # ShipX .mgf hull offsets
   hydro_db_file.cc  # the hydrodynamic database: NetCDF-4 in Capytaine's layout, the VERES importer
 )

@@ -14,6 +14,7 @@
 
 #include "bridge/dds_config.h"
 #include "io/can_config.h"
+#include "rt_core/heading_pid.h"
 #include "rt_core/loop/command.h"
 #include "rt_core/loop/loop_config.h"
 #include "rt_core/rudder_program.h"
@@ -79,6 +80,21 @@ struct HullGeometrySpec {
 // Validates the whole ship file as LoadShipFile does (including the offsets file the section names, which must
 // read without error) and returns its `hull_geometry:`, nullopt when the file has none.
 std::expected<std::optional<HullGeometrySpec>, Diagnostics> LoadHullGeometry(const std::string& ship_file);
+
+// The reference autopilot's gains file (`shipsim autopilot --gains FILE`, config/autopilot/, docs/autopilot.md):
+// one `autopilot:` map with name, source, kp (plain number, rad/rad = deg of rudder per deg of heading error),
+// ki (1/s), kd (time), max_rudder (angle), max_rate (angular rate). Strict like every file: FILE:LINE: KEY errors.
+struct AutopilotGains {
+  std::string file, name, source;
+  double kp = 0;              // rudder per heading error, rad/rad
+  double ki_per_s = 0;        // rudder per integrated heading error, rad/(rad s); 0: no integral action
+  double kd_s = 0;            // rudder per rate of turn, rad/(rad/s)
+  double max_rudder_rad = 0;  // |order| limit
+  double max_rate_radps = 0;  // |d order / dt| limit of the order
+  // in the shared law's terms (rt_core/heading_pid.h: ti = kp / ki)
+  HeadingPidGains pid() const;
+};
+std::expected<AutopilotGains, Diagnostics> LoadAutopilotGainsFile(const std::string& path);
 
 // Validates a ship or a scenario file (told apart by their top-level key, `ship:` or `scenario:`). A scenario's
 // ship file is validated too; its errors name the ship file. Empty result: the file is valid.

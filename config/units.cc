@@ -34,6 +34,7 @@ const std::vector<DimInfo>& Dims() {
        {{"kg*m^2", 1.0}, {"kg m^2", 1.0}, {"t*m^2", 1000.0}, {"t m^2", 1000.0}},
        {"kg*m^2", "t*m^2"}},
       {Dim::kFrequency, "frequency", "100 Hz", {{"Hz", 1.0}, {"kHz", 1000.0}}, {"Hz", "kHz"}},
+      {Dim::kInverseTime, "inverse time", "0.01 1/s", {{"1/s", 1.0}, {"1/min", 1.0 / 60.0}}, {"1/s", "1/min"}},
   };
   return dims;
 }

@@ -28,6 +28,7 @@ enum class Dim {
   kRotationRate,
   kInertia,
   kFrequency,
+  kInverseTime,  // a gain per time (an integral gain's rad/(rad s)): 1/s
 };
 
 struct Unit {

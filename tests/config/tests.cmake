@@ -7,6 +7,7 @@ shipsim_test(config_test
   ${CMAKE_CURRENT_LIST_DIR}/scenario_dds_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/scenario_waves_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/shipped_files_test.cc
+  ${CMAKE_CURRENT_LIST_DIR}/autopilot_file_test.cc
   LIBS shipsim_config
   LABELS config
 )
