@@ -5,6 +5,7 @@
 #   common/    what several commands share: scenario loading, DDS settings, stop signals, the raw terminal
 #   station/   `shipsim station`'s HTTP and WebSocket server and the page it serves (web/, built into the binary)
 add_library(shipsim_tools_lib STATIC
+  commands/autopilot_command.cc
   commands/check_config_command.cc
   commands/command.cc
   commands/console_command.cc
@@ -18,6 +19,7 @@ add_library(shipsim_tools_lib STATIC
   commands/panel_radiation_command.cc
   commands/run_command.cc
   commands/station_command.cc
+  common/autopilot.cc
   common/dds_common.cc
   common/instructor_args.cc
   common/load_scenario.cc

@@ -6,6 +6,7 @@
 #include "tools/commands/check_config_command.h"
 #include "tools/commands/console_command.h"
 #include "tools/commands/dds_echo_command.h"
+#include "tools/commands/autopilot_command.h"
 #include "tools/commands/helm_command.h"
 #include "tools/commands/hydro_command.h"
 #include "tools/commands/instructor_command.h"
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   // in this order in --help
   const t::CommandHandler command = t::AddCommandTable(
       &app, {t::AddManeuverCommand, t::AddCheckConfigCommand, t::AddRunCommand, t::AddDdsEchoCommand,
-             t::AddInstructorCommand, t::AddConsoleCommand, t::AddStationCommand, t::AddHelmCommand, t::AddPanelCommand, t::AddHydroCommand});
+             t::AddInstructorCommand, t::AddConsoleCommand, t::AddStationCommand, t::AddHelmCommand, t::AddAutopilotCommand, t::AddPanelCommand, t::AddHydroCommand});
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -74,4 +74,24 @@ for path in sys.argv[1:]:
 assert turn_paths > 30 + 20, turn_paths  # 30 ship outlines, the track, grid, frame
 assert zz_h > 0.3 * 810 + 0.55 * 810, zz_h  # two panels
 PY
+# autopilot: bad flags and a bad gains file exit 2 naming the flag or FILE:LINE: KEY, before any bus is opened;
+# valid input gets as far as the interface (this kernel has no SocketCAN: exit 1 naming --can)
+ap() { set +e; "$bin" autopilot "$@" >/dev/null 2>"$tmp/err"; rc=$?; set -e; }
+ap --can vcan0 --course 400
+[[ $rc -eq 2 ]] && grep -q -- "--course: 400 is outside" "$tmp/err" || { cat "$tmp/err"; fail "autopilot --course 400"; }
+ap --can vcan0 --course 10 --course-change 30
+[[ $rc -eq 2 ]] && grep -q -- "--course-change given 1 time(s) but --at 0" "$tmp/err" || { cat "$tmp/err"; fail "autopilot --at missing"; }
+ap --can vcan0 --course 10 --course-change 30 --at 50 --course-change -30 --at 20
+[[ $rc -eq 2 ]] && grep -q -- "--at: the times must increase" "$tmp/err" || { cat "$tmp/err"; fail "autopilot --at order"; }
+ap --can vcan0 --course 10 --course-change 30 --at 50 --duration 40
+[[ $rc -eq 2 ]] && grep -q -- "--at: 50 s is not before the end" "$tmp/err" || { cat "$tmp/err"; fail "autopilot --at after --duration"; }
+ap --course 10
+[[ $rc -eq 2 ]] && grep -q -- "--can" "$tmp/err" || { cat "$tmp/err"; fail "autopilot without --can"; }
+sed 's/^  kd: 100 s /  kd: 100 deg /' "$root/config/autopilot/s175.yaml" >"$tmp/gains.yaml"
+kd_line=$(grep -n '^  kd:' "$tmp/gains.yaml" | cut -d: -f1)
+ap --can vcan0 --course 10 --gains "$tmp/gains.yaml"
+[[ $rc -eq 2 ]] && grep -q "^$tmp/gains.yaml:$kd_line: autopilot.kd: " "$tmp/err" || { cat "$tmp/err"; fail "autopilot gains error"; }
+ap --can vcan0 --course 10 --gains "$root/config/autopilot/s175.yaml"
+[[ $rc -eq 1 ]] && grep -q -- "--can vcan0: " "$tmp/err" || { cat "$tmp/err"; fail "autopilot on a kernel without CAN"; }
+
 echo "cli tests passed"

@@ -45,3 +45,6 @@ shipsim_test(tools_can_status_test tools/can_status_test.cc LIBS shipsim_tools_l
 # parse (the candump parser replays the log). Label and lock as the other VM tests (tests/io/tests.cmake).
 add_test(NAME vcan_kill COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_kill_vm_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(vcan_kill PROPERTIES LABELS "vcan;slow" TIMEOUT 900 RESOURCE_LOCK vcan_vm)
+# the reference autopilot (`shipsim autopilot`): schedule, report metrics, frames over a socketpair, and the node
+# closing the loop on the S-175 in beam seas with the shipped gains (the host twin of vcan_autopilot)
+shipsim_test(tools_autopilot_test tools/autopilot_test.cc LIBS shipsim_tools_lib)
