@@ -21,10 +21,14 @@ add_test(NAME vcan_can_recovery
 # spoofed source, malformed frames, bus-off error frames and a cangen flood under a running shipsim, one boot
 add_test(NAME vcan_can_faults
          COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_can_faults_vm_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(vcan_smoke vcan_shipsim_in_vm vcan_can_hil vcan_can_recovery vcan_can_faults PROPERTIES LABELS "vcan;slow" TIMEOUT 900
-                     RESOURCE_LOCK vcan_vm)
-# the HIL run is real time inside an emulated CPU: keep the host quiet meanwhile
-set_tests_properties(vcan_can_hil vcan_can_recovery vcan_can_faults PROPERTIES RUN_SERIAL TRUE)
+# the reference autopilot (`shipsim autopilot`) holding course and changing it 30 deg against shipsim on vcan0 in beam
+# seas, two processes in the VM; its report bounded, the recorded log replayed twice on the host, bit for bit
+add_test(NAME vcan_autopilot
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_autopilot_vm_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(vcan_smoke vcan_shipsim_in_vm vcan_can_hil vcan_can_recovery vcan_can_faults vcan_autopilot
+                     PROPERTIES LABELS "vcan;slow" TIMEOUT 900 RESOURCE_LOCK vcan_vm)
+# the HIL runs are real time inside an emulated CPU: keep the host quiet meanwhile
+set_tests_properties(vcan_can_hil vcan_can_recovery vcan_can_faults vcan_autopilot PROPERTIES RUN_SERIAL TRUE)
 # CAN faults at the node and loop level (docs/can.md "Faults"): a spoofed source, a babbling node, malformed frames,
 # bus-off; its own binary for the counting operator new (tests/rt_core/counting_allocator.h)
 shipsim_test(io_can_faults_test io/can_faults_test.cc LIBS shipsim_io)
