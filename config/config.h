@@ -96,7 +96,8 @@ struct AutopilotGains {
 };
 std::expected<AutopilotGains, Diagnostics> LoadAutopilotGainsFile(const std::string& path);
 
-// Validates a ship or a scenario file (told apart by their top-level key, `ship:` or `scenario:`). A scenario's
+// Validates a ship, a scenario or an autopilot gains file (told apart by their top-level key, `ship:`, `scenario:`
+// or `autopilot:`). A scenario's
 // ship file is validated too; its errors name the ship file. Empty result: the file is valid.
 Diagnostics CheckFile(const std::string& path);
 

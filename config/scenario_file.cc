@@ -511,7 +511,12 @@ Diagnostics CheckFile(const std::string& path) {
       auto r = LoadShipFile(path);
       return r ? Diagnostics{} : std::move(r.error());
     }
-    rep.Error(0, "", "neither a ship file (top-level 'ship:') nor a scenario file (top-level 'scenario:')");
+    if (HasTopKey(*root, "autopilot")) {  // the reference autopilot's gains (config/autopilot/)
+      auto r = LoadAutopilotGainsFile(path);
+      return r ? Diagnostics{} : std::move(r.error());
+    }
+    rep.Error(0, "", "neither a ship file (top-level 'ship:'), a scenario file (top-level 'scenario:') nor an "
+                     "autopilot gains file (top-level 'autopilot:')");
     return rep.Take();
   } catch (const std::exception& e) {
     return InternalError(path, e.what());

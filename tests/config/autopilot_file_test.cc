@@ -78,6 +78,9 @@ TEST_F(AutopilotFile, ErrorsNameFileLineAndKey) {
   t = Replace(kGains, "  source: \"a test\"\n", "");
   EXPECT_TRUE(IsSingleDiagnostic(Fail(t), path_, LineOf(t, "autopilot:"), "autopilot.source", "missing required key 'source'"));
   EXPECT_FALSE(Fail("kp: 2\n").empty());
+  t = Replace(kGains, "kp: 2.0", "kp: -1");
+  path_ = dir_.Write("gains.yaml", t);
+  EXPECT_TRUE(IsSingleDiagnostic(CheckFile(path_), path_, LineOf(t, "kp:"), "autopilot.kp", "must be > 0"));
   const auto missing = LoadAutopilotGainsFile(dir_.path() / "none.yaml");
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error().at(0).line, 0);
@@ -89,6 +92,7 @@ TEST(ShippedAutopilotGains, S175Loads) {
   EXPECT_GT(g->kp, 0);
   EXPECT_GT(g->max_rudder_rad, 0);
   EXPECT_FALSE(g->source.empty());
+  EXPECT_TRUE(CheckFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/autopilot/s175.yaml").empty());  // check-config
 }
 
 }  // namespace
