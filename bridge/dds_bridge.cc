@@ -53,8 +53,8 @@ struct DdsBridge::Impl {
   CanSummary can_latest;
 
   // counters: written by the publisher thread only, read by counters()
-  std::atomic<uint64_t> n_state{0}, n_status{0}, n_wave{0}, n_accepted{0}, n_rejected{0}, n_inbox_full{0},
-      n_write_errors{0};
+  std::atomic<uint64_t> n_state{0}, n_status{0}, n_wave{0}, n_accepted{0}, n_rejected{0}, n_ignored{0},
+      n_inbox_full{0}, n_write_errors{0};
 
   // publisher-thread state
   TickRecord rec;
@@ -298,6 +298,7 @@ void DdsBridge::Impl::PublishStatus() {
   s.can_source_rejected._release = false;
   s.dds_commands_accepted = n_accepted.load(std::memory_order_relaxed);
   s.dds_commands_rejected = n_rejected.load(std::memory_order_relaxed);
+  s.dds_commands_ignored = n_ignored.load(std::memory_order_relaxed);
   s.rudder_watchdog_trips = tel.watchdog_trips, s.rudder_orders_overridden = tel.rudder_orders_overridden;
   s.worker_rejected_nonfinite = tel.worker_rejected_nonfinite;
   s.worker_rejected_implausible = tel.worker_rejected_implausible;
@@ -368,6 +369,10 @@ void DdsBridge::Impl::TakeCommands() {
       f.wave_direction_rad = c->wave_direction_rad, f.rudder_rad = c->rudder_rad, f.rps = c->rps;
       f.wave_spectrum = c->wave_spectrum, f.wave_gamma = c->wave_gamma, f.wave_spreading_s = c->wave_spreading_s;
       f.wave_components = c->wave_components, f.wave_directions = c->wave_directions, f.wave_seed = c->wave_seed;
+      if (ForAnotherShip(f, limits)) {  // another simulator's command on the shared topic
+        n_ignored.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
       auto cmd = ValidateInstructorCommand(f, limits);
       if (!cmd) {
         Reject(cmd.error());
@@ -422,6 +427,7 @@ DdsCounters DdsBridge::counters() {
   c.wavefield_published = m.n_wave.load(std::memory_order_relaxed);
   c.commands_accepted = m.n_accepted.load(std::memory_order_relaxed);
   c.commands_rejected = m.n_rejected.load(std::memory_order_relaxed);
+  c.commands_ignored = m.n_ignored.load(std::memory_order_relaxed);
   c.inbox_full = m.n_inbox_full.load(std::memory_order_relaxed);
   c.write_errors = m.n_write_errors.load(std::memory_order_relaxed);
   return c;

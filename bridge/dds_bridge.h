@@ -61,6 +61,7 @@ struct CanSummary {
 struct DdsCounters {
   uint64_t state_published = 0, status_published = 0, wavefield_published = 0;
   uint64_t commands_accepted = 0, commands_rejected = 0, inbox_full = 0, write_errors = 0;
+  uint64_t commands_ignored = 0;  // addressed to another ship (the command topic is shared): not rejections
 };
 
 class DdsBridge {

@@ -133,6 +133,7 @@ json ToJson(const shipsim_msgs_msg_dds__SimStatus_& s) {
               {"can_source_rejected", can_sources},
               {"dds_commands_accepted", s.dds_commands_accepted},
               {"dds_commands_rejected", s.dds_commands_rejected},
+              {"dds_commands_ignored", s.dds_commands_ignored},
               {"rudder_watchdog_trips", s.rudder_watchdog_trips},
               {"rudder_orders_overridden", s.rudder_orders_overridden},
               {"worker_rejected_nonfinite", s.worker_rejected_nonfinite},

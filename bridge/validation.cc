@@ -27,7 +27,12 @@ const char* ActionName(int64_t action) {
   return action >= 0 && action < 6 ? kNames[action] : "action?";
 }
 
+bool ForAnotherShip(const InstructorFields& f, const CommandLimitsDds& lim) {
+  return !f.ship_id.empty() && f.ship_id != lim.ship_id;
+}
+
 std::expected<Command, std::string> ValidateInstructorCommand(const InstructorFields& f, const CommandLimitsDds& lim) {
+  if (f.ship_id.empty()) return std::unexpected(Fmt("ship_id is empty (this simulator is '%s')", lim.ship_id.c_str()));
   if (f.ship_id != lim.ship_id)
     return std::unexpected(Fmt("ship_id '%s' is not this simulator's '%s'", f.ship_id.c_str(), lim.ship_id.c_str()));
   if (f.action < 0 || f.action > 5)

@@ -40,6 +40,12 @@ inline constexpr double kMinGamma = 1, kMaxGamma = 20, kMaxSpreading = 1000;  //
 
 const char* ActionName(int64_t action);  // "PAUSE" ... "SET_TELEGRAPH", "action?" out of range
 
+// True when the command names another ship (a non-empty ship_id that is not lim.ship_id). The instructor command
+// topic is shared by every simulator of an exercise, so such a command is meant for another simulator: the bridge
+// counts it as ignored ("not for this ship"), not as a rejection, and does not validate it further. An empty
+// ship_id names no ship and is rejected by ValidateInstructorCommand.
+bool ForAnotherShip(const InstructorFields& f, const CommandLimitsDds& lim);
+
 // The Command for the loop (source kDds), or the reason for the rejection (e.g. "SET_WAVES: period 0.5 s below
 // 1 s"). SET_WAVES directions are normalised to [0, 2 pi). An irregular SET_WAVES is checked field by field
 // (spectrum 0..2, gamma in [1, 20] for JONSWAP, spreading in [0, 1000], components and directions within

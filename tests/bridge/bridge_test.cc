@@ -447,8 +447,8 @@ TEST(DdsBridge, MalformedCommandsAreRejectedWithReason) {
   std::vector<Case> cases;
   {
     InstructorRequest r = req(A::kPause);
-    r.ship_id = "ship2";
-    cases.push_back({r, "ship_id 'ship2' is not this simulator's 'ship1'"});
+    r.ship_id = "";  // names no ship: malformed (another ship's id is ignored instead: CommandsForAnotherShip...)
+    cases.push_back({r, "ship_id is empty (this simulator is 'ship1')"});
   }
   {
     InstructorRequest r = req(A::kSetRudder);
@@ -510,6 +510,71 @@ TEST(DdsBridge, MalformedCommandsAreRejectedWithReason) {
   EXPECT_FALSE(rig.inbox.Pop(&c)) << "a rejected command reached the loop";
   EXPECT_EQ(rig.bridge->counters().commands_rejected, sent);
   EXPECT_EQ(rig.bridge->counters().commands_accepted, 0u);
+  EXPECT_EQ(rig.bridge->counters().commands_ignored, 0u);
+  EXPECT_EQ((*st)["dds_commands_ignored"], 0u);
+}
+
+// The command topic is shared by every simulator of an exercise: a command for another ship, even a malformed one,
+// is counted as ignored ("not for this ship"), is not validated, is not a rejection and changes nothing; this
+// ship's own commands around it are taken as usual.
+TEST(DdsBridge, CommandsForAnotherShipAreIgnoredNotRejected) {
+  const DdsConfig cfg = Cfg(22);
+  Rig rig(cfg);
+  ASSERT_TRUE(rig.bridge);
+  rig.state.Write(Record(100, 0.01));
+  rig.bridge->Start();
+  auto client = Client(cfg, {Topic::kSimStatus});
+  ASSERT_TRUE(client);
+  ASSERT_TRUE(client->WaitForSimulator(5000));
+  using A = InstructorRequest::Action;
+  InstructorRequest other;
+  other.ship_id = "ship2";
+  other.action = A::kPause;
+  ASSERT_TRUE(client->Send(other));
+  other.action = A::kSetRudder;
+  other.rudder_rad = 3.0;  // beyond this ship's limit too: still ignored, not rejected
+  ASSERT_TRUE(client->Send(other));
+  other.ship_id = "SHIP1";  // ids are compared exactly
+  other.action = A::kReset;
+  ASSERT_TRUE(client->Send(other));
+  InstructorRequest mine;  // ship1
+  mine.action = A::kResume;
+  ASSERT_TRUE(client->Send(mine));
+  mine.action = A::kSetTelegraph;
+  mine.rps = 9;  // beyond max_rps: rejected
+  ASSERT_TRUE(client->Send(mine));
+
+  auto st = PollFor(*client, Topic::kSimStatus, 5, [](const json& j) {
+    return j["dds_commands_ignored"] == 3u && j["dds_commands_accepted"] == 1u && j["dds_commands_rejected"] == 1u;
+  });
+  ASSERT_TRUE(st) << "no SimStatus with 3 ignored, 1 accepted, 1 rejected";
+  ASSERT_EQ((*st)["recent_rejections"].size(), 1u);
+  EXPECT_NE((*st)["recent_rejections"][0]["reason"].get<std::string>().find("SET_TELEGRAPH"), std::string::npos);
+  TimedCommand c;
+  ASSERT_TRUE(rig.inbox.Pop(&c));
+  EXPECT_EQ(c.command.kind, CommandKind::kResume);
+  EXPECT_FALSE(rig.inbox.Pop(&c)) << "another ship's command reached the loop";
+  const DdsCounters k = rig.bridge->counters();
+  EXPECT_EQ(k.commands_ignored, 3u);
+  EXPECT_EQ(k.commands_accepted, 1u);
+  EXPECT_EQ(k.commands_rejected, 1u);
+}
+
+TEST(DdsBridge, ForAnotherShipOnlyForAnotherNonEmptyId) {
+  CommandLimitsDds lim;
+  lim.ship_id = "own1";
+  InstructorFields f;
+  f.ship_id = "own2";
+  EXPECT_TRUE(ForAnotherShip(f, lim));
+  f.ship_id = "own1";
+  EXPECT_FALSE(ForAnotherShip(f, lim));
+  f.ship_id = "";
+  EXPECT_FALSE(ForAnotherShip(f, lim));  // names no ship: the validator rejects it
+  auto r = ValidateInstructorCommand(f, lim);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error(), "ship_id is empty (this simulator is 'own1')");
+  f.ship_id = "own10";
+  EXPECT_TRUE(ForAnotherShip(f, lim));
 }
 
 TEST(DdsBridge, FullInboxIsARejection) {

@@ -91,16 +91,18 @@ tmp = sys.argv[1]
 tel = json.load(open(f"{tmp}/tel.json"))
 d = tel["dds"]
 # accepted: the page's two sea states (regular, JONSWAP), its pause, resume, rudder order and reset; rejected: its
-# 40 m waves and the telegraph order for ship2 (see below). The unparsable rudder order, the reload and the closing
-# sent nothing.
-assert d["commands_accepted"] == 6 and d["commands_rejected"] == 2, d
+# 40 m waves; ignored: the telegraph order for ship2 (see below). The unparsable rudder order, the reload and the
+# closing sent nothing.
+assert d["commands_accepted"] == 6 and d["commands_rejected"] == 1 and d["commands_ignored"] == 1, d
 assert tel["stopped_by_signal"] is True and tel["ticks"] > 10000, tel["ticks"]  # ran until stopped
 print("simulator: DDS commands accepted", d["commands_accepted"], "rejected", d["commands_rejected"],
+      "ignored (for ship2)", d["commands_ignored"],
       "ticks", tel["ticks"], "overruns", tel["overruns"], "(reported, not judged)")
 tel2 = json.load(open(f"{tmp}/tel2.json"))
 # ship2 took its telegraph order only. The commands are on one topic for every ship: each bridge sees those sent
-# to the other ship and counts them as rejected ("ship_id 'ship1' is not this simulator's 'ship2'"), changing nothing
-assert tel2["dds"]["commands_accepted"] == 1 and tel2["dds"]["commands_rejected"] == 7, tel2["dds"]
+# to the other ship and counts them as ignored (not for this ship), not as rejected, changing nothing
+assert tel2["dds"]["commands_accepted"] == 1 and tel2["dds"]["commands_rejected"] == 0, tel2["dds"]
+assert tel2["dds"]["commands_ignored"] == 7, tel2["dds"]
 assert tel2["final_state"]["rudder_order_deg"] == 0 and tel2["final_state"]["rps_order"] == 1.0, tel2["final_state"]
 assert tel2["stopped_by_signal"] is True and tel2["ticks"] > 1000, tel2["ticks"]
 PY

@@ -65,6 +65,7 @@ nlohmann::json DdsCountersJson(const bridge::DdsCounters& c) {
           {"wavefield_published", c.wavefield_published},
           {"commands_accepted", c.commands_accepted},
           {"commands_rejected", c.commands_rejected},
+          {"commands_ignored", c.commands_ignored},
           {"inbox_full", c.inbox_full},
           {"write_errors", c.write_errors}};
 }
