@@ -12,6 +12,7 @@ add_library(shipsim_rt_core
   heading_pid.cc
   rudder_program.cc
   sea_state.cc
+  traffic.cc
   seakeeping/reduced_order.cc
   ship_model.cc
   step.cc

@@ -1,4 +1,6 @@
 shipsim_test(rt_core_det_math_test rt_core/det_math_test.cc LIBS shipsim_rt_core)
+# range, bearing, CPA/TCPA of other ships (the console's traffic list), against hand-computed cases
+shipsim_test(rt_core_traffic_test rt_core/traffic_test.cc LIBS shipsim_rt_core)
 shipsim_test(rt_core_forces_test rt_core/forces_test.cc LIBS shipsim_rt_core shipsim_config)
 shipsim_test(rt_core_step_test rt_core/step_test.cc LIBS shipsim_rt_core shipsim_config)
 shipsim_test(rt_core_no_alloc_test rt_core/no_alloc_test.cc LIBS shipsim_rt_core shipsim_config)
