@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -21,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "rt_core/traffic.h"
 #include "tools/common/dds_common.h"
 #include "tools/common/raw_terminal.h"
 #include "tools/common/stop_signal.h"
@@ -72,8 +74,15 @@ std::string LatLon(double deg, char pos, char neg, int deg_width) {
   return fmt::format("{:0{}.0f}°{:06.3f}'{}", d, deg_width, (a - d) * 60, h);
 }
 
+// Another ship of the exercise, as heard on the same topics.
+struct Other {
+  std::optional<nlohmann::json> state, info;
+  Clock::time_point state_at{};
+};
+
 struct View {
   std::optional<nlohmann::json> state, info, status;
+  std::map<std::string, Other> others;  // by ship id
   Clock::time_point state_at{}, status_at{};
   std::string message;
   bool matched = false;
@@ -81,6 +90,57 @@ struct View {
   double sent_rudder_rad = 0, sent_rps = 0;
   Clock::time_point sent_rudder_at{}, sent_rps_at{};
 };
+
+TrackPoint TrackOf(const nlohmann::json& s) {
+  const std::optional<nlohmann::json> j = s;
+  return {{Num(j, "lat_deg"), Num(j, "lon_deg")}, Num(j, "cog_rad"), Num(j, "sog_mps")};
+}
+
+std::string Tcpa(double t_s) {
+  if (!std::isfinite(t_s)) return "?";
+  const double a = std::fabs(t_s);
+  const long m = static_cast<long>(a / 60);
+  return fmt::format("{}{:02d}:{:04.1f}", t_s < 0 ? "-" : "", m, a - 60.0 * static_cast<double>(m));
+}
+
+// The traffic list: every other ship heard, nearest first, with range, true bearing and CPA/TCPA from the two
+// ships' latest ShipState (rt_core/traffic.h); `max_lines` of them at most.
+void TrafficLines(const View& v, size_t max_lines, std::vector<std::string>* out) {
+  std::vector<std::pair<double, std::string>> rows;
+  const auto now = Clock::now();
+  size_t heard = 0;
+  for (const auto& [id, o] : v.others) {
+    if (!o.state) continue;
+    ++heard;
+    const std::string full = Str(o.info, "name");  // e.g. "S-175 container ship, condition A (...)": to the comma
+    const std::string name = o.info ? fmt::format("{} ({:.0f} m)", full.substr(0, full.find(',')), Num(o.info, "lpp_m"))
+                                    : std::string("(no ShipInfo yet)");
+    const std::string where = fmt::format("(t {:.2f} s, {:.6f} {:.6f})", Num(o.state, "sim_time_s"),
+                                          Num(o.state, "lat_deg"), Num(o.state, "lon_deg"));
+    const double age = std::chrono::duration<double>(now - o.state_at).count();
+    const std::string stale = age > 2 ? fmt::format("   (no ShipState for {:.1f} s)", age) : std::string();
+    if (!v.state) {
+      rows.push_back({kNaN, fmt::format("           {:<10} {}  {}{}", id, name, where, stale)});
+      continue;
+    }
+    const RelativeMotion m = RelativeMotionOf(TrackOf(*v.state), TrackOf(*o.state));
+    const bool steady = m.tcpa_s == 0 && m.cpa_m == m.range_m;
+    rows.push_back({m.range_m,
+                    fmt::format("           {:<10} {}  range {:.0f} m {:.2f} nm  brg {:05.1f}°  CPA {:.0f} m {:.2f} nm"
+                                "  TCPA {}{}  {}{}",
+                                id, name, m.range_m, m.range_m / 1852, Wrap360(m.bearing_rad / kDeg), m.cpa_m,
+                                m.cpa_m / 1852, steady ? "- (steady range)" : Tcpa(m.tcpa_s),
+                                m.tcpa_s < 0 ? " (opening)" : "", where, stale)});
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+    return std::isfinite(a.first) && (!std::isfinite(b.first) || a.first < b.first);
+  });
+  out->push_back(heard == 0 ? std::string("traffic    none heard")
+                            : fmt::format("traffic    {} other ship{}{}", heard, heard == 1 ? "" : "s",
+                                          v.state ? "" : " (own ShipState not yet heard: no ranges)"));
+  for (size_t i = 0; i < rows.size() && i < max_lines; ++i) out->push_back(rows[i].second);
+  if (rows.size() > max_lines) out->push_back(fmt::format("           ... {} more", rows.size() - max_lines));
+}
 
 std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool keys) {
   std::vector<std::string> out;
@@ -140,8 +200,10 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
     out.push_back(fmt::format("worker     rejected: non-finite {}  implausible {}  threw {}   stalls {}",
                               Count(st, "worker_rejected_nonfinite"), Count(st, "worker_rejected_implausible"),
                               Count(st, "worker_exceptions"), Count(st, "worker_stalls")));
-    out.push_back(fmt::format("commands   DDS accepted {} rejected {}   CAN rx {} tx {} accepted {} rejected {}",
+    out.push_back(fmt::format("commands   DDS accepted {} rejected {} ignored {} (for other ships)   "
+                              "CAN rx {} tx {} accepted {} rejected {}",
                               Count(st, "dds_commands_accepted"), Count(st, "dds_commands_rejected"),
+                              Count(st, "dds_commands_ignored"),
                               Count(st, "can_rx_frames"), Count(st, "can_tx_frames"),
                               Count(st, "can_commands_accepted"), Count(st, "can_rejected")));
     // the CAN faults (docs/can.md "Faults"): spoofed sources over all command PGNs, error frames, losses, floods
@@ -167,6 +229,7 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
       }
     }
   }
+  TrafficLines(v, keys ? 8 : v.others.size(), &out);
   if (keys) {
     out.push_back("");
     out.push_back("keys       p pause/resume  r reset  a/d rudder -/+5°  w/s telegraph +/-10 rpm  q quit");
@@ -260,7 +323,13 @@ int ConsoleMain(const ConsoleOptions& opt) {
     const auto now = Clock::now();
     if (opt.duration_s > 0 && std::chrono::duration<double>(now - start).count() >= opt.duration_s) break;
     for (auto& s : c.Poll(50)) {
-      if (s.data.value("ship_id", std::string()) != opt.ship_id) continue;
+      const std::string id = s.data.value("ship_id", std::string());
+      if (id != opt.ship_id) {  // another ship of the exercise: the traffic list
+        Other& o = v.others[id];
+        if (s.topic == bridge::Topic::kShipState) o.state = std::move(s.data), o.state_at = Clock::now();
+        if (s.topic == bridge::Topic::kShipInfo) o.info = std::move(s.data);
+        continue;
+      }
       switch (s.topic) {
         case bridge::Topic::kShipState: v.state = std::move(s.data), v.state_at = Clock::now(); break;
         case bridge::Topic::kShipInfo: v.info = std::move(s.data); break;
@@ -298,8 +367,8 @@ int ConsoleMain(const ConsoleOptions& opt) {
 CommandHandler AddConsoleCommand(CLI::App* parent) {
   auto [c, opt] = NewCommand<ConsoleOptions>(parent,
       "console", "A live conning display on DDS (heading, ROT, speed, rudder, engine, position, wave drift, roll, "
-                 "loop timing, rejections) with keyboard instructor commands; without a terminal, one text "
-                 "snapshot per second");
+                 "loop timing, rejections, and the traffic: every other ship heard, with range, bearing and "
+                 "CPA/TCPA) with keyboard instructor commands; without a terminal, one text snapshot per second");
   c->add_option("--ship-id", opt->ship_id, "the ship to show")->capture_default_str();
   c->add_option("--duration", opt->duration_s, "exit after S seconds (default: until q)")
       ->check(CLI::PositiveNumber);
