@@ -19,6 +19,11 @@ set_tests_properties(tools_dds_restart PROPERTIES LABELS dds SKIP_RETURN_CODE 77
 # SIGTERM and SIGKILL mid-run: complete outputs after SIGTERM; after SIGKILL the trace's complete rows parse
 add_test(NAME tools_run_kill COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_kill_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_run_kill PROPERTIES LABELS threads TIMEOUT 180)
+# two own ships in one exercise (issue #16 section 3): `shipsim run` own1 and own2 in two network namespaces joined
+# by a veth pair on config/dds/exercise.xml; each console's traffic list, positions across the link, an order for
+# own1 ignored (not rejected) by own2
+add_test(NAME tools_exercise_netns COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/exercise_netns_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_exercise_netns PROPERTIES LABELS "dds;netns" SKIP_RETURN_CODE 77 TIMEOUT 180)
 # `shipsim panel mesh`, its VTK and PNG output
 shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS shipsim_tools_lib)
 # plots (tools/output/plot): the same panels as SVG and PNG
