@@ -19,6 +19,9 @@ target_compile_definitions(bench_loop PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOUR
 # tick cost"). Not a test.
 add_executable(dds_latency_probe dds_latency_probe.cc)
 target_link_libraries(dds_latency_probe PRIVATE shipsim_bridge)
+# The simulated peers and the measuring console of bench/dds_fleet.sh (docs/dds.md, "A 20-ship exercise")
+add_executable(dds_fleet_probe dds_fleet_probe.cc)
+target_link_libraries(dds_fleet_probe PRIVATE shipsim_bridge)
 
 # The Rankine panel solver: assembly, LU, one time step against the LU and memory-streaming floors
 # measured in the same run (docs/seakeeping.md, "Benchmark"). Not a test.
