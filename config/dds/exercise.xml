@@ -7,7 +7,8 @@
        to ...") instead of choosing an interface itself, possibly on the wrong network.
      - Multicast: SPDP discovery on 239.255.0.1 finds every participant on the segment with no peer list, and
        ShipState goes out once per sample to all the consoles and stations that read it, instead of once per
-       reader (AllowMulticast true). Where multicast is not available use exercise_unicast.xml.
+       reader (AllowMulticast true). Where multicast is not available: a copy with
+       AllowMulticast false, multicast="false" and a Peers list of the machines (docs/dds.md).
      - ParticipantIndex auto: fixed, predictable ports (7400 + 250 domain + 10/11 + 2 index) that a firewall can
        open; MaxAutoParticipantIndex bounds the participants on one machine (a simulator, its console and a few
        tools each take one), SHIPSIM_DDS_MAX_PARTICIPANTS, default 9.
