@@ -25,6 +25,7 @@ class CommandInbox {
 
   // consumer side (the loop)
   bool Pop(TimedCommand* c) noexcept { return queue_.Pop(c); }
+  const TimedCommand* Front() noexcept { return queue_.Front(); }  // the next Pop's command, without taking it
   double watermark() const noexcept { return watermark_.load(std::memory_order_acquire); }
 
  private:

@@ -75,18 +75,25 @@ void Loop::TakeCommands() noexcept {
       while (in->watermark() < now && !(stop_ && stop_->load(std::memory_order_relaxed))) std::this_thread::yield();
     }
     TimedCommand c;
-    while (in->Pop(&c)) {
+    while (const TimedCommand* next = in->Front()) {
+      // a command not yet due stays in its inbox while the slots for commands ahead of time are taken: a feed far
+      // ahead (a replayed hour of helm orders) is held back there instead of overflowing the pending buffer
+      if (next->t_s > now && n_pending_ >= kPendingAheadMax) break;
+      in->Pop(&c);
       if (n_pending_ == kPendingCapacity) {
         ++commands_dropped_;
         continue;
       }
-      // insert after every pending command with t <= c.t: stable in time, then in arrival order
+      // insert after every pending command with an earlier time, or the same time from this or an earlier inbox:
+      // in time order, then in the inboxes' attach order (whenever each was taken), then in arrival order
+      const auto inbox = static_cast<uint8_t>(i);
       size_t k = n_pending_;
-      while (k > 0 && pending_cmds_[k - 1].timed.t_s > c.t_s) {
+      while (k > 0 && (pending_cmds_[k - 1].timed.t_s > c.t_s ||
+                       (pending_cmds_[k - 1].timed.t_s == c.t_s && pending_cmds_[k - 1].inbox > inbox))) {
         pending_cmds_[k] = pending_cmds_[k - 1];
         --k;
       }
-      pending_cmds_[k] = {c, inbox_watched_[i]};
+      pending_cmds_[k] = {c, inbox_watched_[i], inbox};
       ++n_pending_;
     }
   }

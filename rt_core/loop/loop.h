@@ -33,6 +33,10 @@ namespace shipsim {
 inline constexpr size_t kTraceCapacity = 1 << 16;
 inline constexpr size_t kMaxInboxes = 4;
 inline constexpr size_t kPendingCapacity = 512;
+// Commands taken ahead of their time occupy at most this many pending slots; the rest of a feed ahead of time (a
+// long CAN replay, a script) waits in its own inbox, which holds its producer back, so that nothing is dropped and
+// the other half of the slots stays free for commands due now.
+inline constexpr size_t kPendingAheadMax = kPendingCapacity / 2;
 using TraceQueue = SpscQueue<TickRecord, kTraceCapacity>;
 // A request unanswered this long (simulated time) after its due tick k + L is a stall (real-time mode).
 inline constexpr double kWorkerStallS = 1.0;
@@ -130,6 +134,7 @@ class Loop {
   struct PendingCommand {
     TimedCommand timed;
     bool watched = false;  // from an inbox that feeds the watchdog
+    uint8_t inbox = 0;     // which inbox: commands of the same time are applied in the inboxes' attach order
   };
   std::array<bool, kMaxInboxes> inbox_watched_{};
   bool has_watched_inbox_ = false;     // the watchdog runs only over watched inboxes

@@ -69,6 +69,15 @@ class SpscQueue {
     tail_.store(tail + 1, std::memory_order_release);
     return true;
   }
+  // Consumer: the oldest element without taking it (valid until the next Pop), or null when empty.
+  const T* Front() {
+    const size_t tail = tail_.load(std::memory_order_relaxed);
+    if (tail == head_cache_) {
+      head_cache_ = head_.load(std::memory_order_acquire);
+      if (tail == head_cache_) return nullptr;
+    }
+    return &slots_[tail & (N - 1)];
+  }
   size_t SizeApprox() const {
     return head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_acquire);
   }

@@ -261,6 +261,49 @@ GTEST_TEST(LoopInputTest, DeterministicModeWaitsForTheFeedWatermark) {
   EXPECT_NE(fast.back(), 0.0);
 }
 
+// A feed far ahead of time and longer than the pending buffer (a replayed hour of helm orders: thousands of
+// commands, pushed as fast as the inbox takes them) loses nothing: what does not fit waits in its inbox, every
+// command is applied at its own tick, and a command due at the same time from an earlier inbox (the script's)
+// still gets in and is applied first. Before, the loop took everything it could pop and dropped what overflowed
+// the pending buffer (how many depended on how far ahead the feeder ran).
+GTEST_TEST(LoopInputTest, ALongFeedAheadOfTimeLosesNothing) {
+  Fixture f;
+  constexpr int kTicks = 20000, kOrders = 4 * static_cast<int>(kPendingCapacity) + 100;  // one every 4 ticks
+  Loop loop(f.model, f.Config(LoopMode::kDeterministic, kTicks), f.initial, f.input, {});
+  CommandInbox feed;
+  ASSERT_TRUE(loop.AttachInbox(&feed));
+  feed.SetWatermark(-1);
+  std::vector<TimedCommand> orders;
+  for (int i = 0; i < kOrders; ++i) {  // t = 0.04 i + 0.008: due at tick 4 i + 1 (not late), the order i * 1e-4 rad
+    orders.push_back({0.04 * i + 0.008, {CommandKind::kRudderOrder, CommandSource::kCan, i * 1e-4, {}}});
+  }
+  // the script (the loop's own inbox, attached first) orders 0.25 rad at the time of order 1000: applied before it
+  ASSERT_TRUE(loop.inbox().Push(TimedCommand{orders[1000].t_s, {CommandKind::kRudderOrder, CommandSource::kScript, 0.25, {}}}));
+  // the feeder (tools/session/command_feeder.h) between ticks, as fast as it goes: the inbox kept full
+  size_t next = 0;
+  auto feed_all = [&] {
+    while (next < orders.size() && feed.Push(orders[next])) ++next;
+    if (next == orders.size()) feed.Close();
+    else feed.SetWatermark(std::nextafter(orders[next].t_s, -1.0));
+  };
+  int wrong = 0;
+  for (int k = 0; k < kTicks; ++k) {
+    feed_all();
+    loop.Tick(0);
+    loop.outbox().Update();
+    // the k-th tick (from 0) starts at k dt and applies the orders with 0.04 i + 0.008 <= 0.01 k: i <= (k - 1) / 4
+    const int due = k >= 1 ? std::min((k - 1) / 4, kOrders - 1) : -1;
+    const double want = due < 0 ? 0.0 : due * 1e-4;
+    if (loop.outbox().front().rudder_order_rad != want) ++wrong;
+  }
+  EXPECT_EQ(wrong, 0);
+  const LoopTelemetry t = loop.Telemetry();
+  EXPECT_EQ(t.commands_dropped, 0u);
+  EXPECT_EQ(t.commands_late, 0u);
+  EXPECT_EQ(t.commands_applied, static_cast<uint64_t>(kOrders) + 1);
+  EXPECT_EQ(t.script_events_applied, 1u);
+}
+
 GTEST_TEST(LatencyHistogramTest, QuantilesWithinBucketResolution) {
   LatencyHistogram h;
   for (int i = 1; i <= 10000; ++i) h.Record(i * 1000);  // 1 us .. 10 ms uniformly
