@@ -53,3 +53,11 @@ set_tests_properties(vcan_kill PROPERTIES LABELS "vcan;slow" TIMEOUT 900 RESOURC
 # the reference autopilot (`shipsim autopilot`): schedule, report metrics, frames over a socketpair, and the node
 # closing the loop on the S-175 in beam seas with the shipped gains (the host twin of vcan_autopilot)
 shipsim_test(tools_autopilot_test tools/autopilot_test.cc LIBS shipsim_tools_lib)
+# one scenario file runs the whole simulator: its can:, dds:, initial.waves sections reach `shipsim run`, each flag
+# overrides its section (issue #16 §1); DDS in its own network namespace
+add_test(NAME tools_run_sections COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_sections_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_run_sections PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 180)
+# the soak (issue #16 §6): an hour simulated at 100 Hz, deterministic, CAN replay, DDS and waves, twice: memory,
+# lost frames, the same trace hash (about 75 s here)
+add_test(NAME tools_soak COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/soak_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_soak PROPERTIES LABELS "slow;dds" SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -51,6 +51,8 @@ void DdsAttachment::AddTelemetry(nlohmann::json* j) {
     d["enabled"] = true;
     d["domain_id"] = cfg_.domain_id;
     d["ship_id"] = cfg_.ship_id;
+    d["config_file"] = cfg_.config_file;  // the settings in force: the scenario's dds: section under the flags
+    d["state_rate_hz"] = cfg_.state_rate_hz;
     (*j)["dds"] = d;
   } else if (cfg_.enabled) {
     (*j)["dds"] = {{"enabled", false}, {"error", error_}};
