@@ -12,6 +12,7 @@ set -euo pipefail
 usage() {
   cat <<'EOF'
 Usage: bench/loop_latency.sh [--duration S | --quick] [--priority N] [--cpu N] [--rates "100 1000"] [--out DIR]
+                             [--scenario FILE] [--tag NAME] [--shipsim-args "ARGS"]
 
   --duration S   seconds per rate, whole number (default 60; two rates -> about 2 min in all)
   --quick        10 s per rate (smoke run)
@@ -19,6 +20,10 @@ Usage: bench/loop_latency.sh [--duration S | --quick] [--priority N] [--cpu N] [
   --cpu N        pin both measurement threads to CPU N (shipsim --cpu N, cyclictest -a N); default: neither pinned
   --rates LIST   loop rates in Hz (default "100 1000"); each must divide 1,000,000 us into a whole interval
   --out DIR      where results go (default bench/results)
+  --scenario F   the scenario shipsim runs (default config/scenarios/s175_turning_35_calm.yaml)
+  --tag NAME     results are named NAME_<date>_<time>.json/.md (default loop_latency)
+  --shipsim-args "ARGS"  more arguments for `shipsim run` (e.g. "--no-dds"), split on spaces; recorded in the JSON
+  --rss          sample shipsim's VmRSS and VmHWM (/proc/PID/status) every 10 s; the series goes into the JSON
 
 Environment: SHIPSIM=path to the shipsim binary (default build/bin/shipsim; build it with
 `ninja -C build shipsim`; this script does not build).
@@ -34,6 +39,9 @@ cpu=""
 rates="100 1000"
 outdir=$ROOT/bench/results
 quick=0
+tag=loop_latency
+extra=""
+rss=0
 HIST_MAX_US=100000   # cyclictest histogram range: 100 ms of 1 us bins (a ~47 ms max has been seen on this VM)
 
 while (($#)); do
@@ -45,6 +53,10 @@ while (($#)); do
     --cpu) cpu=${2:?}; shift 2 ;;
     --rates) rates=${2:?}; shift 2 ;;
     --out) outdir=${2:?}; shift 2 ;;
+    --scenario) SCENARIO=$(realpath "${2:?}"); shift 2 ;;
+    --tag) tag=${2:?}; shift 2 ;;
+    --shipsim-args) extra=${2?}; shift 2 ;;
+    --rss) rss=1; shift ;;
     -h | --help) usage; exit 0 ;;
     *) echo "loop_latency.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -52,6 +64,8 @@ done
 [[ $duration =~ ^[1-9][0-9]*$ ]] || { echo "loop_latency.sh: --duration must be a whole number of seconds" >&2; exit 2; }
 [[ $prio =~ ^[0-9]+$ ]] && ((prio <= 99)) || { echo "loop_latency.sh: --priority must be 0..99" >&2; exit 2; }
 [[ -z $cpu || $cpu =~ ^[0-9]+$ ]] || { echo "loop_latency.sh: --cpu must be a CPU number" >&2; exit 2; }
+[[ $tag =~ ^[A-Za-z0-9_-]+$ ]] || { echo "loop_latency.sh: --tag must be letters, digits, _ or -" >&2; exit 2; }
+read -ra extra_args <<<"$extra"
 for r in $rates; do
   [[ $r =~ ^[1-9][0-9]*$ ]] && ((1000000 % r == 0)) || { echo "loop_latency.sh: bad rate '$r'" >&2; exit 2; }
 done
@@ -116,14 +130,26 @@ for rate in $rates; do
   echo "-- [$i/$nrates] $rate Hz (interval $iv us, $loops cycles): shipsim run + cyclictest side by side," \
        "expected $((duration + 2)) s, until about $(date -d "+$((duration + 2)) sec" +%H:%M:%S)"
   s0=$(steal)
+  cut -d' ' -f1-3 /proc/loadavg >"$d/load.txt"   # load average before and after: the other work on the machine
   t0=$(date +%s.%N)
   "$BIN" run "$SCENARIO" --rate "$rate" --duration "$duration" --telemetry "$d/ours.json" --no-status \
-    "${ours_sched[@]}" "${ours_pin[@]}" >"$d/ours.out" 2>"$d/ours.err" &
+    "${ours_sched[@]}" "${ours_pin[@]}" ${extra_args[@]+"${extra_args[@]}"} >"$d/ours.out" 2>"$d/ours.err" &
   spid=$!
   cyclictest -i "$iv" -l "$loops" -q -h "$HIST_MAX_US" --histfile="$d/ct.hist" \
     "${ct_sched[@]}" "${ct_pin[@]}" >"$d/ct.out" 2>"$d/ct.err" &
   cpid=$!
   pids=("$spid" "$cpid")
+  : >"$d/rss.txt"
+  if ((rss)); then
+    # seconds since start, VmRSS and VmHWM in kB, every 10 s while shipsim runs
+    ( while sleep 10; do
+        st=$(awk '/^VmRSS:/{r=$2} /^VmHWM:/{h=$2} END{if (r) print r, h}' "/proc/$spid/status" 2>/dev/null) || break
+        [[ -n $st ]] || break
+        echo "$(python3 -c "print(round($(date +%s.%N) - $t0, 1))") $st"
+      done >"$d/rss.txt" ) &
+    rpid=$!
+    pids+=("$rpid")
+  fi
   # What the kernel actually gave each thread (class FF = SCHED_FIFO, TS = normal), seen 2 s in.
   sleep 2
   {
@@ -133,9 +159,11 @@ for rate in $rates; do
   src=0 crc=0
   wait "$spid" || src=$?
   wait "$cpid" || crc=$?
+  if ((rss)); then kill "$rpid" 2>/dev/null || true; wait "$rpid" 2>/dev/null || true; fi
   pids=()
   t1=$(date +%s.%N)
   s1=$(steal)
+  cut -d' ' -f1-3 /proc/loadavg >>"$d/load.txt"
   echo "$src $crc $t0 $t1 $s0 $s1" >"$d/meta.txt"
   if ((src != 0)); then echo "!! shipsim exited $src:"; sed 's/^/   /' "$d/ours.err" >&2; exit 1; fi
   if ((crc != 0)); then echo "!! cyclictest exited $crc:"; sed 's/^/   /' "$d/ct.err" >&2; exit 1; fi
@@ -145,15 +173,15 @@ done
 mkdir -p "$outdir"
 suffix=""
 ((quick)) && suffix="_quick"
-json=$outdir/loop_latency_${stamp}${suffix}.json
-md=$outdir/loop_latency_${stamp}${suffix}.md
+json=$outdir/${tag}_${stamp}${suffix}.json
+md=$outdir/${tag}_${stamp}${suffix}.md
 echo "-- analysis (python3)"
 python3 - "$work" "$json" "$md" "$duration" "$prio" "$rt_mode" "$rt_note" "$pin_mode" "$HIST_MAX_US" "$SCENARIO" \
-  "$ROOT" $rates <<'PY'
+  "$ROOT" "$extra" $rates <<'PY'
 import json, math, os, platform, re, sys, datetime
 
-work, json_path, md_path, duration, prio, rt_mode, rt_note, pin_mode, hist_max, scenario, root = sys.argv[1:12]
-rates = [int(r) for r in sys.argv[12:]]
+work, json_path, md_path, duration, prio, rt_mode, rt_note, pin_mode, hist_max, scenario, root, extra = sys.argv[1:13]
+rates = [int(r) for r in sys.argv[13:]]
 duration, prio, hist_max = int(duration), int(prio), int(hist_max)
 hz = os.sysconf("SC_CLK_TCK")
 
@@ -233,11 +261,15 @@ for rate in rates:
             "latency_us_max": ct_max,
             "stderr": ct_err,
         },
+        "ratio_p50": ratio(ours["wake_latency_us_p50"], ct_p50),
         "ratio_p99": ratio(ours["wake_latency_us_p99"], ct_p99),
         "ratio_max": ratio(ours["wake_latency_us_max"], ct_max),
         "wall_s": round(float(t1) - float(t0), 2),
         "steal_s_all_cpus": round((int(s1) - int(s0)) / hz, 2),
         "threads_seen": threads,
+        "loadavg_before_after": open(os.path.join(d, "load.txt")).read().split("\n")[:2],
+        "rss_kb": [[float(a), int(b), int(c)] for a, b, c in
+                   (l.split() for l in open(os.path.join(d, "rss.txt")) if len(l.split()) == 3)],
     }
     rows.append(row)
 
@@ -245,6 +277,7 @@ result = {
     "benchmark": "bench/loop_latency.sh",
     "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
     "scenario": os.path.relpath(scenario, root),
+    "shipsim_extra_args": extra,
     "duration_s_per_rate": duration,
     "scheduling": rt_mode,
     "scheduling_note": rt_note,
@@ -274,21 +307,23 @@ def fmt(x):
     return f"{x:.1f}" if abs(x) < 1000 else f"{x:,.0f}"
 
 
-head = ("| rate | ours wake p99 [us] | ours wake max [us] | cyclictest p99 [us] | cyclictest max [us] "
+head = ("| rate | ours wake p50 [us] | cyclictest p50 [us] | ratio p50 | ours wake p99 [us] | ours wake max [us] | cyclictest p99 [us] | cyclictest max [us] "
         "| ratio p99 | ratio max | tick compute p50 [us] | tick compute p99 [us] | overruns |")
-sep = "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+sep = "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 lines = [head, sep]
 for r in rows:
     o, c = r["ours"], r["cyclictest"]
     rp = "n/a" if r["ratio_p99"] is None else f"{r['ratio_p99']:.2f}"
     rm = "n/a" if r["ratio_max"] is None else f"{r['ratio_max']:.2f}"
-    lines.append(f"| {r['rate_hz']} Hz | {fmt(o['wake_latency_us_p99'])} | {fmt(o['wake_latency_us_max'])} "
+    r50 = "n/a" if r["ratio_p50"] is None else f"{r['ratio_p50']:.2f}"
+    lines.append(f"| {r['rate_hz']} Hz | {fmt(o['wake_latency_us_p50'])} | {fmt(c['latency_us_p50'])} | {r50} "
+                 f"| {fmt(o['wake_latency_us_p99'])} | {fmt(o['wake_latency_us_max'])} "
                  f"| {fmt(c['latency_us_p99'])} | {fmt(c['latency_us_max'])} | {rp} | {rm} "
                  f"| {o['tick_compute_us_p50']:.2f} | {o['tick_compute_us_p99']:.2f} "
                  f"| {o['overruns']} / {o['ticks']} ticks |")
 notes = [
     "",
-    f"{result['date']}, {result['scenario']}, {duration} s per rate, {rt_mode}; {pin_mode}; "
+    f"{result['date']}, {result['scenario']}{' ' + extra if extra else ''}, {duration} s per rate, {rt_mode}; {pin_mode}; "
     f"kernel {result['machine']['kernel']}, {result['machine']['cpus']} CPUs.",
 ]
 if rt_note:
@@ -298,7 +333,12 @@ for r in rows:
     notes.append(f"{r['rate_hz']} Hz: p50 ours {fmt(o['wake_latency_us_p50'])} us / cyclictest {fmt(c['latency_us_p50'])} us; "
                  f"p99.9 ours {fmt(o['wake_latency_us_p999'])} us / cyclictest {fmt(c['latency_us_p999'])} us; "
                  f"cyclictest {c['cycles']} cycles, {c['histogram_overflows']} beyond {hist_max} us; "
-                 f"steal time during the phase {r['steal_s_all_cpus']} s (all CPUs).")
+                 f"steal time during the phase {r['steal_s_all_cpus']} s (all CPUs); load average before / after "
+                 f"{' / '.join(r['loadavg_before_after'])}.")
+    if r["rss_kb"]:
+        first, last = r["rss_kb"][0], r["rss_kb"][-1]
+        notes.append(f"{r['rate_hz']} Hz shipsim memory: VmRSS {first[1]} kB at {first[0]} s, {last[1]} kB at "
+                     f"{last[0]} s (max {max(x[1] for x in r['rss_kb'])} kB); VmHWM {last[2]} kB at the end.")
     for who, err in (("shipsim", o["stderr"]), ("cyclictest", c["stderr"])):
         if err:
             notes.append(f"{r['rate_hz']} Hz {who} stderr: `{' | '.join(err.splitlines())}`")
