@@ -396,6 +396,15 @@ void Loop::Tick(int64_t now_ns) noexcept {
   if (tick_ % 100 == 0) PublishTelemetry();
 }
 
+// Before the deadline (LoopConfig::prewake_ns): touch what the tick and its time stamp will touch, so that the
+// wake at the deadline finds the CPU awake and its caches holding the loop's data. Changes nothing.
+void Loop::WarmUp(Clock& clock) noexcept {
+  ShipState scratch = state_;
+  Step(model_, input_, dt_s_, &scratch);  // the model, the force code, the step's stack
+  volatile int64_t sink = clock.NowNs() + static_cast<int64_t>(scratch.u_mps);  // the clock's path (vDSO)
+  (void)sink;
+}
+
 void Loop::Run(Clock& clock, const std::atomic<bool>& stop) noexcept {
   stop_ = &stop;
   if (tick_ == 0) {  // the initial state opens the trace, as t = 0 opens a maneuver's time series
@@ -422,6 +431,10 @@ void Loop::Run(Clock& clock, const std::atomic<bool>& stop) noexcept {
     while (!stop.load(std::memory_order_relaxed) && (config_.max_ticks == 0 || tick_ < config_.max_ticks)) {
       if (paced) {
         deadline += wall_period;
+        if (config_.prewake_ns > 0 && config_.prewake_ns < wall_period) {
+          clock.SleepUntilNs(deadline - config_.prewake_ns);
+          WarmUp(clock);
+        }
         clock.SleepUntilNs(deadline);
       }
       const int64_t now = clock.NowNs();

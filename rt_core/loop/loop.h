@@ -107,6 +107,7 @@ class Loop {
   void Apply(const Command& c) noexcept;
   void Reset() noexcept;
   void PublishTelemetry() noexcept;
+  void WarmUp(Clock& clock) noexcept;
   void ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept;
   TickRecord Record() const noexcept;
   void SetSea(const WaveEnvironment& w, bool ramp) noexcept;

@@ -24,6 +24,10 @@ struct LoopConfig {
   // that never speaks trips it too.
   double rudder_watchdog_s = 0;
   WatchdogPolicy watchdog_policy = WatchdogPolicy::kHoldLast;
+  // Real-time mode: wake this long before each deadline, warm the tick's data and code (a step on a scratch copy
+  // of the state, a clock read), then sleep to the deadline itself; 0 = off. The wake latency is still measured
+  // after the sleep to the deadline (docs/realtime.md, "Why the loop woke later than cyclictest").
+  int64_t prewake_ns = 0;
 };
 
 }  // namespace shipsim

@@ -57,6 +57,43 @@ GTEST_TEST(LoopOverrunTest, MissedPeriodsAreSkippedAndCountedNeverBurst) {
   EXPECT_DOUBLE_EQ(loop.state().t_s, 1.0);
 }
 
+// The pre-wake (LoopConfig::prewake_ns): one more sleep per period, to deadline - prewake, then the sleep to the
+// deadline itself; the wake latency is measured after the second, the deadlines keep their phase, the warm-up
+// changes nothing of the state, and a pre-wake of a period or more is ignored.
+GTEST_TEST(LoopPrewakeTest, SleepsTwiceAPeriodAndChangesNothing) {
+  auto run = [](int64_t prewake_ns, uint64_t* sleeps, int64_t* now, LoopTelemetry* tel) -> ShipState {
+    Fixture f;
+    LoopConfig c = f.Config(LoopMode::kRealTime, 200);
+    c.prewake_ns = prewake_ns;
+    Loop loop(f.model, c, f.initial, f.input, {});
+    loop.inbox().Push(TimedCommand{0.5, {CommandKind::kRudderOrder, CommandSource::kScript, 0.3, {}}});
+    SimulatedClock clock;
+    EXPECT_TRUE(clock.ScheduleLateWake(prewake_ns > 0 && prewake_ns < 10'000'000 ? 21 : 10, 3'000'000));
+    std::atomic<bool> stop{false};
+    loop.Run(clock, stop);
+    *sleeps = clock.sleeps();
+    *now = clock.NowNs();
+    *tel = loop.Telemetry();
+    return loop.state();
+  };
+  uint64_t s0 = 0, s1 = 0, s2 = 0;
+  int64_t n0 = 0, n1 = 0, n2 = 0;
+  LoopTelemetry t0, t1, t2;
+  const ShipState a = run(0, &s0, &n0, &t0);
+  const ShipState b = run(200'000, &s1, &n1, &t1);          // 0.2 ms before each 10 ms deadline
+  const ShipState c = run(10'000'000, &s2, &n2, &t2);       // a whole period: ignored
+  EXPECT_EQ(s0, 200u);
+  EXPECT_EQ(s1, 400u);
+  EXPECT_EQ(s2, 200u);
+  EXPECT_EQ(n0, n1);  // the same deadlines: the pre-wake does not shift the phase
+  // the 11th deadline's wake is 3 ms late in all three (sleep 10 without, sleep 21 - the 11th deadline's - with)
+  EXPECT_EQ(t0.wake_latency_ns_max, 3'000'000);
+  EXPECT_EQ(t1.wake_latency_ns_max, 3'000'000);
+  EXPECT_EQ(t1.ticks, 200u);
+  EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
+  EXPECT_EQ(std::memcmp(&a, &c, sizeof a), 0);
+}
+
 GTEST_TEST(LoopOverrunTest, LateByLessThanAPeriodIsNoOverrun) {
   Fixture f;
   Loop loop(f.model, f.Config(LoopMode::kRealTime, 50), f.initial, f.input, {});

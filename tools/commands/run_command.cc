@@ -89,6 +89,12 @@ CommandHandler AddRunCommand(CLI::App* parent) {
       ->check(CLI::Range(1, 99));
   c->add_flag("--mlockall", run.mlock, "lock all memory (mlockall)");
   c->add_option("--cpu", run.cpu, "pin the loop thread to this CPU")->check(CLI::NonNegativeNumber);
+  run.prewake_us = 200;  // measured: docs/realtime.md, "Why the loop woke later than cyclictest"
+  c->add_option("--prewake-us", run.prewake_us,
+                "real time: wake this many us before each deadline, warm the tick's data and code, then sleep to the "
+                "deadline (0: off; ignored when not shorter than a period)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   c->add_option("--can", run.can_interface,
                 "SocketCAN interface (vcan0, can0): take rudder/telegraph orders, send sensor PGNs (NMEA 2000)");
   c->add_option("--can-log", run.can_log_file,

@@ -113,6 +113,7 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   LoopConfig lc = sc.loop;  // the scenario's, with the command line's overrides
   lc.mode = opt.deterministic ? LoopMode::kDeterministic : LoopMode::kRealTime;
   lc.speed = opt.speed;
+  lc.prewake_ns = static_cast<int64_t>(std::llround(opt.prewake_us * 1e3));
   if (opt.rate_hz || opt.duration_s) {
     lc.rate_hz = opt.rate_hz.value_or(sc.loop.rate_hz);
     lc.max_ticks = static_cast<uint64_t>(std::llround(opt.duration_s.value_or(sc.duration_s) * lc.rate_hz));
