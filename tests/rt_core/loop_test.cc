@@ -2,6 +2,7 @@
 // pass/fail thresholds), deterministic application at k + L, late workers in both modes, inputs, histograms,
 // mailboxes.
 #include <atomic>
+#include <bit>
 #include <cstring>
 #include <thread>
 #include <vector>
@@ -90,8 +91,17 @@ GTEST_TEST(LoopPrewakeTest, SleepsTwiceAPeriodAndChangesNothing) {
   EXPECT_EQ(t0.wake_latency_ns_max, 3'000'000);
   EXPECT_EQ(t1.wake_latency_ns_max, 3'000'000);
   EXPECT_EQ(t1.ticks, 200u);
-  EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
-  EXPECT_EQ(std::memcmp(&a, &c, sizeof a), 0);
+  // bit for bit, field by field (a memcmp of the struct would compare its padding too)
+  auto bits = [](const ShipState& s) {
+    const double v[] = {s.t_s, s.x_m, s.y_m, s.psi_rad, s.phi_rad, s.u_mps, s.v_mps, s.p_radps, s.r_radps,
+                        s.rudder_rad, s.rps};
+    std::vector<uint64_t> out;
+    for (double d : v) out.push_back(std::bit_cast<uint64_t>(d));
+    return out;
+  };
+  EXPECT_NE(a.rudder_rad, 0.0);  // the order at 0.5 s acted
+  EXPECT_EQ(bits(a), bits(b));
+  EXPECT_EQ(bits(a), bits(c));
 }
 
 GTEST_TEST(LoopOverrunTest, LateByLessThanAPeriodIsNoOverrun) {
