@@ -69,9 +69,14 @@ echo "trace sha256: $ha (fast), $hb (paced rerun)"
 [[ $ha == "$hb" ]] || fail "the rerun's trace differs"
 [[ $(wc -l <"$tmp/fast.csv") -eq 360002 ]] || fail "trace rows: $(wc -l <"$tmp/fast.csv") (want header + 360,001)"
 
-python3 - "$tmp" "$frames" <<'PY' || fail "soak checks"
+# Under AddressSanitizer (CI's second pass) freed memory waits in ASan's quarantine (up to 256 MB) instead of being
+# reused, so RSS grows by design there: the memory bound is then reported, not checked.
+asan=0
+if ldd "$bin" 2>/dev/null | grep -q libasan; then asan=1; echo "AddressSanitizer build: the memory bound is reported only"; fi
+
+python3 - "$tmp" "$frames" "$asan" <<'PY' || fail "soak checks"
 import json, math, sys
-tmp, frames = sys.argv[1], int(sys.argv[2])
+tmp, frames, asan = sys.argv[1], int(sys.argv[2]), sys.argv[3] == "1"
 # RSS after warm-up: the first 20 % of the samples (start-up, the first sea state, DDS discovery) are the warm-up;
 # from there to the end VmRSS may not grow by more than BOUND_KB (allocator and page-cache noise), on either run
 BOUND_KB = 2048
@@ -93,14 +98,17 @@ for name in ("fast", "paced"):
     d = tel["dds"]
     ok(d["enabled"] and d["ship_id"] == "soak" and d["write_errors"] == 0 and d["state_published"] > 0, f"dds {d}")
     rss = [tuple(map(float, l.split())) for l in open(f"{tmp}/{name}.rss") if len(l.split()) == 3]
-    ok(len(rss) >= 5, f"only {len(rss)} memory samples")
+    if name == "fast" and len(rss) < 5:  # done in about a second: too short a series to judge; the paced run is
+        print(f"fast: {len(rss)} memory samples only (the run took {rss[-1][0] if rss else 0:.1f} s): not judged")
+        continue
+    ok(len(rss) >= 20 or name == "fast", f"only {len(rss)} memory samples")
     warm = rss[len(rss) // 5]
     growth = max(r[1] for r in rss[len(rss) // 5:]) - warm[1]
     print(f"{name}: {len(rss)} memory samples over {rss[-1][0]:.1f} s; VmRSS {int(warm[1])} kB after warm-up "
           f"({warm[0]:.1f} s), {int(rss[-1][1])} kB at the end, largest growth {int(growth)} kB (bound {BOUND_KB}); "
           f"VmHWM {int(rss[-1][2])} kB; DDS ShipState published {d['state_published']}; "
           f"tick compute p99 {tel['tick_compute_us_p99']} us")
-    ok(growth <= BOUND_KB, f"VmRSS grew by {growth} kB after warm-up (bound {BOUND_KB} kB)")
+    ok(asan or growth <= BOUND_KB, f"VmRSS grew by {growth} kB after warm-up (bound {BOUND_KB} kB)")
 samples = [json.loads(l) for l in open(f"{tmp}/echo.jsonl")]
 states = [s["data"] for s in samples if s["topic"] == "ship_state"]
 assert states and all(s["ship_id"] == "soak" for s in states), "the reader got no ShipState of ship 'soak'"
