@@ -89,7 +89,9 @@ CommandHandler AddRunCommand(CLI::App* parent) {
       ->check(CLI::Range(1, 99));
   c->add_flag("--mlockall", run.mlock, "lock all memory (mlockall)");
   c->add_option("--cpu", run.cpu, "pin the loop thread to this CPU")->check(CLI::NonNegativeNumber);
-  run.prewake_us = 200;  // measured: docs/realtime.md, "Why the loop woke later than cyclictest"
+  // off by default: it lowers the p50 wake-up and the tick's p99, but its effect on the wake-up's p99 is not
+  // resolved (docs/realtime.md, "Why the loop woke later than cyclictest at 100 Hz")
+  run.prewake_us = 0;
   c->add_option("--prewake-us", run.prewake_us,
                 "real time: wake this many us before each deadline, warm the tick's data and code, then sleep to the "
                 "deadline (0: off; ignored when not shorter than a period)")

@@ -37,7 +37,7 @@ struct RunOptions {
   int rt_priority = 0;                // SCHED_FIFO priority, 0 = normal scheduling
   bool mlock = false;
   int cpu = -1;                       // pin the loop thread to this CPU, -1 = no pinning
-  // real time: wake this long before each deadline to warm up (0 = off; shipsim run's default 200, docs/realtime.md)
+  // real time: wake this long before each deadline to warm up (0 = off, the default; docs/realtime.md)
   double prewake_us = 0;
   bool status = true;                 // live status line when stderr is a terminal
   std::string can_interface;          // --can IFACE: SocketCAN node on this interface
