@@ -12,7 +12,12 @@
      - ParticipantIndex auto: fixed, predictable ports (7400 + 250 domain + 10/11 + 2 index) that a firewall can
        open; MaxAutoParticipantIndex bounds the participants on one machine (a simulator, its console and a few
        tools each take one), SHIPSIM_DDS_MAX_PARTICIPANTS, default 9.
-     - SPDP every 5 s instead of 30 s: a simulator restarted during an exercise is found again within seconds. -->
+     - SPDP every 5 s instead of 30 s: a simulator restarted during an exercise is found again within seconds.
+     - One receive thread (Internal/MultipleReceiveThreads false): Cyclone 0.10's per-socket receive threads sit in
+       recvmsg and are woken at shutdown by a packet sent to their own socket; with the interface gone (a cable
+       pulled, a veth deleted) that packet cannot be sent and dds_delete waits for them for ever, so a simulator
+       would neither finish its run nor obey SIGTERM. The single thread waits on a socket waitset that is woken
+       without the network (tests/tools/dds_link_loss_test.sh fails without this line). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
@@ -25,5 +30,8 @@
       <MaxAutoParticipantIndex>${SHIPSIM_DDS_MAX_PARTICIPANTS:-9}</MaxAutoParticipantIndex>
       <SPDPInterval>5s</SPDPInterval>
     </Discovery>
+    <Internal>
+      <MultipleReceiveThreads>false</MultipleReceiveThreads>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -24,6 +24,10 @@ set_tests_properties(tools_run_kill PROPERTIES LABELS threads TIMEOUT 180)
 # own1 ignored (not rejected) by own2
 add_test(NAME tools_exercise_netns COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/exercise_netns_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_exercise_netns PROPERTIES LABELS "dds;netns" SKIP_RETURN_CODE 77 TIMEOUT 180)
+# the exercise network's interface deleted under a running simulator: the loop runs on and SIGTERM still ends the
+# run cleanly (config/dds/exercise.xml's single receive thread; issue #16 section 4)
+add_test(NAME tools_dds_link_loss COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_link_loss_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_dds_link_loss PROPERTIES LABELS "dds;netns" SKIP_RETURN_CODE 77 TIMEOUT 120)
 # `shipsim panel mesh`, its VTK and PNG output
 shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS shipsim_tools_lib)
 # plots (tools/output/plot): the same panels as SVG and PNG
