@@ -51,7 +51,7 @@ struct Scenario {
   // (1/dt when `loop.rate` is absent), the worker's period and latency, max_ticks = duration * rate, the rudder
   // watchdog of the `can:` section. Mode and pacing (real time, speed) are the command line's.
   LoopConfig loop;
-  WaveEnvironment initial_waves;       // `initial.waves` (optional): calm water when absent
+  WaveEnvironment initial_waves;       // `initial.waves` or the top-level `waves:` (optional): calm water when absent
   // `seakeeping.database` (optional): the hydrodynamic database file (config/hydro_db_file.h) the reduced-order
   // seakeeping (rt_core/seakeeping/reduced_order.h) is built from; absolute, normalised. Empty: none (`database:
   // none`, or no `seakeeping:` section): the waves then exert no force and the ship has no first-order motions.
@@ -69,6 +69,11 @@ std::expected<ShipParams, Diagnostics> LoadShipFile(const std::string& path);
 // `ship_override` (optional): read the scenario with this ship file instead of its `scenario.ship` (relative to the
 // working directory), validated against it as if the file named it: the same maneuver on another ship's data.
 std::expected<Scenario, Diagnostics> LoadScenarioFile(const std::string& path, const std::string& ship_override = {});
+// A sea state given on the command line (`shipsim run --waves TEXT`): "calm", or a YAML flow mapping in the syntax
+// of a scenario's waves: section ("{height: 3.5 m, period: 8.9 s, direction: 180 deg}", or with spectrum:
+// jonswap ...), checked against `ship` as the section is. Diagnostics name `source` as their file.
+std::expected<WaveEnvironment, Diagnostics> ParseWavesOption(const std::string& text, const ShipParams& ship,
+                                                             const std::string& source);
 
 // A ship file's optional `hull_geometry:` section: the hull offsets the panel mesher reads
 // (config/hull_offsets.h).

@@ -326,7 +326,8 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, const std::stri
   }
   bool duration_ok = false, dt_ok = false, dt_given = false;
   bool ship_ok = false;
-  bool waves_ok = true;  // initial.waves absent or valid
+  bool waves_ok = true;  // initial.waves (or the top-level waves:) absent or valid
+  int initial_waves_line = 0;
   if (const auto e = top.Require("scenario", "section with name, ship, dt and duration")) {
     Section s(rep, *e);
     if (s.valid()) {
@@ -399,9 +400,22 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, const std::stri
           }
         }
       }
-      if (const auto w = s.Find("waves"))
+      if (const auto w = s.Find("waves")) {
+        initial_waves_line = w->line;
         waves_ok = ReadWaves(rep, *w, ship_ok ? &sc->ship : nullptr, &sc->initial_waves);
+      }
       s.Finish();
+    }
+  }
+  // `waves:` at the top level: the sea from the start, the same as initial.waves (the scenario's waves section of
+  // docs/operating.md; `shipsim run --waves` overrides either); one of the two, not both
+  if (const auto w = top.Find("waves")) {
+    if (initial_waves_line > 0) {
+      rep.Error(w->line, w->path,
+                fmt::format("the sea from the start is given twice: here and in initial.waves (line {}); keep one",
+                            initial_waves_line));
+    } else {
+      waves_ok = ReadWaves(rep, *w, ship_ok ? &sc->ship : nullptr, &sc->initial_waves);
     }
   }
   if (const auto e = top.Find("script")) ReadScript(rep, *e, *sc, ship_ok, duration_ok, &sc->script);
@@ -494,6 +508,30 @@ std::expected<Scenario, Diagnostics> LoadScenarioFile(const std::string& path, c
     if (!rep.ok()) return std::unexpected(rep.Take());
     return sc;
   });
+}
+
+std::expected<WaveEnvironment, Diagnostics> ParseWavesOption(const std::string& text, const ShipParams& ship,
+                                                             const std::string& source) {
+  Reporter rep(source);  // the text is a one-line file: its diagnostics are on line 1
+  if (text == "calm") return WaveEnvironment{};
+  try {
+    const YAML::Node node = YAML::Load(text);
+    if (!node.IsMap()) {
+      rep.Error(1, "waves",
+                fmt::format("expected 'calm' or a mapping in the syntax of a scenario's waves: section, such as "
+                            "'{{height: 3.5 m, period: 8.9 s, direction: 180 deg}}', got '{}'",
+                            text));
+      return std::unexpected(rep.Take());
+    }
+    WaveEnvironment w;
+    ReadWaves(rep, Entry{"waves", 1, node, "waves"}, &ship, &w);
+    if (!rep.ok()) return std::unexpected(rep.Take());
+    return w;
+  } catch (const YAML::Exception& e) {
+    rep.Error(1, "waves", fmt::format("not YAML: {} (give e.g. '{{height: 3.5 m, period: 8.9 s, direction: 180 deg}}')",
+                                      e.msg));
+    return std::unexpected(rep.Take());
+  }
 }
 
 Diagnostics CheckFile(const std::string& path) {

@@ -195,5 +195,64 @@ TEST_F(ScenarioWaves, WaveTroughExecuteNeedsRegularWaves) {
   EXPECT_EQ(sc.maneuver->execute, ManeuverSpec::Execute::kAtTime);
 }
 
+
+// `waves:` at the top level (issue #16 section 1 names the section): the same sea as initial.waves; both is an error
+// naming the second and the line of the first
+TEST_F(ScenarioWaves, TopLevelWavesSectionIsTheSeaFromTheStart) {
+  const std::string text =
+      Replace(kWaves, "  waves: {height: 3.5 m, wavelength_ratio: 0.7, direction: 0 deg}\n", "") +
+      "waves: {height: 2 m, period: 8 s, direction: 90 deg}\n";
+  const Scenario sc = Ok(Replace(text, "  execute: wave_trough_midship\n", ""));
+  EXPECT_EQ(sc.initial_waves.spectrum, WaveSpectrum::kRegular);
+  EXPECT_DOUBLE_EQ(sc.initial_waves.height_m, 2.0);
+  EXPECT_DOUBLE_EQ(sc.initial_waves.period_s, 8.0);
+  EXPECT_NEAR(sc.initial_waves.direction_rad, 90 * kDeg, 1e-15);
+  // and its errors are named as in initial.waves, under its own path
+  const std::string steep = Replace(text, "{height: 2 m, period: 8 s, direction: 90 deg}",
+                                    "{height: 3.5 m, wavelength_ratio: 0.1, direction: 0 deg}");
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(steep), path_, LineOf(steep, "waves: {height: 3.5"), "waves.height",
+                                 "too steep: H/lambda = 0.200 above 1/7"));
+}
+
+TEST_F(ScenarioWaves, TopLevelWavesAndInitialWavesBothIsAnError) {
+  const std::string text = std::string(kWaves) + "waves: {height: 2 m, period: 8 s, direction: 90 deg}\n";
+  EXPECT_TRUE(IsSingleDiagnostic(Fail(text), path_, LineOf(text, "waves: {height: 2 m"), "waves",
+                                 "the sea from the start is given twice: here and in initial.waves (line " +
+                                     std::to_string(LineOf(text, "  waves:")) + "); keep one"));
+}
+
+// `shipsim run --waves TEXT`: the section's syntax and checks, on the command line
+TEST_F(ScenarioWaves, WavesOptionReadsTheSectionsSyntax) {
+  const Scenario sc = Ok(kWaves);
+  const auto w = ParseWavesOption("{height: 3.5 m, wavelength_ratio: 1.0, direction: 180 deg}", sc.ship, "--waves");
+  ASSERT_TRUE(w.has_value());
+  EXPECT_DOUBLE_EQ(w->height_m, 3.5);
+  EXPECT_NEAR(w->period_s, std::sqrt(2 * std::numbers::pi * 175.0 / 9.81), 1e-12);
+  EXPECT_NEAR(w->direction_rad, std::numbers::pi, 1e-15);
+  const auto j = ParseWavesOption("{spectrum: jonswap, significant_height: 4 m, peak_period: 10 s, direction: 30 deg}",
+                                  sc.ship, "--waves");
+  ASSERT_TRUE(j.has_value());
+  EXPECT_EQ(j->spectrum, WaveSpectrum::kJonswap);
+  const auto calm = ParseWavesOption("calm", sc.ship, "--waves");
+  ASSERT_TRUE(calm.has_value());
+  EXPECT_DOUBLE_EQ(calm->height_m, 0.0);
+}
+
+TEST_F(ScenarioWaves, WavesOptionErrorsNameTheOptionAndTheKey) {
+  const Scenario sc = Ok(kWaves);
+  const auto steep = ParseWavesOption("{height: 3.5 m, wavelength_ratio: 0.1, direction: 0 deg}", sc.ship, "--waves");
+  ASSERT_FALSE(steep.has_value());
+  EXPECT_TRUE(IsSingleDiagnostic(steep.error(), "--waves", 1, "waves.height", "too steep"));
+  const auto unknown = ParseWavesOption("{height: 2 m, period: 8 s, from: 0 deg}", sc.ship, "--waves");
+  ASSERT_FALSE(unknown.has_value());
+  EXPECT_TRUE(HasDiagnostic(unknown.error(), "--waves", 1, "waves.from", "unknown key"));
+  const auto scalar = ParseWavesOption("3.5 8.9 180", sc.ship, "--waves");
+  ASSERT_FALSE(scalar.has_value());
+  EXPECT_TRUE(IsSingleDiagnostic(scalar.error(), "--waves", 1, "waves", "expected 'calm' or a mapping"));
+  const auto broken = ParseWavesOption("{height: 2 m", sc.ship, "--waves");
+  ASSERT_FALSE(broken.has_value());
+  EXPECT_TRUE(IsSingleDiagnostic(broken.error(), "--waves", 1, "waves", "not YAML"));
+}
+
 }  // namespace
 }  // namespace shipsim::config

@@ -35,6 +35,37 @@ assert j["ticks"] == 20000 and j["mode"] == "deterministic"
 assert j["final_state"]["tick"] == 20000
 PY
 
+
+# --waves: the sea from the start over the scenario's waves section, in that section's syntax. The scenario's own
+# sea given again gives its trace bit for bit; 'calm' gives no wave motions; bad input exits 2 naming the option
+sc_w="$root/config/scenarios/s175_straight_head_10.yaml"
+w_run() { "$bin" run "$sc_w" --no-dds --deterministic --speed max --duration 30 --no-status "$@" >/dev/null; }
+w_run --trace "$tmp/w_file.csv" || fail "run $sc_w"
+w_run --waves '{height: 3.5 m, wavelength_ratio: 1.0, direction: 0 deg}' --trace "$tmp/w_same.csv" || fail "--waves same"
+w_run --waves calm --trace "$tmp/w_calm.csv" || fail "--waves calm"
+w_run --waves '{height: 3.5 m, wavelength_ratio: 1.0, direction: 90 deg}' --trace "$tmp/w_beam.csv" || fail "--waves beam"
+cmp -s "$tmp/w_file.csv" "$tmp/w_same.csv" || fail "--waves with the scenario's own sea changed the trace"
+python3 - "$tmp/w_file.csv" "$tmp/w_calm.csv" "$tmp/w_beam.csv" <<'PY'
+import csv, sys
+def col(path, name): return [float(r[name]) for r in csv.DictReader(open(path))]
+heave = max(abs(x) for x in col(sys.argv[1], "wave_heave_m"))
+assert heave > 0.1, f"the scenario's head sea moves the ship: heave {heave}"
+for c in ["wave_surge_m", "wave_sway_m", "wave_heave_m", "wave_roll_deg", "wave_pitch_deg", "wave_yaw_deg"]:
+    assert max(abs(x) for x in col(sys.argv[2], c)) == 0.0, f"--waves calm: {c} not zero"
+roll_head = max(abs(x) for x in col(sys.argv[1], "wave_roll_deg"))
+roll_beam = max(abs(x) for x in col(sys.argv[3], "wave_roll_deg"))
+assert roll_beam > 10 * max(roll_head, 1e-6), f"--waves from 90 deg: roll {roll_beam} against head {roll_head}"
+PY
+set +e
+err=$(w_run --waves '{height: 3.5 m, wavelength_ratio: 0.1, direction: 0 deg}' 2>&1); rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "--waves too steep: exit $rc"
+grep -q -- "--waves:1: waves.height: too steep" <<<"$err" || fail "--waves too steep: message: $err"
+set +e
+err=$(w_run --waves '3.5 8.9 180' 2>&1); rc=$?
+set -e
+[[ $rc -eq 2 ]] && grep -q -- "--waves:1: waves: expected 'calm' or a mapping" <<<"$err" || fail "--waves scalar: $rc $err"
+
 # bad input
 set +e
 "$bin" run "$sc" --no-dds --speed fast >/dev/null 2>&1; rc1=$?

@@ -16,8 +16,16 @@
 namespace shipsim::tools {
 
 int RunMain(const RunOptions& opt) {
-  const auto loaded = LoadScenarioAndShip(opt.scenario_file);
+  auto loaded = LoadScenarioAndShip(opt.scenario_file);
   if (!loaded) return 2;
+  if (!opt.waves.empty()) {  // --waves over the scenario's waves: / initial.waves, checked as the section is
+    auto w = config::ParseWavesOption(opt.waves, loaded->scenario.ship, "--waves");
+    if (!w) {
+      for (const auto& d : w.error()) std::fprintf(stderr, "shipsim run: %s\n", config::Format(d).c_str());
+      return 2;
+    }
+    loaded->scenario.initial_waves = *w;
+  }
   const config::Scenario* sc = &loaded->scenario;
   const ShipModel* model = &loaded->model;
   if (opt.worker_jitter_ms > 0) {
@@ -79,6 +87,9 @@ CommandHandler AddRunCommand(CLI::App* parent) {
       ->check(CLI::PositiveNumber);
   c->add_option("--rate", p->rate, "loop rate [Hz] (default: the scenario's, 100 Hz)")
       ->check(CLI::Range(0.001, 10000.0));
+  c->add_option("--waves", run.waves,
+                "the sea from the start, over the scenario's waves: section: 'calm' or a mapping in that section's "
+                "syntax, e.g. '{height: 3.5 m, period: 8.9 s, direction: 180 deg}'");
   c->add_option("--trace", run.trace_file, "write the state at every tick as CSV");
   c->add_option("--telemetry", run.telemetry_file,
                 "write timing telemetry as JSON (rewritten every second while running, final at exit)");

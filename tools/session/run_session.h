@@ -40,6 +40,7 @@ struct RunOptions {
   // real time: wake this long before each deadline to warm up (0 = off, the default; docs/realtime.md)
   double prewake_us = 0;
   bool status = true;                 // live status line when stderr is a terminal
+  std::string waves;                  // --waves: the sea from the start instead of the scenario's (shipsim run)
   std::string can_interface;          // --can IFACE: SocketCAN node on this interface
   std::string can_log_file;           // --can-log FILE: all CAN traffic, candump -l format, simulation time
   std::string can_replay_file;        // --can-replay FILE: feed a recorded log's inbound frames (deterministic)
