@@ -1,7 +1,8 @@
 #include "rt_core/traffic.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "rt_core/kinematics.h"
 
 namespace shipsim {
 
@@ -9,9 +10,7 @@ RelativeMotion RelativeMotionLocal(double dx_north_m, double dy_east_m, double d
                                    double dvy_east_mps) noexcept {
   RelativeMotion m;
   m.range_m = std::hypot(dx_north_m, dy_east_m);
-  double b = std::atan2(dy_east_m, dx_north_m);
-  if (b < 0) b += 2 * std::numbers::pi;
-  m.bearing_rad = b >= 2 * std::numbers::pi ? 0.0 : b;
+  m.bearing_rad = WrapTwoPi(std::atan2(dy_east_m, dx_north_m));
   const double w2 = dvx_north_mps * dvx_north_mps + dvy_east_mps * dvy_east_mps;
   if (w2 < kNoRelativeMotionMps * kNoRelativeMotionMps) {
     m.cpa_m = m.range_m;
