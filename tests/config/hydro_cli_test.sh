@@ -13,7 +13,7 @@ hydro=$root/config/hydro
 source="Fossen's Marine Systems Simulator (github.com/cybergalactic/MSS), HYDRO/vessels_shipx/s175/input.re1, .re2, .re8, commit 736a3d128ccd5ecb3736eba231bbf046de7bdafa, MIT licence (config/hydro/LICENSE.MSS); computed by ShipX/VERES 4.02.3 (SINTEF Ocean)"
 grep -qF -- "--source \"$source\"" "$hydro/README.md" || fail "README's import command has another --source"
 
-"$bin" hydro --help | grep -q "import-veres" || fail "hydro --help lists import-veres"
+grep -q "import-veres" <<<"$("$bin" hydro --help)" || fail "hydro --help lists import-veres"
 set +e; "$bin" hydro >/dev/null 2>&1; rc=$?; set -e
 [[ $rc -eq 2 ]] || fail "hydro without a subcommand exit $rc"
 

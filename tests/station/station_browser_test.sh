@@ -34,7 +34,7 @@ fail() {
 mkdir -p "$artefacts"
 
 # ---- the command line: bad --listen, a non-loopback address without --allow-remote ---------------------------
-"$bin" station --help | grep -q -- "--allow-remote" || fail "station --help lists --allow-remote"
+grep -q -- "--allow-remote" <<<"$("$bin" station --help)" || fail "station --help lists --allow-remote"
 set +e
 "$bin" station --listen 127.0.0.1 --duration 1 >/dev/null 2>"$tmp/e1.txt"; rc1=$?
 "$bin" station --listen nowhere:80 --duration 1 >/dev/null 2>"$tmp/e2.txt"; rc2=$?

@@ -10,9 +10,9 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 # help on every subcommand
 for sub in maneuver check-config; do
-  "$bin" "$sub" --help | grep -q "Usage" || fail "$sub --help"
+  grep -q "Usage" <<<"$("$bin" "$sub" --help)" || fail "$sub --help"
 done
-"$bin" --help | grep -q "maneuver" || fail "top-level --help lists subcommands"
+grep -q "maneuver" <<<"$("$bin" --help)" || fail "top-level --help lists subcommands"
 
 # bad command line: exit 2, a message on stderr
 set +e; "$bin" maneuver --no-such-flag >/dev/null 2>"$tmp/err"; rc=$?; set -e
@@ -35,7 +35,7 @@ for f in s175_turning_35_calm.csv s175_turning_35_calm.json s175_turning_35_calm
   [[ -s "$out/$f" ]] || fail "missing $f"
 done
 # the 11 state columns first (readers of the older CSV keep working), the first-order wave motions appended
-head -1 "$out/s175_turning_35_calm.csv" | grep -q '^t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,p_degps,phi_deg,rudder_deg,n_rps,wave_surge_m,wave_sway_m,wave_heave_m,wave_roll_deg,wave_pitch_deg,wave_yaw_deg$' \
+grep -q '^t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,p_degps,phi_deg,rudder_deg,n_rps,wave_surge_m,wave_sway_m,wave_heave_m,wave_roll_deg,wave_pitch_deg,wave_yaw_deg$' <<<"$(head -1 "$out/s175_turning_35_calm.csv")" \
   || fail "csv header"
 python3 - "$tmp/turn.json" <<'PY'
 import json, sys

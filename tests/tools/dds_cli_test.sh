@@ -29,8 +29,8 @@ now() { date +%s.%N; }
 sc="$root/tests/testdata/scenarios/s175_can.yaml"  # calm water, straight ahead at Fn 0.15, origin 59.9N 10.7E
 
 # ---- command line only: help, bad input, nobody there ------------------------------------------------------------
-for sub in dds-echo instructor console; do "$bin" "$sub" --help | grep -q "Usage" || fail "$sub --help"; done
-"$bin" run --help | grep -q -- "--no-dds" || fail "run --help lists --no-dds"
+for sub in dds-echo instructor console; do grep -q "Usage" <<<"$("$bin" "$sub" --help)" || fail "$sub --help"; done
+grep -q -- "--no-dds" <<<"$("$bin" run --help)" || fail "run --help lists --no-dds"
 set +e
 "$bin" dds-echo no_such_topic >/dev/null 2>&1; rc1=$?
 "$bin" instructor waves 1 2 >/dev/null 2>&1; rc2=$?

@@ -53,8 +53,8 @@ in_b=(nsenter -t "$ns_b" -n env SHIPSIM_DDS_INTERFACE=exb)
   || fail "namespace A"
 "${in_b[@]}" sh -c 'ip link set lo up multicast on && ip addr add 10.77.0.2/24 dev exb && ip link set exb up multicast on' \
   || fail "namespace B"
-for _ in $(seq 50); do "${in_a[@]}" ip -o link show exa | grep -q "state UP" && break; sleep 0.1; done
-ip -o link show | grep -qv ": lo:" && fail "a veth end stayed in the outer namespace"
+for _ in $(seq 50); do grep -q "state UP" <<<"$("${in_a[@]}" ip -o link show exa)" && break; sleep 0.1; done
+grep -qv ": lo:" <<<"$(ip -o link show)" && fail "a veth end stayed in the outer namespace"
 
 cfg="$root/config/dds/exercise.xml"
 dds=(--dds-domain 12 --dds-config "$cfg")

@@ -10,8 +10,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-"$bin" panel --help | grep -q "mesh" || fail "panel --help lists mesh"
-"$bin" panel mesh --help | grep -q -- "--draft-over-radius" || fail "panel mesh --help"
+grep -q "mesh" <<<"$("$bin" panel --help)" || fail "panel --help lists mesh"
+grep -q -- "--draft-over-radius" <<<"$("$bin" panel mesh --help)" || fail "panel mesh --help"
 set +e; "$bin" panel >/dev/null 2>&1; rc=$?; set -e
 [[ $rc -eq 2 ]] || fail "panel without a subcommand exit $rc"
 
@@ -54,7 +54,7 @@ PY
 for f in s175_body.vtp s175_fs.vtp s175_mesh.png s175_hydrostatics.json; do
   [[ -s "$tmp/s/$f" ]] || fail "missing $f"
 done
-head -c 8 "$tmp/s/s175_mesh.png" | od -An -tx1 | tr -d ' \n' | grep -q '^89504e470d0a1a0a$' || fail "png signature"
+grep -q '^89504e470d0a1a0a$' <<<"$(head -c 8 "$tmp/s/s175_mesh.png" | od -An -tx1 | tr -d ' \n')" || fail "png signature"
 grep -q '<VTKFile type="PolyData"' "$tmp/s/s175_body.vtp" || fail "vtp header"
 python3 - "$tmp/s.json" "$tmp/s/s175_hydrostatics.json" <<'PY'
 import json, sys
@@ -86,7 +86,7 @@ PY
 
 # legacy VTK on request
 "$bin" panel mesh box --vtk-format legacy --out "$tmp/b" > "$tmp/b.txt" 2>/dev/null
-head -1 "$tmp/b/box_body.vtk" | grep -q '^# vtk DataFile Version 3.0$' || fail "legacy vtk"
+grep -q '^# vtk DataFile Version 3.0$' <<<"$(head -1 "$tmp/b/box_body.vtk")" || fail "legacy vtk"
 grep -q "volume" "$tmp/b.txt" || fail "text report"
 
 # bad input: exit 2, one message on stderr naming what and where, nothing on stdout

@@ -9,7 +9,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-"$bin" run --help | grep -q -- "--deterministic" || fail "run --help"
+grep -q -- "--deterministic" <<<"$("$bin" run --help)" || fail "run --help"
 
 # every shipped scenario, deterministic, 20 s
 for f in "$root"/config/scenarios/*.yaml; do
@@ -21,7 +21,7 @@ done
 sc="$root/config/scenarios/s175_zigzag_10_10.yaml"
 "$bin" run "$sc" --no-dds --deterministic --speed max --duration 200 --trace "$tmp/a.csv" --telemetry "$tmp/a.json" >/dev/null
 "$bin" run "$sc" --no-dds --deterministic --speed max --duration 200 --trace "$tmp/b.csv" >/dev/null
-head -1 "$tmp/a.csv" | grep -q '^tick,t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,p_degps,phi_deg,rudder_deg,n_rps,wave_surge_m,wave_sway_m,wave_heave_m,wave_roll_deg,wave_pitch_deg,wave_yaw_deg$' \
+grep -q '^tick,t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,p_degps,phi_deg,rudder_deg,n_rps,wave_surge_m,wave_sway_m,wave_heave_m,wave_roll_deg,wave_pitch_deg,wave_yaw_deg$' <<<"$(head -1 "$tmp/a.csv")" \
   || fail "trace header"
 [[ $(wc -l < "$tmp/a.csv") -eq 20002 ]] || fail "trace rows: $(wc -l < "$tmp/a.csv")"
 cmp -s "$tmp/a.csv" "$tmp/b.csv" || fail "deterministic traces differ"

@@ -72,7 +72,7 @@ echo "trace sha256: $ha (fast), $hb (paced rerun)"
 # Under AddressSanitizer (CI's second pass) freed memory waits in ASan's quarantine (up to 256 MB) instead of being
 # reused, so RSS grows by design there: the memory bound is then reported, not checked.
 asan=0
-if ldd "$bin" 2>/dev/null | grep -q libasan; then asan=1; echo "AddressSanitizer build: the memory bound is reported only"; fi
+if grep -q libasan <<<"$(ldd "$bin" 2>/dev/null)"; then asan=1; echo "AddressSanitizer build: the memory bound is reported only"; fi
 
 python3 - "$tmp" "$frames" "$asan" <<'PY' || fail "soak checks"
 import json, math, sys

@@ -67,7 +67,7 @@ exec 9>"$out/.lock"
 flock 9
 
 # --- 1. the kernel: apt-get download + dpkg -x, cached --------------------------------------------------------
-kpkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/ {print $2; exit}')
+kpkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/ && !k {k = $2} END {print k}')  # awk reads to the end: no SIGPIPE
 if [[ -z $kpkg ]]; then
   # No apt lists (offline, or `apt-get update` never ran): reuse whatever is cached.
   kpkg=$(cat "$out/kernel/.package" 2>/dev/null || true)
