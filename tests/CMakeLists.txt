@@ -4,13 +4,16 @@ include(GoogleTest)
 
 # shipsim_test(NAME SOURCES... [LIBS libs...] [LABELS labels...])
 function(shipsim_test name)
-  cmake_parse_arguments(T "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "LIBS;LABELS" ${ARGN})  # COST: ctest's order in a fresh tree, largest first
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SHIPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${T_LABELS}")
+                       PROPERTIES LABELS "${T_LABELS}" COST ${T_COST})
 endfunction()
 
 include(rt_core/tests.cmake)

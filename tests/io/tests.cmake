@@ -27,8 +27,12 @@ add_test(NAME vcan_autopilot
          COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_autopilot_vm_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(vcan_smoke vcan_shipsim_in_vm vcan_can_hil vcan_can_recovery vcan_can_faults vcan_autopilot
                      PROPERTIES LABELS "vcan;slow" TIMEOUT 900 RESOURCE_LOCK vcan_vm)
-# the HIL runs are real time inside an emulated CPU: keep the host quiet meanwhile
-set_tests_properties(vcan_can_hil vcan_can_recovery vcan_can_faults vcan_autopilot PROPERTIES RUN_SERIAL TRUE)
+# One VM at a time (the lock), but beside the other tests: the HIL runs are real time inside an emulated CPU, and
+# their checks hold with the host's other core busy (all four passed with a busy loop on it, 2026-12-24: 204 s; the
+# autopilot's bounds are for a loaded host by design). RUN_SERIAL kept the other core idle for ~200 s of CI.
+# COST: the VM chain (~5 min in all) starts first, so that it overlaps the rest instead of ending the run.
+set_tests_properties(vcan_smoke vcan_shipsim_in_vm vcan_can_hil vcan_can_recovery vcan_can_faults vcan_autopilot
+                     PROPERTIES COST 1000)
 # CAN faults at the node and loop level (docs/can.md "Faults"): a spoofed source, a babbling node, malformed frames,
 # bus-off; its own binary for the counting operator new (tests/rt_core/counting_allocator.h)
 shipsim_test(io_can_faults_test io/can_faults_test.cc LIBS shipsim_io)

@@ -6,4 +6,4 @@ shipsim_test(station_unit_test station/station_unit_test.cc LIBS shipsim_tools_l
 add_test(NAME station_browser
          COMMAND ${PROJECT_SOURCE_DIR}/tests/station/station_browser_test.sh $<TARGET_FILE:shipsim>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-artefacts)
-set_tests_properties(station_browser PROPERTIES LABELS "browser;dds" SKIP_RETURN_CODE 77 TIMEOUT 480)
+set_tests_properties(station_browser PROPERTIES LABELS "browser;dds" SKIP_RETURN_CODE 77 TIMEOUT 480 COST 400)

@@ -53,7 +53,7 @@ shipsim_test(tools_can_status_test tools/can_status_test.cc LIBS shipsim_tools_l
 # SIGKILL mid-run on a real vcan in the qemu VM (tests/vcan/README.md): the CAN log's and the trace's complete lines
 # parse (the candump parser replays the log). Label and lock as the other VM tests (tests/io/tests.cmake).
 add_test(NAME vcan_kill COMMAND ${PROJECT_SOURCE_DIR}/tests/vcan/shipsim_kill_vm_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(vcan_kill PROPERTIES LABELS "vcan;slow" TIMEOUT 900 RESOURCE_LOCK vcan_vm)
+set_tests_properties(vcan_kill PROPERTIES LABELS "vcan;slow" TIMEOUT 900 RESOURCE_LOCK vcan_vm COST 1000)
 # the reference autopilot (`shipsim autopilot`): schedule, report metrics, frames over a socketpair, and the node
 # closing the loop on the S-175 in beam seas with the shipped gains (the host twin of vcan_autopilot)
 shipsim_test(tools_autopilot_test tools/autopilot_test.cc LIBS shipsim_tools_lib)
@@ -64,4 +64,9 @@ set_tests_properties(tools_run_sections PROPERTIES LABELS dds SKIP_RETURN_CODE 7
 # the soak (issue #16 §6): an hour simulated at 100 Hz, deterministic, CAN replay, DDS and waves, twice: memory,
 # lost frames, the same trace hash (about 75 s here)
 add_test(NAME tools_soak COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/soak_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(tools_soak PROPERTIES LABELS "slow;dds" SKIP_RETURN_CODE 77 TIMEOUT 600)
+# COST: the longest tests start first in a fresh build tree (no timing history), not at the end of the run
+set_tests_properties(tools_soak PROPERTIES LABELS "slow;dds" SKIP_RETURN_CODE 77 TIMEOUT 600 COST 500)
+
+# the next longest end-to-end tests (30-70 s each under ASan) start early too, after the VM chain and the soak
+set_tests_properties(tools_waves_cli tools_panel_drift_cli tools_panel_cli tools_exercise_netns tools_dds_cli
+                     tools_run_cli PROPERTIES COST 200)
