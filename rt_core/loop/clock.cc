@@ -19,6 +19,19 @@ void MonotonicClock::SleepUntilNs(int64_t deadline_ns) noexcept {
   }
 }
 
+void Clock::SpinUntilNs(int64_t deadline_ns) noexcept {
+  while (NowNs() < deadline_ns) {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();  // the spin-wait hint: less power, no memory-order mis-speculation at the exit
+#endif
+  }
+}
+
+void SimulatedClock::SpinUntilNs(int64_t deadline_ns) noexcept {
+  if (deadline_ns > now_ns_) now_ns_ = deadline_ns;
+  ++spins_;
+}
+
 void SimulatedClock::SleepUntilNs(int64_t deadline_ns) noexcept {
   if (deadline_ns > now_ns_) now_ns_ = deadline_ns;
   for (size_t i = 0; i < n_jumps_; ++i) {

@@ -435,7 +435,12 @@ void Loop::Run(Clock& clock, const std::atomic<bool>& stop) noexcept {
           clock.SleepUntilNs(deadline - config_.prewake_ns);
           WarmUp(clock);
         }
-        clock.SleepUntilNs(deadline);
+        if (config_.spin_ns > 0 && config_.spin_ns < wall_period) {
+          clock.SleepUntilNs(deadline - config_.spin_ns);  // at once if the pre-wake's warm-up ran past it
+          clock.SpinUntilNs(deadline);
+        } else {
+          clock.SleepUntilNs(deadline);
+        }
       }
       const int64_t now = clock.NowNs();
       if (paced) {

@@ -28,6 +28,10 @@ struct LoopConfig {
   // of the state, a clock read), then sleep to the deadline itself; 0 = off. The wake latency is still measured
   // after the sleep to the deadline (docs/realtime.md, "Why the loop woke later than cyclictest").
   int64_t prewake_ns = 0;
+  // Real-time mode: sleep only to this long before each deadline and busy-wait (Clock::SpinUntilNs) the rest, so
+  // that the tick starts at the deadline itself whenever the sleep's wake-up was less late than this; 0 = off,
+  // ignored when not shorter than a period. Costs up to spin_ns of CPU per period (docs/realtime.md, "The spin").
+  int64_t spin_ns = 0;
 };
 
 }  // namespace shipsim

@@ -139,5 +139,38 @@ GTEST_TEST(LoopNoAllocationTest, TicksWithSeakeepingAndALiveWavesCommandAllocate
   ExpectTicksAllocateNothing(LoopMode::kDeterministic, true);
 }
 
+// Loop::Run in real time on the monotonic clock with the pre-wake (its warm-up step) and the spin: the sleeps,
+// the spin and the ticks allocate nothing on the loop thread (here the test's own thread).
+GTEST_TEST(LoopNoAllocationTest, RealTimeRunWithPrewakeAndSpinAllocatesNothing) {
+  ShipParams params = testing::Kvlcc2Params();
+  const ShipModel model = testing::Build(params);
+  ShipState init;
+  init.u_mps = 7.97;
+  init.rps = SelfPropulsionRps(model, init.u_mps);
+  StepInput in;
+  in.rps_order = init.rps;
+  LoopConfig c;
+  c.mode = LoopMode::kRealTime;
+  c.rate_hz = 1000;
+  c.speed = 1;
+  c.max_ticks = 400;  // 300 in Run after the 100 of warm-up
+  c.prewake_ns = 300'000;
+  c.spin_ns = 200'000;
+  Loop loop(model, c, init, in, {});
+  loop.inbox().Push(TimedCommand{0.1, {CommandKind::kRudderOrder, CommandSource::kScript, 0.5, {}}});
+  for (int i = 0; i < 100; ++i) loop.Tick(0);  // warm-up
+  MonotonicClock clock;
+  std::atomic<bool> stop{false};
+  long n = 0;
+  {
+    testing::AllocationCounter counter;
+    loop.Run(clock, stop);
+    n = counter.count();
+  }
+  EXPECT_EQ(n, 0);
+  EXPECT_EQ(loop.Telemetry().ticks, 400u);
+  EXPECT_NE(loop.state().rudder_rad, 0.0);
+}
+
 }  // namespace
 }  // namespace shipsim

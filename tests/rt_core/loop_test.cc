@@ -104,6 +104,66 @@ GTEST_TEST(LoopPrewakeTest, SleepsTwiceAPeriodAndChangesNothing) {
   EXPECT_EQ(bits(a), bits(c));
 }
 
+// The spin (LoopConfig::spin_ns): each period one sleep, to deadline - spin, then a busy-wait to the deadline. A
+// sleep that wakes late by less than the spin is absorbed (the tick starts at the deadline: latency 0); one late by
+// more starts the tick late by the excess only. The deadlines keep their phase, the state is the same bit for bit,
+// and a spin of a period or more is ignored.
+GTEST_TEST(LoopSpinTest, BusyWaitsTheLastStretchAndAbsorbsAWakeLessLateThanTheSpin) {
+  struct Out {
+    ShipState state;
+    uint64_t sleeps, spins;
+    int64_t now;
+    LoopTelemetry tel;
+  };
+  auto run = [](int64_t spin_ns, std::initializer_list<std::pair<uint64_t, int64_t>> late) -> Out {
+    Fixture f;
+    LoopConfig c = f.Config(LoopMode::kRealTime, 200);
+    c.spin_ns = spin_ns;
+    Loop loop(f.model, c, f.initial, f.input, {});
+    loop.inbox().Push(TimedCommand{0.5, {CommandKind::kRudderOrder, CommandSource::kScript, 0.3, {}}});
+    SimulatedClock clock;
+    for (const auto& [index, late_ns] : late) EXPECT_TRUE(clock.ScheduleLateWake(index, late_ns));
+    std::atomic<bool> stop{false};
+    loop.Run(clock, stop);
+    return {loop.state(), clock.sleeps(), clock.spins(), clock.NowNs(), loop.Telemetry()};
+  };
+  const Out plain = run(0, {});
+  // 1 ms spin at 100 Hz; sleep 10 wakes 0.4 ms late (absorbed), sleep 50 wakes 3 ms late (2 ms past the deadline)
+  const Out spin = run(1'000'000, {{10, 400'000}, {50, 3'000'000}});
+  const Out whole = run(10'000'000, {});  // a whole period: ignored
+  EXPECT_EQ(plain.sleeps, 200u);
+  EXPECT_EQ(plain.spins, 0u);
+  EXPECT_EQ(spin.sleeps, 200u);  // one sleep a period, as without: to the deadline minus the spin
+  EXPECT_EQ(spin.spins, 200u);
+  EXPECT_EQ(whole.sleeps, 200u);
+  EXPECT_EQ(whole.spins, 0u);
+  EXPECT_EQ(spin.now, plain.now);  // the same deadlines: the spin does not shift the phase
+  EXPECT_EQ(spin.tel.wake_latency_ns_max, 2'000'000);  // the 3 ms late wake less the 1 ms spin; the 0.4 ms: none
+  EXPECT_EQ(spin.tel.overruns, 0u);
+  EXPECT_EQ(spin.tel.ticks, 200u);
+  auto bits = [](const ShipState& s) {
+    const double v[] = {s.t_s, s.x_m, s.y_m, s.psi_rad, s.phi_rad, s.u_mps, s.v_mps, s.p_radps, s.r_radps,
+                        s.rudder_rad, s.rps};
+    std::vector<uint64_t> out;
+    for (double d : v) out.push_back(std::bit_cast<uint64_t>(d));
+    return out;
+  };
+  EXPECT_NE(plain.state.rudder_rad, 0.0);
+  EXPECT_EQ(bits(plain.state), bits(spin.state));
+  EXPECT_EQ(bits(plain.state), bits(whole.state));
+  // only the 3 ms wake was late at the tick: the p50 is in the histogram's lowest bucket (under 64 ns: on time)
+  EXPECT_LE(spin.tel.wake_latency_ns_p50, 64);
+}
+
+// The spin on the real clock: it returns at or after the deadline, and at once for a deadline already past.
+GTEST_TEST(LoopSpinTest, MonotonicSpinEndsAtOrAfterTheDeadline) {
+  MonotonicClock clock;
+  const int64_t t0 = clock.NowNs();
+  clock.SpinUntilNs(t0 + 200'000);
+  EXPECT_GE(clock.NowNs(), t0 + 200'000);
+  clock.SpinUntilNs(t0);  // a deadline already past returns at once (a hang would time the test out)
+}
+
 GTEST_TEST(LoopOverrunTest, LateByLessThanAPeriodIsNoOverrun) {
   Fixture f;
   Loop loop(f.model, f.Config(LoopMode::kRealTime, 50), f.initial, f.input, {});

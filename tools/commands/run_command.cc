@@ -108,6 +108,13 @@ CommandHandler AddRunCommand(CLI::App* parent) {
                 "deadline (0: off; ignored when not shorter than a period)")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
+  run.spin_us = 0;
+  c->add_option("--spin-us", run.spin_us,
+                "real time: sleep to this many us before each deadline and busy-wait the rest, so that the tick starts "
+                "at the deadline when the wake-up was less late than that; costs up to this much CPU per period "
+                "(0: off; ignored when not shorter than a period)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   c->add_option("--can", run.can_interface,
                 "SocketCAN interface (vcan0, can0): take rudder/telegraph orders, send sensor PGNs (NMEA 2000)");
   c->add_option("--can-log", run.can_log_file,

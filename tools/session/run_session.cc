@@ -57,6 +57,8 @@ nlohmann::json TelemetryJson(const LoopTelemetry& t, const LoopConfig& c) {
       {"mode", c.mode == LoopMode::kDeterministic ? "deterministic" : "real_time"},
       {"rate_hz", c.rate_hz},
       {"speed", c.speed},
+      {"prewake_us", us(c.prewake_ns)},
+      {"spin_us", us(c.spin_ns)},
       {"ticks", t.ticks},
       {"overruns", t.overruns},
       {"tick_compute_us_p50", us(t.tick_compute_ns_p50)},
@@ -114,6 +116,7 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   lc.mode = opt.deterministic ? LoopMode::kDeterministic : LoopMode::kRealTime;
   lc.speed = opt.speed;
   lc.prewake_ns = static_cast<int64_t>(std::llround(opt.prewake_us * 1e3));
+  lc.spin_ns = static_cast<int64_t>(std::llround(opt.spin_us * 1e3));
   if (opt.rate_hz || opt.duration_s) {
     lc.rate_hz = opt.rate_hz.value_or(sc.loop.rate_hz);
     lc.max_ticks = static_cast<uint64_t>(std::llround(opt.duration_s.value_or(sc.duration_s) * lc.rate_hz));

@@ -39,6 +39,7 @@ struct RunOptions {
   int cpu = -1;                       // pin the loop thread to this CPU, -1 = no pinning
   // real time: wake this long before each deadline to warm up (0 = off, the default; docs/realtime.md)
   double prewake_us = 0;
+  double spin_us = 0;
   bool status = true;                 // live status line when stderr is a terminal
   std::string waves;                  // --waves: the sea from the start instead of the scenario's (shipsim run)
   std::string can_interface;          // --can IFACE: SocketCAN node on this interface
