@@ -2,7 +2,8 @@
 # The soak (issue #16 §6): one hour of simulated time at 100 Hz, deterministic, in a short-crested sea with the
 # reduced-order seakeeping (tests/testdata/scenarios/s175_soak.yaml, two ramped sea-state changes), steered by a
 # replayed hour of helm orders on CAN (tests/tools/soak_helm_log.py: 7,201 frames) and publishing on DDS, run twice:
-# once as fast as it goes, once paced at 60x real time with a DDS reader attached and its memory sampled.
+# once as fast as it goes, once paced at 60x real time (under ASan: as fast too) with a DDS reader attached, memory
+# sampled in both.
 # Checks: no memory growth after warm-up (VmRSS from /proc/PID/status, bound below), no frame lost (every tick, every
 # replayed frame accepted and applied, no command dropped or late, no trace row dropped, no DDS write error) and the
 # same trace (sha256) on the rerun. Inside a private network namespace (tests/netns.sh). Timing is reported, never
@@ -54,12 +55,21 @@ run() {  # NAME SPEED: one soak run, its memory sampled
   python3 -c "print(f'$name (--speed $speed): {$t1 - $t0:.1f} s wall')"
 }
 
+# Under AddressSanitizer (CI's second pass) freed memory waits in ASan's quarantine (up to 256 MB) instead of being
+# reused, so RSS grows by design there: the memory bound is then reported, not checked, and the rerun (with the
+# reader) goes as fast as it can too: paced, the hour takes 60 s of wall time in which ASan checks nothing more.
+asan=0 rerun_speed=60
+if grep -q libasan <<<"$(ldd "$bin" 2>/dev/null)"; then
+  asan=1 rerun_speed=max
+  echo "AddressSanitizer build: the memory bound is reported only; the rerun at --speed max"
+fi
+
 run fast max
 # the rerun, paced, with a DDS reader: more samples go out, the state history must not change
 "$bin" dds-echo ship_state --timeout 30 >"$tmp/echo.jsonl" 2>"$tmp/echo.err" &
 echo_pid=$!
 pids+=("$echo_pid")
-run paced 60
+run paced "$rerun_speed"
 kill -INT "$echo_pid" 2>/dev/null || true
 wait "$echo_pid" || true
 
@@ -69,10 +79,6 @@ echo "trace sha256: $ha (fast), $hb (paced rerun)"
 [[ $ha == "$hb" ]] || fail "the rerun's trace differs"
 [[ $(wc -l <"$tmp/fast.csv") -eq 360002 ]] || fail "trace rows: $(wc -l <"$tmp/fast.csv") (want header + 360,001)"
 
-# Under AddressSanitizer (CI's second pass) freed memory waits in ASan's quarantine (up to 256 MB) instead of being
-# reused, so RSS grows by design there: the memory bound is then reported, not checked.
-asan=0
-if grep -q libasan <<<"$(ldd "$bin" 2>/dev/null)"; then asan=1; echo "AddressSanitizer build: the memory bound is reported only"; fi
 
 python3 - "$tmp" "$frames" "$asan" <<'PY' || fail "soak checks"
 import json, math, sys
