@@ -21,6 +21,9 @@ using namespace detail;
 namespace {
 constexpr size_t kMaxRejections = 16;
 constexpr int kMaxWaveGrid = 64;  // 64 x 64 = 4096, the IDL's bound
+// how often the publisher thread takes the ShipInfo reader that looks for another writer of our ship id
+constexpr auto kShipIdCheckPeriod = std::chrono::milliseconds(100);
+constexpr size_t kMaxClashWriters = 64;  // distinct writers remembered; counting goes on beyond (WatchShipId)
 
 char* C(const std::string& s) { return const_cast<char*>(s.c_str()); }  // the C types take char*; never written
 
@@ -44,6 +47,10 @@ struct DdsBridge::Impl {
   DomainParticipant dp;
   dds_entity_t topics[5] = {};
   dds_entity_t w_state = 0, w_info = 0, w_status = 0, w_wave = 0, r_cmd = 0;
+  // ShipInfo reader of the ship-id check (0: none, ship_id_check_error says why) and our ShipInfo writer's handle
+  dds_entity_t r_info = 0;
+  dds_instance_handle_t own_info_handle = 0;
+  std::string ship_id_check_error;  // set by Init only
 
   std::thread thread;
   std::atomic<bool> stop{false};
@@ -54,7 +61,7 @@ struct DdsBridge::Impl {
 
   // counters: written by the publisher thread only, read by counters()
   std::atomic<uint64_t> n_state{0}, n_status{0}, n_wave{0}, n_accepted{0}, n_rejected{0}, n_ignored{0},
-      n_inbox_full{0}, n_write_errors{0};
+      n_inbox_full{0}, n_write_errors{0}, n_clashes{0};
 
   // publisher-thread state
   TickRecord rec;
@@ -62,7 +69,8 @@ struct DdsBridge::Impl {
   LoopTelemetry tel;
   double next_state_due = 0;
   double last_state_t = -1;
-  std::chrono::steady_clock::time_point next_status, next_wave, next_paused_state;
+  std::chrono::steady_clock::time_point next_status, next_wave, next_paused_state, next_id_check;
+  std::vector<dds_instance_handle_t> clash_writers;  // the other writers of our ship id seen so far
   struct Rejection {
     double sim_time_s;
     std::string reason;
@@ -90,6 +98,7 @@ struct DdsBridge::Impl {
   void PublishStatus();
   void PublishWaveField();
   void TakeCommands();
+  void WatchShipId();
   void Reject(const std::string& reason);
   void Write(dds_entity_t w, const void* sample, std::atomic<uint64_t>* ok);
 };
@@ -128,10 +137,24 @@ std::expected<void, std::string> DdsBridge::Impl::Init() {
   };
   for (auto [i, w] : {std::pair{0, &w_state}, {1, &w_info}, {2, &w_status}, {3, &w_wave}})
     if (auto r = make_writer(i, w); !r) return r;
+  if (const dds_return_t rc = dds_get_instance_handle(w_info, &own_info_handle); rc < 0)
+    return std::unexpected(DdsError(std::string("dds_get_instance_handle(") + kTopicShipInfo + " writer)", rc));
   dds_qos_t* q = ReaderQos(TopicKind::kInstructorCommand);
   r_cmd = dds_create_reader(dp.participant, topics[4], q, nullptr);
   dds_delete_qos(q);
   if (r_cmd < 0) return std::unexpected(DdsError(std::string("dds_create_reader(") + kTopicInstructorCommand + ")", r_cmd));
+  // Another simulator with our ship id: its samples would merge with ours under one key on every console, and
+  // nothing in DDS refuses a second writer of a key. ShipInfo shows it: every simulator writes it once, transient
+  // local, so this reader also gets the ShipInfo of one started before us, and one started later gets ours. Created
+  // before our own write, which it therefore receives too (told apart by the writer's handle). Not fatal when it
+  // cannot be created (a Security grant without subscribe rights on ship_info): the bridge runs without the check.
+  q = ShipIdWatchQos();
+  r_info = dds_create_reader(dp.participant, topics[1], q, nullptr);
+  dds_delete_qos(q);
+  if (r_info < 0) {
+    ship_id_check_error = DdsError(std::string("dds_create_reader(") + kTopicShipInfo + ")", r_info);
+    r_info = 0;
+  }
 
   shipsim_msgs_msg_dds__ShipInfo_ s{};
   s.ship_id = C(cfg.ship_id);
@@ -164,6 +187,7 @@ void DdsBridge::Impl::Run() {
   next_status = now;  // a first status at once
   next_wave = now;
   next_paused_state = now;
+  next_id_check = now;
   while (!stop.load(std::memory_order_relaxed)) {
     if (use_ticks.load(std::memory_order_relaxed)) {
       // wake with every tick of the loop: the state goes out within microseconds of its tick
@@ -187,6 +211,10 @@ void DdsBridge::Impl::Cycle() {
   const bool fresh = state->Update();
   if (fresh) rec = state->front();
   TakeCommands();  // after the state: a rejection carries the current simulation time
+  if (r_info > 0 && now >= next_id_check) {
+    WatchShipId();
+    next_id_check = now + kShipIdCheckPeriod;
+  }
 
   if (fresh) {
     const double period = 1.0 / cfg.state_rate_hz, eps = 1e-9;
@@ -299,6 +327,7 @@ void DdsBridge::Impl::PublishStatus() {
   s.dds_commands_accepted = n_accepted.load(std::memory_order_relaxed);
   s.dds_commands_rejected = n_rejected.load(std::memory_order_relaxed);
   s.dds_commands_ignored = n_ignored.load(std::memory_order_relaxed);
+  s.ship_id_clashes = n_clashes.load(std::memory_order_relaxed);
   s.rudder_watchdog_trips = tel.watchdog_trips, s.rudder_orders_overridden = tel.rudder_orders_overridden;
   s.worker_rejected_nonfinite = tel.worker_rejected_nonfinite;
   s.worker_rejected_implausible = tel.worker_rejected_implausible;
@@ -388,6 +417,31 @@ void DdsBridge::Impl::TakeCommands() {
   }
 }
 
+void DdsBridge::Impl::WatchShipId() {
+  constexpr size_t kMax = 16;
+  void* samples[kMax] = {};
+  dds_sample_info_t infos[kMax];
+  for (;;) {
+    const dds_return_t n = dds_take(r_info, samples, infos, kMax, kMax);  // loaned samples
+    if (n <= 0) break;
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;  // a writer gone (unregistration, disposal): it was counted when seen
+      const auto* s = static_cast<const shipsim_msgs_msg_dds__ShipInfo_*>(samples[i]);
+      if (!s->ship_id || cfg.ship_id != s->ship_id) continue;  // another ship of the exercise
+      const dds_instance_handle_t w = infos[i].publication_handle;
+      if (w == own_info_handle) continue;  // our own ShipInfo
+      if (std::find(clash_writers.begin(), clash_writers.end(), w) != clash_writers.end()) continue;
+      // beyond kMaxClashWriters distinct writers (a simulator restarted dozens of times under our id) the list
+      // stops growing: a writer not in it is counted at each of its samples, i.e. once, as ShipInfo is written
+      // once per writer (a reconnection's redelivery aside); the count stays >= 1 all the same
+      if (clash_writers.size() < kMaxClashWriters) clash_writers.push_back(w);
+      n_clashes.fetch_add(1, std::memory_order_relaxed);
+    }
+    dds_return_loan(r_info, samples, n);
+    if (static_cast<size_t>(n) < kMax) break;
+  }
+}
+
 std::expected<std::unique_ptr<DdsBridge>, std::string> DdsBridge::Create(const DdsConfig& cfg, const StaticInfo& info,
                                                                          LoopMode mode, double rate_hz,
                                                                          CommandInbox* inbox,
@@ -430,7 +484,10 @@ DdsCounters DdsBridge::counters() {
   c.commands_ignored = m.n_ignored.load(std::memory_order_relaxed);
   c.inbox_full = m.n_inbox_full.load(std::memory_order_relaxed);
   c.write_errors = m.n_write_errors.load(std::memory_order_relaxed);
+  c.ship_id_clashes = m.n_clashes.load(std::memory_order_relaxed);
   return c;
 }
+
+const std::string& DdsBridge::ship_id_check_error() const { return impl_->ship_id_check_error; }
 
 }  // namespace shipsim::bridge

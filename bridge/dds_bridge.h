@@ -62,6 +62,9 @@ struct DdsCounters {
   uint64_t state_published = 0, status_published = 0, wavefield_published = 0;
   uint64_t commands_accepted = 0, commands_rejected = 0, inbox_full = 0, write_errors = 0;
   uint64_t commands_ignored = 0;  // addressed to another ship (the command topic is shared): not rejections
+  // other DDS writers seen publishing ShipInfo under our own ship_id (another simulator with the same id), each
+  // counted once by its publication handle; never decremented when one leaves
+  uint64_t ship_id_clashes = 0;
 };
 
 class DdsBridge {
@@ -80,6 +83,10 @@ class DdsBridge {
   // For Loop::AttachTickNotifier: the publisher then sleeps until the next tick instead of polling every 2 ms.
   std::atomic<uint32_t>* TickNotifier();
   DdsCounters counters();                   // one reader
+  // Empty while the bridge watches ShipInfo for another writer of its ship id (DdsCounters::ship_id_clashes);
+  // else why it cannot (its ShipInfo reader could not be created, e.g. a DDS Security grant without subscribe
+  // rights on ship_info): the bridge runs on without the check. Set by Create, constant afterwards (any thread).
+  const std::string& ship_id_check_error() const;
 
  private:
   DdsBridge() = default;

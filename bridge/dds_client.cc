@@ -140,6 +140,7 @@ json ToJson(const shipsim_msgs_msg_dds__SimStatus_& s) {
               {"worker_rejected_implausible", s.worker_rejected_implausible},
               {"worker_exceptions", s.worker_exceptions},
               {"worker_stalls", s.worker_stalls},
+              {"ship_id_clashes", s.ship_id_clashes},
               {"recent_rejections", rej}};
 }
 

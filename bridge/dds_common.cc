@@ -151,6 +151,14 @@ dds_qos_t* ReaderQos(TopicKind k) {
   return q;
 }
 
+dds_qos_t* ShipIdWatchQos() {
+  dds_qos_t* q = ReaderQos(TopicKind::kShipInfo);
+  // keep last is per instance, and every writer of our id writes the one instance of our key: ours and up to 15
+  // others' samples between two takes (ShipInfo is written once per writer)
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16);
+  return q;
+}
+
 double WallUtcS() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }

@@ -35,6 +35,10 @@ const char* DdsTopicName(TopicKind k);
 // owns the result (dds_delete_qos).
 dds_qos_t* WriterQos(TopicKind k, double state_rate_hz);
 dds_qos_t* ReaderQos(TopicKind k);
+// The bridge's own ShipInfo reader, which looks for another simulator publishing our ship id: ShipInfo's reader QoS
+// (reliable, transient local: it gets the ShipInfo of a simulator started earlier too) with a deeper history, so
+// that two writers' samples of one key between two takes are both seen.
+dds_qos_t* ShipIdWatchQos();
 
 double WallUtcS();
 
