@@ -157,6 +157,11 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
   if (s && (Count(s, "status_flags") & (1u << 0)) != 0) title += "   [RUDDER WATCHDOG]";
   if (s && (Count(s, "status_flags") & (1u << 5)) != 0) title += "   [SEAKEEPING RESULT REJECTED]";
   if (s && (Count(s, "status_flags") & (1u << 6)) != 0) title += "   [SEAKEEPING WORKER STALLED]";
+  if (const uint64_t n = v.status ? Count(v.status, "ship_id_clashes") : 0; n > 0) {
+    // two simulators publish this id: what this console shows mixes both ships (docs/dds.md)
+    title += fmt::format("   [SHIP ID CLASH: {} other simulator{} publish{} '{}']", n, n == 1 ? "" : "s",
+                         n == 1 ? "es" : "", ship_id);
+  }
   if (s && (Count(s, "status_flags") & (1u << 4)) != 0) {  // a zig-zag program owns the rudder
     const uint64_t n = v.status ? Count(v.status, "rudder_orders_overridden") : 0;
     title += fmt::format("   [PROGRAM owns the rudder: {} order{} overridden]", n, n == 1 ? "" : "s");

@@ -66,6 +66,7 @@ nlohmann::json DdsCountersJson(const bridge::DdsCounters& c) {
           {"commands_accepted", c.commands_accepted},
           {"commands_rejected", c.commands_rejected},
           {"commands_ignored", c.commands_ignored},
+          {"ship_id_clashes", c.ship_id_clashes},
           {"inbox_full", c.inbox_full},
           {"write_errors", c.write_errors}};
 }

@@ -25,7 +25,22 @@ DdsAttachment::DdsAttachment(bridge::DdsConfig cfg, const config::Scenario& sc, 
   if (!bridge_) {
     RunWarning(fmt::format("DDS bridge not started ({}); running without DDS (domain {}, config {})", error_,
                            cfg_.domain_id, cfg_.config_file.empty() ? "Cyclone default" : cfg_.config_file));
+  } else if (const std::string& e = bridge_->ship_id_check_error(); !e.empty()) {
+    RunWarning(fmt::format("DDS: cannot check that no other simulator publishes ship id '{}' ({}); running without "
+                           "that check",
+                           cfg_.ship_id, e));
   }
+}
+
+std::optional<std::string> DdsAttachment::ShipIdWarning() {
+  if (!bridge_) return std::nullopt;
+  const uint64_t n = bridge_->counters().ship_id_clashes;
+  if (n <= clashes_warned_) return std::nullopt;
+  clashes_warned_ = n;
+  return fmt::format("DDS: another simulator publishes ship id '{}' on domain {} ({} other writer{}): its state "
+                     "and ours merge on the bridge consoles and both take its commands; give each process its own "
+                     "--ship-id (dds.ship_id in the scenario)",
+                     cfg_.ship_id, cfg_.domain_id, n, n == 1 ? "" : "s");
 }
 
 void DdsAttachment::Start() {
@@ -53,6 +68,7 @@ void DdsAttachment::AddTelemetry(nlohmann::json* j) {
     d["ship_id"] = cfg_.ship_id;
     d["config_file"] = cfg_.config_file;  // the settings in force: the scenario's dds: section under the flags
     d["state_rate_hz"] = cfg_.state_rate_hz;
+    if (const std::string& e = bridge_->ship_id_check_error(); !e.empty()) d["ship_id_check_error"] = e;
     (*j)["dds"] = d;
   } else if (cfg_.enabled) {
     (*j)["dds"] = {{"enabled", false}, {"error", error_}};

@@ -3,6 +3,7 @@
 // attachment is then inactive and the simulator runs on without DDS.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +29,10 @@ class DdsAttachment {
   void SetCanSummary(const bridge::CanSummary& c);
   std::optional<bridge::DdsCounters> counters();
   const std::string& error() const { return error_; }  // why the bridge was not started, when asked for
+  // Another simulator publishing our ship id (DdsCounters::ship_id_clashes): the warning to print when the count of
+  // such writers has risen since the last call (so once for one other simulator), naming the id; nothing otherwise.
+  // The run goes on: it is the operator's mistake, not the simulator's. Main thread, any time.
+  std::optional<std::string> ShipIdWarning();
   // "dds" into the telemetry JSON: the counters and settings, or {enabled: false, error} when it could not start
   void AddTelemetry(nlohmann::json* j);
 
@@ -38,6 +43,7 @@ class DdsAttachment {
   TripleBuffer<LoopTelemetry> telemetry_;
   std::unique_ptr<bridge::DdsBridge> bridge_;
   std::string error_;
+  uint64_t clashes_warned_ = 0;
 };
 
 }  // namespace shipsim::tools

@@ -209,6 +209,10 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
       dds.SetCanSummary(can_att->Summary());
       last_can_summary = now;
     }
+    if (const auto w = dds.ShipIdWarning()) {  // another simulator has shown up with our ship id
+      status.Break();
+      RunWarning(*w);
+    }
     status.Update(loop, now);
     telemetry.Update(loop, now);
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -217,6 +221,10 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   if (can_att) can_att->Stop();
   if (live_can) dds.SetCanSummary(can_att->Summary());
   dds.Stop();
+  if (const auto w = dds.ShipIdWarning()) {  // one seen in the last moments
+    status.Break();
+    RunWarning(*w);
+  }
   if (trace) trace->Drain(/*final=*/true);
   status.End();
 

@@ -35,8 +35,13 @@ std::string StatusText(const TickRecord& r, const LoopTelemetry& t) {
 StatusLine::StatusLine(bool wanted) : shown_(wanted && isatty(STDERR_FILENO)), last_(std::chrono::steady_clock::now()) {}
 
 void StatusLine::End() {
-  if (shown_) std::fputs("\n", stderr);
+  Break();
   shown_ = false;
+}
+
+void StatusLine::Break() {
+  if (shown_ && drawn_) std::fputs("\n", stderr);
+  drawn_ = false;
 }
 
 void StatusLine::Update(Loop& loop, std::chrono::steady_clock::time_point now) {
@@ -44,6 +49,7 @@ void StatusLine::Update(Loop& loop, std::chrono::steady_clock::time_point now) {
   loop.outbox().Update();
   loop.telemetry_out().Update();
   std::fputs(StatusText(loop.outbox().front(), loop.telemetry_out().front()).c_str(), stderr);
+  drawn_ = true;
   last_ = now;
 }
 

@@ -19,9 +19,11 @@ class StatusLine {
   StatusLine& operator=(const StatusLine&) = delete;
   void Update(Loop& loop, std::chrono::steady_clock::time_point now);  // main thread, while the loop runs
   void End();  // ends the line (once)
+  void Break();  // a newline if the line is shown, so that a message printed next has a line of its own
 
  private:
   bool shown_;
+  bool drawn_ = false;  // the current line holds a status text (not ended yet)
   std::chrono::steady_clock::time_point last_;
 };
 
