@@ -210,6 +210,15 @@ sim_pid=""
 echo "   shipsim run exit $rc"
 [[ $rc == 0 ]] && ok "clean exit" || { bad "shipsim run exit $rc"; tail -20 "$tmp/run.err"; }
 if [[ -s $tmp/run.err ]]; then echo "   its stderr (last lines):"; tail -5 "$tmp/run.err" | sed 's/^/      | /'; fi
+# the simulator's grant lets its bridge read ShipInfo: the check for another simulator with its ship id runs
+# (docs/dds.md "Several ships in one exercise"); without it the bridge warns and leaves ship_id_check_error
+chk=$("$py" -c "import json,sys; d=json.load(open(sys.argv[1])).get('dds', {}); \
+print(d.get('ship_id_check_error', 'none'), d.get('ship_id_clashes'))" "$tmp/tel.json" 2>/dev/null || echo "? ?")
+if [[ $chk == "none 0" ]] && ! grep -q "cannot check that no other simulator" "$tmp/run.err"; then
+  ok "the ship-id check ran under Security (ShipInfo readable by the simulator), no clash"
+else
+  bad "ship-id check under Security: ship_id_check_error, ship_id_clashes = $chk"
+fi
 
 if [[ ${captured:-} == yes ]]; then
   step "wire: capture of lo during (a) (dumpcap; secure participants only)"

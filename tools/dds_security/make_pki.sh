@@ -9,7 +9,9 @@
 #   governance.xml  -> governance.p7s    join access control, no unauthenticated participants, rt/shipsim/*
 #                                        with read/write access control and ENCRYPT data and metadata
 #   permissions.xml -> permissions.p7s   simulator publishes ship_state/ship_info/sim_status/wave_field and
-#                                        subscribes instructor_command; console and station the reverse;
+#                                        subscribes instructor_command and ship_info (its check for another
+#                                        simulator with its ship id); console and station subscribe the four and
+#                                        publish instructor_command;
 #                                        intruder may join the domain but is granted nothing on rt/shipsim/*
 #                                        (default DENY)
 #   rogue_ca.key.pem, rogue_ca.cert.pem  a second CA, trusted by no config but intruder_forged.xml
@@ -174,7 +176,9 @@ subject() { echo "C=NO,O=shipsim,CN=$1"; }
 topics() { local t; printf '<topics>'; for t in "$@"; do printf '<topic>rt/shipsim/%s</topic>' "$t"; done; printf '</topics>'; }
 VALIDITY='<validity><not_before>2024-01-01T00:00:00</not_before><not_after>2034-01-01T00:00:00</not_after></validity>'
 PUB_SIM=$(topics ship_state ship_info sim_status wave_field)
-SUB_SIM=$(topics instructor_command)
+CMD=$(topics instructor_command)
+# ship_info too: the bridge reads ShipInfo to notice another simulator publishing its own ship id (docs/dds.md)
+SUB_SIM=$(topics instructor_command ship_info)
 
 grant() {  # NAME SUBJECT-CN PUBLISH-TOPICS SUBSCRIBE-TOPICS
   cat <<EOF
@@ -206,16 +210,16 @@ EOF
 
 {
   grant shipsim_simulator simulator "$PUB_SIM" "$SUB_SIM"
-  grant shipsim_console console "$SUB_SIM" "$PUB_SIM"
+  grant shipsim_console console "$CMD" "$PUB_SIM"
   # `shipsim station` (docs/station.md): the console's rights, under an identity of its own
-  grant shipsim_station station "$SUB_SIM" "$PUB_SIM"
+  grant shipsim_station station "$CMD" "$PUB_SIM"
   # May join the domain (so it is authenticated and discovered) but publishes and subscribes to nothing of ours.
   grant shipsim_intruder intruder "<topics><topic>rt/intruder/none</topic></topics>" \
     "<topics><topic>rt/intruder/none</topic></topics>"
 } | permissions | write_signed permissions.xml permissions.p7s ca
 
 # The intruder's forgery: console rights for its own subject, signed by the rogue CA.
-grant shipsim_intruder intruder "$SUB_SIM" "$PUB_SIM" | permissions |
+grant shipsim_intruder intruder "$CMD" "$PUB_SIM" | permissions |
   write_signed permissions_forged.xml permissions_forged.p7s rogue_ca
 
 # The governance document must be signed by the permissions CA every peer trusts; the forged config trusts only the
