@@ -336,7 +336,10 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   EXPECT_EQ(j["rudder_watchdog_trips"], 2u);
   EXPECT_EQ(j["rudder_orders_overridden"], 11u);
   EXPECT_TRUE(j["recent_rejections"].empty());
+  EXPECT_EQ(j["ship_id_clashes"], 0u);  // alone on the domain: its own ShipInfo is not a clash
   EXPECT_GE(rig.bridge->counters().status_published, 1u);
+  EXPECT_EQ(rig.bridge->counters().ship_id_clashes, 0u);
+  EXPECT_TRUE(rig.bridge->ship_id_check_error().empty()) << rig.bridge->ship_id_check_error();
 }
 
 TEST(DdsBridge, WaveFieldIsAiryWaveAroundTheShip) {
@@ -558,6 +561,59 @@ TEST(DdsBridge, CommandsForAnotherShipAreIgnoredNotRejected) {
   EXPECT_EQ(k.commands_ignored, 3u);
   EXPECT_EQ(k.commands_accepted, 1u);
   EXPECT_EQ(k.commands_rejected, 1u);
+}
+
+// Two simulators with one ship id would merge their samples under one key: each bridge counts the other writers of
+// its own id's ShipInfo (distinct writers, its own excluded), whichever started first (transient local), and
+// reports the count in SimStatus; a ship with another id beside them counts nothing and is not counted.
+TEST(DdsBridge, AnotherWriterOfOurShipIdIsAClash) {
+  const DdsConfig cfg = Cfg(23);
+  DdsConfig other_cfg = cfg;
+  other_cfg.ship_id = "ship2";
+  Rig first(cfg);
+  ASSERT_TRUE(first.bridge);
+  first.bridge->Start();
+  Rig other(other_cfg);  // another ship of the exercise
+  ASSERT_TRUE(other.bridge);
+  other.bridge->Start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // both ShipInfo written long before the next one
+  Rig second(cfg);  // the operator's mistake: ship1 again
+  ASSERT_TRUE(second.bridge);
+  second.bridge->Start();
+  auto clashes = [](Rig& r) { return r.bridge->counters().ship_id_clashes; };
+  auto wait_for = [&](const std::function<bool()>& pred) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!pred() && std::chrono::steady_clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return pred();
+  };
+  // the first sees the second's ShipInfo as it is written; the second gets the first's from its history
+  ASSERT_TRUE(wait_for([&] { return clashes(first) == 1 && clashes(second) == 1; }))
+      << "first " << clashes(first) << ", second " << clashes(second);
+  auto client = Client(cfg, {Topic::kSimStatus});
+  ASSERT_TRUE(client);
+  std::map<std::string, uint64_t> by_ship;  // the latest SimStatus count per ship id
+  auto st = PollFor(*client, Topic::kSimStatus, 5, [&](const json& j) {
+    by_ship[j["ship_id"].get<std::string>()] = j["ship_id_clashes"].get<uint64_t>();
+    return by_ship.count("ship1") && by_ship.count("ship2");
+  });
+  ASSERT_TRUE(st) << "no SimStatus of both ships";
+  EXPECT_EQ(by_ship["ship1"], 1u);
+  EXPECT_EQ(by_ship["ship2"], 0u);
+
+  // a third writer of ship1: each counts the two others; its own sample and the first two are told apart
+  Rig third(cfg);
+  ASSERT_TRUE(third.bridge);
+  third.bridge->Start();
+  ASSERT_TRUE(wait_for([&] { return clashes(first) == 2 && clashes(second) == 2 && clashes(third) == 2; }))
+      << "first " << clashes(first) << ", second " << clashes(second) << ", third " << clashes(third);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // several checks later: writers, not samples
+  EXPECT_EQ(clashes(first), 2u);
+  EXPECT_EQ(clashes(second), 2u);
+  EXPECT_EQ(clashes(third), 2u);
+  EXPECT_EQ(clashes(other), 0u) << "ship2 counted another ship's writers";
+  for (Rig* r : {&first, &second, &third, &other})
+    EXPECT_TRUE(r->bridge->ship_id_check_error().empty()) << r->bridge->ship_id_check_error();
 }
 
 TEST(DdsBridge, ForAnotherShipOnlyForAnotherNonEmptyId) {

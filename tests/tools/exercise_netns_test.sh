@@ -137,6 +137,10 @@ tel1, tel2 = (json.load(open(f"{tmp}/tel{i}.json"))["dds"] for i in (1, 2))
 print("own1 DDS:", tel1, "\nown2 DDS:", tel2)
 assert tel1["commands_accepted"] == 1 and tel1["commands_rejected"] == 0 and tel1["commands_ignored"] == 0, tel1
 assert tel2["commands_accepted"] == 0 and tel2["commands_rejected"] == 0 and tel2["commands_ignored"] == 1, tel2
+# two ship ids: neither counts the other as a second writer of its own id (tests/tools/ship_id_clash_test.sh)
+assert tel1["ship_id_clashes"] == 0 and tel2["ship_id_clashes"] == 0, (tel1, tel2)
+for i in (1, 2):
+    assert "another simulator publishes" not in open(f"{tmp}/run{i}.err").read(), f"run own{i} warned of a clash"
 st2 = b[("sim_status", "own2")][-1]
 assert st2["dds_commands_ignored"] == 1 and st2["dds_commands_rejected"] == 0 and not st2["recent_rejections"], st2
 

@@ -24,6 +24,10 @@ set_tests_properties(tools_run_kill PROPERTIES LABELS threads TIMEOUT 180)
 # own1 ignored (not rejected) by own2
 add_test(NAME tools_exercise_netns COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/exercise_netns_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_exercise_netns PROPERTIES LABELS "dds;netns" SKIP_RETURN_CODE 77 TIMEOUT 180)
+# two simulators with one ship id on one domain (issue #16 section 3): both warn once and count the other writer
+# (telemetry, SimStatus, the console's title); a third with another id beside them counts nothing
+add_test(NAME tools_ship_id_clash COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/ship_id_clash_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_ship_id_clash PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 120)
 # the exercise network's interface deleted under a running simulator: the loop runs on and SIGTERM still ends the
 # run cleanly (config/dds/exercise.xml's single receive thread; issue #16 section 4)
 add_test(NAME tools_dds_link_loss COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_link_loss_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
