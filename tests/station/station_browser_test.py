@@ -2,7 +2,7 @@
 """Drives `shipsim station`'s page in headless Chromium (python3-selenium, Debian's chromium-driver) and checks it
 against what the simulator publishes (dds-echo's JSON lines, TMP/echo.jsonl). Run by station_browser_test.sh,
 which starts the simulator, the witness and two stations (127.0.0.1:8080; 0.0.0.0:8081 with a token)."""
-import argparse, json, math, os, socket, sys, time, urllib.error, urllib.request
+import argparse, json, math, os, signal, socket, subprocess, sys, time, urllib.error, urllib.request
 
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
@@ -15,6 +15,8 @@ ap.add_argument("--tmp", required=True)
 ap.add_argument("--artefacts", required=True)
 ap.add_argument("--token", required=True)
 ap.add_argument("--station-pid", type=int, required=True)
+ap.add_argument("--bin", required=True)             # shipsim, for the ship-id clash at the end
+ap.add_argument("--ship2-scenario", required=True)
 a = ap.parse_args()
 BASE, REMOTE = "http://127.0.0.1:8080/", "http://127.0.0.1:8081/"
 
@@ -367,6 +369,25 @@ d = browser()
 try:
     d.get(REMOTE + "?token=" + a.token)
     wait_for("the page with the token draws the ship", lambda: d.execute_script("return window.station.drawn().ship1"))
+    # ---- a second simulator under ship2's id: both bridges count it, ship2's card flags it, ship1's does not ----
+    step("a ship-id clash: another simulator as ship2")
+    clash = subprocess.Popen([a.bin, "run", a.ship2_scenario, "--ship-id", "ship2", "--duration", "3600",
+                              "--dds-state-rate", "10", "--no-status", "--telemetry",
+                              os.path.join(a.tmp, "tel_clash.json")],
+                             stdout=open(os.path.join(a.tmp, "clash.out"), "w"),
+                             stderr=open(os.path.join(a.tmp, "clash.err"), "w"))
+    try:
+        wait_for("ship2's card flags the clash", lambda: d.execute_script(
+            "return !!document.querySelector('#card-ship2 [data-flag=ship-id-clash]')"), 30)
+        assert d.execute_script("return !document.querySelector('#card-ship1 [data-flag=ship-id-clash]')"), \
+            "ship1's card flags a clash it does not have"
+        text = d.execute_script("return document.querySelector('#card-ship2 [data-flag=ship-id-clash]').textContent")
+        assert text == "SHIP ID CLASH (1)", text
+    finally:
+        clash.send_signal(signal.SIGTERM)
+        assert clash.wait(20) == 0, "the clashing run's exit on SIGTERM"
+    err = open(os.path.join(a.tmp, "clash.err")).read()
+    assert "another simulator publishes ship id 'ship2'" in err, err
 finally:
     d.quit()
 print("browser checks passed")

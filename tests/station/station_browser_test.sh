@@ -75,7 +75,8 @@ token=$(sed -n 's/^shipsim station: token \([0-9a-f]*\)$/\1/p' "$tmp/remote.out"
 [[ ${#token} -eq 32 ]] || fail "no 32-digit token printed: $(cat "$tmp/remote.out")"
 
 "$py" "$root/tests/station/station_browser_test.py" --tmp "$tmp" --artefacts "$artefacts" --token "$token" \
-  --station-pid "$station_pid" || fail "browser checks"
+  --station-pid "$station_pid" --bin "$bin" --ship2-scenario "$root/tests/testdata/scenarios/s175_station_ship2.yaml" \
+  || fail "browser checks"
 
 # ---- afterwards: the simulator ran on undisturbed and counted exactly the page's commands -----------------------
 kill -TERM "$run_pid" "$run2_pid"
@@ -105,6 +106,10 @@ assert tel2["dds"]["commands_accepted"] == 1 and tel2["dds"]["commands_rejected"
 assert tel2["dds"]["commands_ignored"] == 7, tel2["dds"]
 assert tel2["final_state"]["rudder_order_deg"] == 0 and tel2["final_state"]["rps_order"] == 1.0, tel2["final_state"]
 assert tel2["stopped_by_signal"] is True and tel2["ticks"] > 1000, tel2["ticks"]
+# the second simulator started as ship2 near the end (the browser checks): ship2 and it counted one clash each,
+# ship1 none
+assert d["ship_id_clashes"] == 0 and tel2["dds"]["ship_id_clashes"] == 1, (d, tel2["dds"])
+assert json.load(open(f"{tmp}/tel_clash.json"))["dds"]["ship_id_clashes"] == 1
 PY
 grep -q "page .* gone" "$tmp/station.err" || fail "the station did not see the page go"
 grep -q "stopped; HTTP requests" "$tmp/station.err" || fail "station summary"

@@ -170,6 +170,11 @@ function drawPanels() {
     if ((flags & 4) || st.paused) fl += `<span class="flag" data-flag="paused">PAUSED</span>`;
     if (flags & 1) fl += `<span class="flag">RUDDER WATCHDOG</span>`;
     if (flags & 16) fl += `<span class="flag">PROGRAM OWNS RUDDER</span>`;
+    // another simulator publishes this ship id: the card shows both processes' samples, mixed
+    if (st.ship_id_clashes > 0) {
+      fl += `<span class="flag" data-flag="ship-id-clash" title="another simulator publishes ship id ` +
+            `${escapeHtml(s.id)}: give each process its own --ship-id">SHIP ID CLASH (${st.ship_id_clashes})</span>`;
+    }
     card.innerHTML = `<h3 style="color:${s.colour}">${escapeHtml(title)}${fl}</h3><table>${html}</table>`;
   }
 }
