@@ -39,6 +39,15 @@ struct Fixture {
   }
 };
 
+// The state's bits, field by field (a memcmp of the struct would compare its padding too).
+std::vector<uint64_t> StateBits(const ShipState& s) {
+  const double v[] = {s.t_s, s.x_m, s.y_m, s.psi_rad, s.phi_rad, s.u_mps, s.v_mps, s.p_radps, s.r_radps,
+                      s.rudder_rad, s.rps};
+  std::vector<uint64_t> out;
+  for (double d : v) out.push_back(std::bit_cast<uint64_t>(d));
+  return out;
+}
+
 GTEST_TEST(LoopOverrunTest, MissedPeriodsAreSkippedAndCountedNeverBurst) {
   Fixture f;
   Loop loop(f.model, f.Config(LoopMode::kRealTime, 100), f.initial, f.input, {});
@@ -91,17 +100,9 @@ GTEST_TEST(LoopPrewakeTest, SleepsTwiceAPeriodAndChangesNothing) {
   EXPECT_EQ(t0.wake_latency_ns_max, 3'000'000);
   EXPECT_EQ(t1.wake_latency_ns_max, 3'000'000);
   EXPECT_EQ(t1.ticks, 200u);
-  // bit for bit, field by field (a memcmp of the struct would compare its padding too)
-  auto bits = [](const ShipState& s) {
-    const double v[] = {s.t_s, s.x_m, s.y_m, s.psi_rad, s.phi_rad, s.u_mps, s.v_mps, s.p_radps, s.r_radps,
-                        s.rudder_rad, s.rps};
-    std::vector<uint64_t> out;
-    for (double d : v) out.push_back(std::bit_cast<uint64_t>(d));
-    return out;
-  };
   EXPECT_NE(a.rudder_rad, 0.0);  // the order at 0.5 s acted
-  EXPECT_EQ(bits(a), bits(b));
-  EXPECT_EQ(bits(a), bits(c));
+  EXPECT_EQ(StateBits(a), StateBits(b));
+  EXPECT_EQ(StateBits(a), StateBits(c));
 }
 
 // The spin (LoopConfig::spin_ns): each period one sleep, to deadline - spin, then a busy-wait to the deadline. A
@@ -141,16 +142,9 @@ GTEST_TEST(LoopSpinTest, BusyWaitsTheLastStretchAndAbsorbsAWakeLessLateThanTheSp
   EXPECT_EQ(spin.tel.wake_latency_ns_max, 2'000'000);  // the 3 ms late wake less the 1 ms spin; the 0.4 ms: none
   EXPECT_EQ(spin.tel.overruns, 0u);
   EXPECT_EQ(spin.tel.ticks, 200u);
-  auto bits = [](const ShipState& s) {
-    const double v[] = {s.t_s, s.x_m, s.y_m, s.psi_rad, s.phi_rad, s.u_mps, s.v_mps, s.p_radps, s.r_radps,
-                        s.rudder_rad, s.rps};
-    std::vector<uint64_t> out;
-    for (double d : v) out.push_back(std::bit_cast<uint64_t>(d));
-    return out;
-  };
   EXPECT_NE(plain.state.rudder_rad, 0.0);
-  EXPECT_EQ(bits(plain.state), bits(spin.state));
-  EXPECT_EQ(bits(plain.state), bits(whole.state));
+  EXPECT_EQ(StateBits(plain.state), StateBits(spin.state));
+  EXPECT_EQ(StateBits(plain.state), StateBits(whole.state));
   // only the 3 ms wake was late at the tick: the p50 is in the histogram's lowest bucket (under 64 ns: on time)
   EXPECT_LE(spin.tel.wake_latency_ns_p50, 64);
 }

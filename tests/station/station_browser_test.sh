@@ -19,18 +19,8 @@ done
 py=/usr/bin/python3
 "$py" -c "import selenium" 2>/dev/null || { echo "FAIL: python3-selenium not installed (run tools/setup)"; exit 1; }
 
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.err "$tmp"/*.out; do [[ -s $f ]] && { echo "--- $f"; tail -20 "$f"; }; done
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir "*.err" "*.out"
 mkdir -p "$artefacts"
 
 # ---- the command line: bad --listen, a non-loopback address without --allow-remote ---------------------------

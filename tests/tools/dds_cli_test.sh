@@ -13,18 +13,8 @@ source "$(dirname "$0")/../netns.sh"
 in_private_netns dds_cli "$0" "$@"
 command -v tshark >/dev/null || { echo "FAIL: tshark not installed (run tools/setup)"; exit 1; }
 
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.err "$tmp"/run.out; do [[ -s $f ]] && { echo "--- $f"; tail -20 "$f"; }; done
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir "*.err" run.out
 now() { date +%s.%N; }
 sc="$root/tests/testdata/scenarios/s175_can.yaml"  # calm water, straight ahead at Fn 0.15, origin 59.9N 10.7E
 

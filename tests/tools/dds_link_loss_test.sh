@@ -15,19 +15,8 @@ source "$(dirname "$0")/../netns.sh"
 in_private_netns dds_link_loss "$0" "$@"
 for t in ip nsenter unshare; do command -v $t >/dev/null || { echo "FAIL: $t not installed"; exit 1; }; done
 
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  [[ -s $tmp/run.err ]] && { echo "--- run.err"; tail -15 "$tmp/run.err"; }
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir run.err
 
 others=$(ip -o link show | awk -F': ' '$2 != "lo" {print $2}')
 [[ -z $others ]] || fail "the outer namespace has interfaces besides lo: $others"

@@ -12,18 +12,8 @@ root=$2
 source "$(dirname "$0")/../netns.sh"
 in_private_netns dds_restart "$0" "$@"
 
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.err; do [[ -s $f ]] && { echo "--- $f"; tail -20 "$f"; }; done
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir
 # waits up to $2 s for a line of topic $3 in file $1
 wait_topic() {
   for _ in $(seq $(($2 * 10))); do

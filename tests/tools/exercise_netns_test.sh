@@ -17,19 +17,8 @@ source "$(dirname "$0")/../netns.sh"
 in_private_netns exercise_netns "$0" "$@"
 for t in ip nsenter unshare; do command -v $t >/dev/null || { echo "FAIL: $t not installed"; exit 1; }; done
 
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.err "$tmp"/console_*.txt; do [[ -s $f ]] && { echo "--- $f"; tail -25 "$f"; }; done
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir "*.err" "console_*.txt"
 
 # this namespace: lo only (nothing that reaches the host's network)
 others=$(ip -o link show | awk -F': ' '$2 != "lo" {print $2}')

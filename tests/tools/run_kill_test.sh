@@ -14,18 +14,8 @@
 set -euo pipefail
 bin=$1
 root=$2
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.err; do [[ -s $f ]] && { echo "--- $f"; tail -20 "$f"; }; done
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir
 sc="$root/tests/testdata/scenarios/s175_can.yaml"
 log="$root/tests/testdata/can/s175_helm_session.log"
 common=(run "$sc" --no-dds --no-status --deterministic --can-replay "$log" --duration 30)

@@ -13,18 +13,8 @@ root=$2
 source "$(dirname "$0")/../netns.sh"
 in_private_netns run_sections "$0" "$@"
 
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.err; do [[ -s $f ]] && { echo "--- $f"; tail -10 "$f"; }; done
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir
 cp "$root/config/dds/loopback.xml" "$tmp/file.xml"
 cp "$root/config/dds/loopback.xml" "$tmp/flag.xml"
 scenario() {  # NAME DDS_SECTION: a scenario in $tmp with the given dds: section (empty: none)

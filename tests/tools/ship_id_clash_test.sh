@@ -13,18 +13,8 @@ root=$2
 source "$(dirname "$0")/../netns.sh"
 in_private_netns ship_id_clash "$0" "$@"
 
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.err "$tmp"/console.txt; do [[ -s $f ]] && { echo "--- $f"; tail -15 "$f"; }; done
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir "*.err" console.txt
 # waits up to $2 s for the fixed string $3 in file $1
 wait_for() {
   for _ in $(seq $(($2 * 10))); do

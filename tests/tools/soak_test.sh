@@ -14,18 +14,8 @@ root=$2
 source "$(dirname "$0")/../netns.sh"
 in_private_netns soak "$0" "$@"
 
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.err; do [[ -s $f ]] && { echo "--- $f"; tail -20 "$f"; }; done
-  exit 1
-}
+source "$(dirname "$0")/../scratch.sh"
+scratch_dir
 sc=$root/tests/testdata/scenarios/s175_soak.yaml
 log=$tmp/helm.log
 frames=$(python3 "$root/tests/tools/soak_helm_log.py" "$log" 3600) || fail "helm log generator"
