@@ -5,10 +5,11 @@
 //    waterline and velocity-squared parts;
 //  * a freely floating hemisphere in head waves (surge and heave free; CG at the centre, m = rho 2/3 pi a^3, C33 =
 //    rho g pi a^2) against the table of 1b(ii): drift and surge and heave amplitudes computed with Capytaine 2.0
-//    and an exact far-field momentum flux on 1,536 panels [M] (a peer computation, not a literature value);
+//    and an exact far-field momentum flux on 1,536 panels [M] (a peer computation, not a literature value), the
+//    drift on two levels of refinement and its Richardson estimate;
 //  * near field = far field: the same run's drift from the momentum flux through a control surface (far_field.h),
 //    also on a fixed Wigley I hull in head seas, a slender ship whose drift is a small difference of large terms.
-// Label `slow`: each case assembles and factorises N = 3,000-5,000 and runs 500-900 time steps.
+// Label `slow`: each case assembles and factorises N = 3,000-6,000 and runs 500-2,400 time steps.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,21 +155,35 @@ struct HemisphereCase {
   double tolerance;  // 5 % away from the resonance peak, 10 % at it (ka 0.9-1.2)
 };
 // panel_method_reference.md 1b(ii), 1,536 panels [M]
-// (measured 2026-12-18 on 384 body panels, also at ka 0.6: drift 0.0041 (ref 0.0051), |xi1| -0.4 %, |xi3| -1.1 %;
-// 1.0: drift -10.3 %, |xi3| -1.6 %; 1.4: drift +0.3 %, |xi3| +4.5 %; left out for the suite's time)
-constexpr HemisphereCase kHemisphere[] = {
-    {0.8, 0.0646, 0.596, 1.480, 0.05}, {1.15, 0.8867, 0.447, 1.506, 0.10}, {2.0, 0.6543, 0.219, 0.167, 0.05}};
+// (ka 0.6, drift 0.0051, is left out for the suite's time: on 32 x 12 panels at 40 steps per period it gave 0.0041,
+// |xi1| -0.4 %, |xi3| -1.1 %)
+constexpr HemisphereCase kHemisphere[] = {{0.8, 0.0646, 0.596, 1.480, 0.05},
+                                          {1.0, 0.5137, 0.507, 1.885, 0.10},
+                                          {1.15, 0.8867, 0.447, 1.506, 0.10},
+                                          {2.0, 0.6543, 0.219, 0.167, 0.05}};
 
-class HemisphereDriftTest : public ::testing::TestWithParam<HemisphereCase> {};
+// One refinement of body panels and time step together, each 1.5 times finer: 32 x 12 panels at 80 steps per
+// period, then 48 x 18 at 120 (the free surface at 20 panels per wavelength, converged for this body: 30 moves the
+// drift by -0.4 % at ka 0.8). Both discretisations are second order here, measured (docs/seakeeping.md, "The free
+// hemisphere's drift, converged"): at ka 0.8 and 1.0 the drift's change per halving of the step shrinks by 3.7-4.6,
+// and over 24, 32, 48 and 64 panels around the observed order is 2.3-2.5 at ka 0.8 and 3-5 at ka 1.0 (nearly
+// converged by 48 x 18 there, so p = 2 overstates the correction, the safe side). So the discretisation error of the fine
+// level is estimated by Richardson extrapolation with p = 2 (Roache 1998, Verification and Validation in
+// Computational Science and Engineering, ch. 5): R = F_fine + (F_fine - F_coarse) / (1.5^2 - 1).
+struct HemisphereLevel {
+  int n_azimuth, n_polar, steps_per_period;
+};
+constexpr HemisphereLevel kHemisphereCoarse{32, 12, 80}, kHemisphereFine{48, 18, 120};
+constexpr double kRefinement = 1.5, kOrder = 2.0;
 
-TEST_P(HemisphereDriftTest, FreeInHeadWaves) {
-  const HemisphereCase& c = GetParam();
+std::expected<WaveResponseResult, std::string> RunFreeHemisphere(double ka, const HemisphereLevel& level) {
   const double a = 1.0;
-  const Mesh body = MakeHemisphere(a, 32, 12);
+  const Mesh body = MakeHemisphere(a, level.n_azimuth, level.n_polar);
   WaveResponseSettings s;
-  s.omega_radps = OmegaForKa(c.ka, a);
+  s.omega_radps = OmegaForKa(ka, a);
   s.direction_rad = 0.0;
   s.min_domain_m = 6.0;
+  s.steps_per_period = level.steps_per_period;
   s.free = true;
   const double m = kRho * 2.0 / 3.0 * kPi * a * a * a;
   s.motion.mass = RigidBodyMassMatrix(m, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * (0.4 * m * a * a));
@@ -178,38 +193,50 @@ TEST_P(HemisphereDriftTest, FreeInHeadWaves) {
   s.periods = 20;
   s.ramp_periods = 4;
   s.analysis_periods = 6;
-  auto r = RunWaveResponse(body, s);
-  ASSERT_TRUE(r.has_value()) << r.error();
-  const double scale = kRho * kG * a;
-  const double fx = r->drift.total(0) / scale, far = r->far_field.fx_n / scale;
-  const double x1 = std::abs(r->motion(0)), x3 = std::abs(r->motion(2));
-  std::printf("hemisphere free ka %.2f: drift %.4f (ref %.4f, %+.1f %%), far %.4f (%+.1f %% of near), |xi1| %.3f "
-              "(ref %.3f, %+.1f %%), |xi3| %.3f (ref %.3f, %+.1f %%), N %d+%d\n",
-              c.ka, fx, c.fx_nd, 100 * (fx / c.fx_nd - 1), far, 100 * (far / fx - 1), x1, c.surge,
-              100 * (x1 / c.surge - 1), x3, c.heave, 100 * (x3 / c.heave - 1), r->n_body, r->n_fs);
-  PrintTerms(*r, scale);
+  return RunWaveResponse(body, s);
+}
+
+class HemisphereDriftTest : public ::testing::TestWithParam<HemisphereCase> {};
+
+TEST_P(HemisphereDriftTest, FreeInHeadWaves) {
+  const HemisphereCase& c = GetParam();
+  const double scale = kRho * kG * 1.0;  // rho g A^2 a per A^2, a = 1
+  const auto coarse = RunFreeHemisphere(c.ka, kHemisphereCoarse);
+  ASSERT_TRUE(coarse.has_value()) << coarse.error();
+  const auto fine = RunFreeHemisphere(c.ka, kHemisphereFine);
+  ASSERT_TRUE(fine.has_value()) << fine.error();
+  const double f1 = coarse->drift.total(0) / scale, f2 = fine->drift.total(0) / scale;
+  const double correction = (f2 - f1) / (std::pow(kRefinement, kOrder) - 1.0);
+  const double extrapolated = f2 + correction;
+  const double x1 = std::abs(fine->motion(0)), x3 = std::abs(fine->motion(2));
+  std::printf("hemisphere free ka %.2f: drift %.4f (%d x %d, %d steps per period) -> %.4f (%d x %d, %d) -> "
+              "extrapolated %.4f; reference %.4f: %+.1f %%, %+.1f %%, extrapolated %+.1f %%\n",
+              c.ka, f1, kHemisphereCoarse.n_azimuth, kHemisphereCoarse.n_polar, kHemisphereCoarse.steps_per_period, f2,
+              kHemisphereFine.n_azimuth, kHemisphereFine.n_polar, kHemisphereFine.steps_per_period, extrapolated,
+              c.fx_nd, 100 * (f1 / c.fx_nd - 1), 100 * (f2 / c.fx_nd - 1), 100 * (extrapolated / c.fx_nd - 1));
+  std::printf("hemisphere free ka %.2f: |xi1| %.3f (ref %.3f, %+.1f %%), |xi3| %.3f (ref %.3f, %+.1f %%), N %d+%d\n",
+              c.ka, x1, c.surge, 100 * (x1 / c.surge - 1), x3, c.heave, 100 * (x3 / c.heave - 1), fine->n_body,
+              fine->n_fs);
+  PrintTerms(*fine, scale);
   EXPECT_NEAR(x1, c.surge, c.tolerance * c.surge);
   EXPECT_NEAR(x3, c.heave, c.tolerance * c.heave);
-  // Maruo's form half a wavelength out (8 centroids per wavelength on the ring of 32 columns; further out the
-  // ring is too coarse for it): the scattered and radiated waves' own momentum and energy, insensitive to the
-  // free surface's phase error against the incident wave.
-  const MaruoDrift* mf = MaruoAt(*r, 0.5);
+  // The drift, its discretisation error removed, against the peer (itself +1 ... 3 % high on the cylinder,
+  // reference 1b(ii)); the correction must be a small one, or the extrapolation would be doing the work.
+  EXPECT_NEAR(extrapolated, c.fx_nd, c.tolerance * c.fx_nd);
+  EXPECT_LT(std::abs(correction), 0.05 * std::abs(f2));
+  // Near field = far field on the fine level: Maruo's form half a wavelength out (12 centroids per wavelength on
+  // the ring of 48 columns), the scattered and radiated waves' own momentum and energy, insensitive to the free
+  // surface's phase error against the incident wave. The momentum flux with its incident x disturbance cross term
+  // is reported: below ka 1 the drift is a near-cancellation (at ka 0.8 the waterline term 0.18 against -0.05 and
+  // -0.06 of the velocity-squared and delta-grad terms), and the cross term's phase error is larger than the drift.
+  const MaruoDrift* mf = MaruoAt(*fine, 0.5);
   ASSERT_NE(mf, nullptr);
-  const double maruo = mf->fx_n / scale;
-  std::printf("hemisphere free ka %.2f: Maruo's far field half a wavelength out %.4f (%+.1f %% of near, %+.1f %% of "
-              "the reference)\n",
-              c.ka, maruo, 100 * (maruo / fx - 1), 100 * (maruo / c.fx_nd - 1));
   EXPECT_EQ(mf->dissipated_power_w, 0.0);  // no extra damping on this body
-  // Below ka 1 the free body's drift is a near-cancellation (at ka 0.8 the waterline term 0.17 against -0.05 and
-  // -0.06), and this mesh gives 0.056 (-14 %), Maruo's far field 0.060 (-7 %); both rise with refinement (48 x 18
-  // body panels, 30 free-surface panels per wavelength and 60 steps per period: 0.0594 and 0.0614, -8 % and -5 %:
-  // docs/seakeeping.md), so the gap is resolution, and the issue's 5 % is not met there yet: reported, not asserted.
-  if (c.ka >= 1.1) {
-    EXPECT_NEAR(fx, c.fx_nd, c.tolerance * c.fx_nd);
-    // near = far: 2.5-4.9 % on this mesh, not the 3 % the issue asks (open): asserted at 5 %
-    EXPECT_NEAR(far, fx, 0.05 * std::abs(fx));
-    EXPECT_NEAR(maruo, fx, 0.05 * std::abs(fx));
-  }
+  const double maruo = mf->fx_n / scale, far = fine->far_field.fx_n / scale;
+  std::printf("hemisphere free ka %.2f: Maruo's far field half a wavelength out %.4f (%+.1f %% of near), momentum "
+              "flux 1.5 wavelengths out %.4f (%+.1f %%)\n",
+              c.ka, maruo, 100 * (maruo / f2 - 1), far, 100 * (far / f2 - 1));
+  EXPECT_NEAR(maruo, f2, 0.03 * std::abs(f2));
 }
 
 INSTANTIATE_TEST_SUITE_P(CapytaineFarField, HemisphereDriftTest, ::testing::ValuesIn(kHemisphere),
