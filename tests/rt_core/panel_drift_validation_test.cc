@@ -18,6 +18,7 @@
 #include <numbers>
 
 #include "rt_core/panel/free_decay.h"
+#include "rt_core/panel/hydrostatics.h"
 #include "rt_core/panel/mesh.h"
 #include "rt_core/panel/wave_response.h"
 #include "tests/rt_core/cylinder_analytic.h"
@@ -283,6 +284,60 @@ GTEST_TEST(WigleyDriftTest, FixedInHeadSeasNearFieldEqualsFarField) {
   for (const auto& [d, m] : r->far_field_maruo_contours) {
     const double maruo = -m.fx_n / sf;
     std::printf("Wigley I: Maruo %.1f wavelengths out sigma_X %.4f (%+.1f %% of near)\n", d, maruo,
+                100 * (maruo / near - 1));
+    EXPECT_NEAR(maruo, near, 0.03 * near) << d << " wavelengths out";
+  }
+}
+
+// The same hull free in surge, heave and pitch: the motion terms of eq. (9) (hydrostatic_n1, pressure_n1, delta_grad
+// and the relative elevation in the waterline term) on a slender ship, where they are as large as the drift itself
+// (measured 2026-12-24, sigma_X: waterline +1.05, hydrostatic_n1 -0.83, pressure_n1 +0.57, delta_grad -0.21,
+// velocity squared -0.06, total 0.53). Mass rho V of the mesh with its centre on the waterplane above the centre of
+// buoyancy, k_yy = L/4, restoring from the mesh hydrostatics. On this hull without flat end faces near and far field
+// agree within 1.0 % at 20 free-surface panels per wavelength (-1.0, +0.3, +0.2 % on the three contours); the
+// S-175's flat end faces are what this hull does not have (docs/seakeeping.md, "Flat end faces in motion").
+GTEST_TEST(WigleyDriftTest, FreeInHeadSeasNearFieldEqualsFarField) {
+  const double L = 175.0, B = L / 10, lambda = L;
+  WigleyForm form;  // Wigley I
+  form.length_m = L;
+  form.beam_m = B;
+  form.draft_m = L / 16;
+  const Mesh body = MakeWigley(form, 40, 8);
+  WaveResponseSettings s;
+  s.omega_radps = std::sqrt(kG * 2 * kPi / lambda);
+  s.direction_rad = kPi;
+  s.min_domain_m = 1.2 * L;
+  s.domain_wavelengths = 3.0;
+  s.beach_wavelengths = 1.5;
+  s.far_field_wavelengths = 0.5;
+  s.steps_per_period = 80;
+  const Hydrostatics h = ComputeHydrostatics(body, kRho, kG, 0.0);
+  const double m = kRho * h.volume_m3;
+  const Eigen::Vector3d r_g(h.centre_of_buoyancy_m.x(), 0.0, 0.0);
+  const Eigen::Vector3d k_gyr(0.35 * B, 0.25 * L, 0.25 * L);
+  s.free = true;
+  s.motion.mass = RigidBodyMassMatrix(m, r_g, m * k_gyr.cwiseProduct(k_gyr).asDiagonal().toDenseMatrix());
+  s.motion.restoring = RestoringMatrix(h);
+  s.motion.free = {true, false, true, false, true, false};
+  s.periods = 18;
+  s.ramp_periods = 4;
+  s.analysis_periods = 6;
+  auto r = RunWaveResponse(body, s);
+  ASSERT_TRUE(r.has_value()) << r.error();
+  const double sf = kRho * kG * B * B / L;
+  const double near = -r->drift.total(0) / sf;
+  const double k = 2 * kPi / lambda;
+  std::printf("Wigley I free, head seas, lambda/L 1: sigma_X near %.4f; |xi1| %.3f, |xi3| %.3f, |xi5|/k %.3f; N %d+%d\n",
+              near, std::abs(r->motion(0)), std::abs(r->motion(2)), std::abs(r->motion(4)) / k, r->n_body, r->n_fs);
+  PrintTerms(*r, sf);
+  EXPECT_GT(near, 0.0);
+  // the motion terms are not small here: without them the sum would be another number
+  EXPECT_GT(std::abs(r->drift.delta_grad(0) / sf), 0.25 * near);
+  EXPECT_GT(std::abs(r->motion(4)) / k, 0.3);  // it pitches
+  ASSERT_GE(r->far_field_maruo_contours.size(), 2u);
+  for (const auto& [d, mf] : r->far_field_maruo_contours) {
+    const double maruo = -mf.fx_n / sf;
+    std::printf("Wigley I free: Maruo %.1f wavelengths out sigma_X %.4f (%+.1f %% of near)\n", d, maruo,
                 100 * (maruo / near - 1));
     EXPECT_NEAR(maruo, near, 0.03 * near) << d << " wavelengths out";
   }
