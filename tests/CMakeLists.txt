@@ -12,8 +12,10 @@ function(shipsim_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SHIPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # One OpenBLAS thread per test: ctest runs as many tests as there are CPUs, and a panel test's threaded kernels
+  # beside them would oversubscribe the machine and starve the real-time VM tests (a watchdog trip under load).
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${T_LABELS}" COST ${T_COST})
+                       PROPERTIES LABELS "${T_LABELS}" COST ${T_COST} ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endfunction()
 
 include(rt_core/tests.cmake)

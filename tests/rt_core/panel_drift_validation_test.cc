@@ -165,12 +165,13 @@ constexpr HemisphereCase kHemisphere[] = {{0.8, 0.0646, 0.596, 1.480, 0.05},
 
 // One refinement of body panels and time step together, each 1.5 times finer: 32 x 12 panels at 80 steps per
 // period, then 48 x 18 at 120 (the free surface at 20 panels per wavelength, converged for this body: 30 moves the
-// drift by -0.4 % at ka 0.8). Both discretisations are second order here, measured (docs/seakeeping.md, "The free
-// hemisphere's drift, converged"): at ka 0.8 and 1.0 the drift's change per halving of the step shrinks by 3.7-4.6,
-// and over 24, 32, 48 and 64 panels around the observed order is 2.3-2.5 at ka 0.8 and 3-5 at ka 1.0 (nearly
-// converged by 48 x 18 there, so p = 2 overstates the correction, the safe side). So the discretisation error of the fine
-// level is estimated by Richardson extrapolation with p = 2 (Roache 1998, Verification and Validation in
-// Computational Science and Engineering, ch. 5): R = F_fine + (F_fine - F_coarse) / (1.5^2 - 1).
+// drift by -0.4 % at ka 0.8). Both discretisations are about second order here, measured (docs/seakeeping.md, the
+// free hemisphere under "Validation"): the drift's change per halving of the step shrinks by 3.7-4.6 at ka 0.8 and
+// 1.0, and over 24, 32, 48 and 64 panels around the observed order is 2.3-2.5 at ka 0.8 (3-5 at ka 1.0, nearly
+// converged by 48 x 18). So the fine level's discretisation error is estimated by Richardson extrapolation with
+// p = 2 (Roache 1998, Verification and Validation in Computational Science and Engineering, ch. 5):
+// R = F_fine + (F_fine - F_coarse) / (1.5^2 - 1). Where the true order is higher, p = 2 overstates the correction:
+// at ka 0.8 with p = 2.4, R is -3.7 % from the peer instead of -3.0 %, inside the 5 % as well.
 struct HemisphereLevel {
   int n_azimuth, n_polar, steps_per_period;
 };
@@ -327,7 +328,8 @@ GTEST_TEST(WigleyDriftTest, FreeInHeadSeasNearFieldEqualsFarField) {
   const double sf = kRho * kG * B * B / L;
   const double near = -r->drift.total(0) / sf;
   const double k = 2 * kPi / lambda;
-  std::printf("Wigley I free, head seas, lambda/L 1: sigma_X near %.4f; |xi1| %.3f, |xi3| %.3f, |xi5|/k %.3f; N %d+%d\n",
+  std::printf("Wigley I free, head seas, lambda/L 1: sigma_X near %.4f; |xi1| %.3f, |xi3| %.3f, |xi5|/k %.3f; "
+              "N %d+%d\n",
               near, std::abs(r->motion(0)), std::abs(r->motion(2)), std::abs(r->motion(4)) / k, r->n_body, r->n_fs);
   PrintTerms(*r, sf);
   EXPECT_GT(near, 0.0);
