@@ -38,6 +38,12 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
                            std::to_string(s.ramp_periods) + ") and the analysis window (" +
                            std::to_string(s.analysis_periods) + ")");
   if (s.drift_window_periods < 1) return std::unexpected("the drift window must be at least one period");
+  const bool radiation = s.radiation_mode >= 0;
+  if (s.radiation_mode < -1 || s.radiation_mode > 5)
+    return std::unexpected("radiation mode " + std::to_string(s.radiation_mode) + " is not one of 0..5 (or -1: off)");
+  if (radiation && s.free) return std::unexpected("radiation alone prescribes the motion: the body cannot also be free");
+  if (radiation && (!(s.radiation_amplitude > 0) || !std::isfinite(s.radiation_amplitude)))
+    return std::unexpected("radiation amplitude must be positive");
   const auto t_setup = Clock::now();
   WaveResponseResult res;
   res.omega_radps = s.omega_radps;
@@ -73,7 +79,16 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   wave.omega_radps = s.omega_radps;
   wave.direction_rad = s.direction_rad;
   wave.ramp_s = s.ramp_periods * res.period_s;
-  td->SetIncidentWave(wave);
+  if (radiation) {
+    PrescribedMotion pm;
+    pm.mode = s.radiation_mode;
+    pm.amplitude = s.radiation_amplitude;
+    pm.omega_radps = s.omega_radps;
+    pm.ramp_s = wave.ramp_s;
+    if (auto st = td->SetPrescribedMotion(pm); !st) return std::unexpected(st.error());
+  } else {
+    td->SetIncidentWave(wave);
+  }
   if (s.free) {
     if (auto st = td->SetFreeMotion(s.motion); !st) return std::unexpected(st.error());
   }
@@ -97,7 +112,8 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   res.drift_fy.reserve(static_cast<std::size_t>(total));
   res.drift_mz.reserve(static_cast<std::size_t>(total));
   res.position.reserve(static_cast<std::size_t>(total));
-  const double inv_a2 = 1.0 / (s.amplitude_m * s.amplitude_m);
+  const double amplitude = radiation ? s.radiation_amplitude : s.amplitude_m;  // results are per its square
+  const double inv_a2 = 1.0 / (amplitude * amplitude);
   const auto t_step = Clock::now();
   for (long k = 0; k < total; ++k) {
     td->Step();
@@ -129,7 +145,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   res.analysis_start_s = first * res.dt_s;
   // q(t) = Re(Q e^{-i w t}) = Re Q cos + Im Q sin
   const double nsamp = static_cast<double>(total - first);
-  const double scale = 2.0 / nsamp / s.amplitude_m;
+  const double scale = 2.0 / nsamp / amplitude;
   // motions: a least-squares fit of offset + drift rate + the harmonic over the window, since a free mode without
   // restoring (surge, sway, yaw) keeps whatever mean velocity the start left it
   Eigen::Matrix4d ata = Eigen::Matrix4d::Zero();
@@ -145,7 +161,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   }
   const Eigen::Matrix<double, 4, 6> coef = ata.ldlt().solve(atb);
   for (int j = 0; j < 6; ++j) {
-    res.motion(j) = std::complex<double>(coef(2, j), coef(3, j)) / s.amplitude_m;
+    res.motion(j) = std::complex<double>(coef(2, j), coef(3, j)) / amplitude;
     res.excitation(j) = std::complex<double>(fc(j), fsn(j)) * scale;
     res.froude_krylov(j) = std::complex<double>(kc(j), ks(j)) * scale;
   }
@@ -163,7 +179,8 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     double sc = 0, cc = 0;
     dmath::SinCos(chi, &sc, &cc);
     const std::complex<double> inc =
-        std::complex<double>(0, -s.g_mps2 * s.amplitude_m / s.omega_radps) * std::complex<double>(cc, sc);
+        radiation ? std::complex<double>(0, 0)
+                  : std::complex<double>(0, -s.g_mps2 * s.amplitude_m / s.omega_radps) * std::complex<double>(cc, sc);
     phi_dist(i) = std::complex<double>(pc(i), psn(i)) * (2.0 / nsamp);
     phi_total(i) = inc + phi_dist(i);
   }
@@ -190,15 +207,20 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     if (ring < 3) return false;  // squeezed against the body by the beach: no contour in clear water
     auto ff = MomentumFluxDrift(fs, phi_total, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.reference_point);
     if (!ff) return false;
-    auto fm = MaruoFarFieldDrift(fs, phi_dist, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.direction_rad,
-                                 dissipated_w);
-    if (!fm) return false;
     out = *ff;
+    if (radiation) {  // no incident wave: the momentum flux is the radiated waves' own, Maruo's form does not apply
+      maruo = MaruoDrift{};
+      maruo.ring = -1;
+    } else {
+      auto fm = MaruoFarFieldDrift(fs, phi_dist, ring, s.omega_radps, s.rho_kgpm3, s.g_mps2, s.direction_rad,
+                                   dissipated_w);
+      if (!fm) return false;
+      maruo = *fm;
+    }
     out.fx_n *= inv_a2;
     out.fy_n *= inv_a2;
     out.mz_nm *= inv_a2;
     out.energy_flux_w *= inv_a2;
-    maruo = *fm;
     maruo.fx_n *= inv_a2;
     maruo.fy_n *= inv_a2;
     maruo.scattered_power_w *= inv_a2;

@@ -40,6 +40,13 @@ struct WaveResponseSettings {
   // (e.g. viscous roll) about the reference point).
   bool free = false;
   FreeMotion motion;
+  // Radiation alone: radiation_mode 0..5 (surge ... yaw) oscillates the body in that mode at omega_radps with
+  // radiation_amplitude (m or rad) and no incident wave, so the drift is the radiated waves' alone and the far field
+  // is their momentum flux, without the incident x disturbance cross term (a check of the motion terms of eq. 9).
+  // Results are per radiation_amplitude^2; Maruo's form (an incident wave's) is not computed (ring -1). Not with
+  // `free`. -1: off.
+  int radiation_mode = -1;
+  double radiation_amplitude = 1.0;
 
   // Free surface sized to the wavelength (as radiation.h)
   double panels_per_wavelength = 20;

@@ -262,6 +262,15 @@ GTEST_TEST(WaveResponseTest, BadSettingsAreNamed) {
   s.periods = 14;
   s.steps_per_period = 3;
   EXPECT_NE(RunWaveResponse(body, s).error().find("steps per period"), std::string::npos);
+  s.steps_per_period = 40;
+  s.radiation_mode = 6;
+  EXPECT_NE(RunWaveResponse(body, s).error().find("radiation mode 6"), std::string::npos);
+  s.radiation_mode = 2;
+  s.radiation_amplitude = 0;
+  EXPECT_NE(RunWaveResponse(body, s).error().find("radiation amplitude"), std::string::npos);
+  s.radiation_amplitude = 0.1;
+  s.free = true;
+  EXPECT_NE(RunWaveResponse(body, s).error().find("cannot also be free"), std::string::npos);
 }
 
 }  // namespace

@@ -345,5 +345,58 @@ GTEST_TEST(WigleyDriftTest, FreeInHeadSeasNearFieldEqualsFarField) {
   }
 }
 
+// Radiation alone (WaveResponseSettings::radiation_mode): a hull pitching in calm water, so the far field is the
+// radiated waves' own momentum flux, without the incident x disturbance cross term, and the near field's motion
+// terms are checked on their own. The hull is Wigley I made fore-aft asymmetric (half-breadth x (1 + 0.4 xi),
+// pointed ends, through the offsets mesher), so its radiation drift is not zero by symmetry. Measured 2026-12-24,
+// per (k xi_5a)^2 in sigma_X: near -0.406, momentum flux -0.411 half a wavelength out (-0.423 a wavelength out,
+// where the coarser outer rings carry it less well). The S-175 fails the same check (near 0.430 against 0.465,
+// docs/seakeeping.md, "Flat end faces in motion, and the free S-175's head-sea gap"): reported there.
+GTEST_TEST(RadiationDriftTest, AsymmetricWigleyPitchingNearFieldEqualsMomentumFlux) {
+  const double L = 175.0, B = L / 10, T = L / 16, lambda = L;
+  HullOffsets off;
+  off.name = "asymmetric Wigley";
+  off.lpp_m = L;
+  for (int i = 0; i <= 60; ++i) {
+    const double xi = -1.0 + 2.0 * i / 60.0;
+    HullOffsets::Section sec;
+    sec.x_m = xi * L / 2;
+    sec.id = i + 1;
+    for (int j = 0; j <= 20; ++j) {  // from the keel up; wall-sided above the waterline
+      const double zeta = 1.0 - j / 20.0;
+      sec.points.emplace_back(std::max(B / 2 * (1 - xi * xi) * (1 - zeta * zeta) * (1 + 0.4 * xi), 0.0),
+                              T * (1 - zeta));
+    }
+    sec.points.emplace_back(sec.points.back().x(), 1.3 * T);
+    off.sections.push_back(sec);
+  }
+  const Mesh body = MakeShipHull(off, T, 40, 8);
+  WaveResponseSettings s;
+  const double k = 2 * kPi / lambda;
+  s.omega_radps = std::sqrt(kG * k);
+  s.min_domain_m = 1.2 * L;
+  s.domain_wavelengths = 3.0;
+  s.beach_wavelengths = 1.5;
+  s.far_field_wavelengths = 0.5;
+  s.steps_per_period = 60;
+  s.radiation_mode = 4;
+  s.radiation_amplitude = 0.01;
+  auto r = RunWaveResponse(body, s);
+  ASSERT_TRUE(r.has_value()) << r.error();
+  const double sf = kRho * kG * B * B / L / (k * k);  // per (k xi_5a)^2
+  const double near = r->drift.total(0) / sf;
+  std::printf("asymmetric Wigley pitching, lambda/L 1: near field %.4f per (k xi5a)^2 in sigma_X units\n", near);
+  PrintTerms(*r, sf);
+  EXPECT_NE(r->drift.hydrostatic_n1(0), 0.0);  // the motion terms are there
+  EXPECT_GT(std::abs(near), 0.1);              // not zero by symmetry
+  EXPECT_EQ(r->far_field_maruo.ring, -1);      // no incident wave: no Maruo form
+  ASSERT_FALSE(r->far_field_contours.empty());
+  const FarFieldDrift& half = r->far_field_contours.front().second;
+  ASSERT_NEAR(r->far_field_contours.front().first, 0.5, 1e-9);
+  std::printf("asymmetric Wigley pitching: momentum flux half a wavelength out %.4f (%+.1f %% of near)\n",
+              half.fx_n / sf, 100 * (half.fx_n / sf / near - 1));
+  EXPECT_NEAR(half.fx_n / sf, near, 0.03 * std::abs(near));
+}
+
 }  // namespace
 }  // namespace shipsim::panel
