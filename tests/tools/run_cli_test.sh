@@ -73,12 +73,20 @@ set +e
 set -e
 [[ $rc1 -eq 2 && $rc2 -eq 2 ]] || fail "bad flags exit $rc1 $rc2"
 
-# signals: a long real-time run, stopped after ~1.5 s
+# signals: a long real-time run, stopped once it is ticking (its first trace rows are on disk: the start can take
+# seconds under ASan beside other tests, and a signal before the first tick would test nothing), then ~0.5 s on
 for sig in TERM INT; do
+  rm -f "$tmp/s.csv"
   "$bin" run "$root/config/scenarios/s175_turning_35_calm.yaml" --no-dds --no-status --trace "$tmp/s.csv" \
     --telemetry "$tmp/s.json" > "$tmp/s.out" &
   pid=$!
-  sleep 1.5
+  for _ in $(seq 300); do
+    [[ -f "$tmp/s.csv" ]] && (( $(wc -l < "$tmp/s.csv") > 1 )) && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  (( $(wc -l < "$tmp/s.csv") > 1 )) || fail "SIG$sig: no trace row within 30 s of the start"
+  sleep 0.5
   kill -s "$sig" "$pid"
   set +e; wait "$pid"; rc=$?; set -e
   [[ $rc -eq 0 ]] || fail "SIG$sig exit $rc"
