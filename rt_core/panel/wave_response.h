@@ -75,7 +75,8 @@ struct WaveResponseSettings {
 struct WaveResponseResult {
   double omega_radps = 0, k_1pm = 0, wavelength_m = 0, period_s = 0, dt_s = 0;
   Vector6cd motion = Vector6cd::Zero();      // RAOs (free body), per A
-  Vector6cd excitation = Vector6cd::Zero();  // fixed body: the exciting force (Froude-Krylov + diffraction), per A
+  // fixed body: the exciting force (Froude-Krylov + diffraction), per A; radiation alone: the radiation force
+  Vector6cd excitation = Vector6cd::Zero();
   Vector6cd froude_krylov = Vector6cd::Zero();
   DriftTerms drift;                          // mean over the analysis window, per A^2 (N/m^2, N m/m^2)
   FarFieldDrift far_field;                   // per A^2, through the contour far_field_wavelengths out

@@ -246,7 +246,41 @@ INSTANTIATE_TEST_SUITE_P(CapytaineFarField, HemisphereDriftTest, ::testing::Valu
                            return "ka" + std::to_string(static_cast<int>(std::lround(info.param.ka * 100)));
                          });
 
-// ---- fixed Wigley I hull in head seas ------------------------------------------------------------------------------
+// ---- Wigley I hulls at ship scale: head seas, held and free, and radiation alone ------------------------------
+
+// The Wigley cases' ship scale and sea: L = 175 m, L/B 10, B/T 1.6, lambda = L in head seas, the free surface 3
+// wavelengths out (1.5 of beach), the far field's contour half a wavelength out.
+constexpr double kShipL = 175.0, kShipB = kShipL / 10, kShipT = kShipL / 16, kShipK = 2 * kPi / kShipL;
+
+WaveResponseSettings ShipScaleHeadSeas() {
+  WaveResponseSettings s;
+  s.omega_radps = std::sqrt(kG * kShipK);
+  s.direction_rad = kPi;
+  s.min_domain_m = 1.2 * kShipL;
+  s.domain_wavelengths = 3.0;
+  s.beach_wavelengths = 1.5;
+  s.far_field_wavelengths = 0.5;
+  return s;
+}
+
+Mesh ShipScaleWigley() {
+  WigleyForm form;  // Wigley I
+  form.length_m = kShipL;
+  form.beam_m = kShipB;
+  form.draft_m = kShipT;
+  return MakeWigley(form, 40, 8);
+}
+
+// Maruo's form on every contour within 3 % of the near field's sigma_X (sf: rho g B^2 / L)
+void ExpectMaruoEqualsNear(const WaveResponseResult& r, double sf, double near, const char* label) {
+  ASSERT_GE(r.far_field_maruo_contours.size(), 2u);
+  for (const auto& [d, m] : r.far_field_maruo_contours) {
+    const double maruo = -m.fx_n / sf;
+    std::printf("%s: Maruo %.1f wavelengths out sigma_X %.4f (%+.1f %% of near)\n", label, d, maruo,
+                100 * (maruo / near - 1));
+    EXPECT_NEAR(maruo, near, 0.03 * near) << d << " wavelengths out";
+  }
+}
 
 // A slender ship held fixed in head seas, lambda/L 1, where the drift is the small difference of the bow's waterline
 // and velocity-squared shares (1.14 and -0.41 in sigma_X): near field = far field (Maruo's form on every contour) within
@@ -259,35 +293,17 @@ INSTANTIATE_TEST_SUITE_P(CapytaineFarField, HemisphereDriftTest, ::testing::Valu
 // The momentum flux (1.01-1.29 here) carries the free surface's phase error in its cross term (docs/seakeeping.md):
 // reported. The S-175 in the same case keeps a 5-8 % gap (panel_s175_drift_test.cc).
 GTEST_TEST(WigleyDriftTest, FixedInHeadSeasNearFieldEqualsFarField) {
-  const double L = 175.0, B = L / 10, lambda = L;
-  WigleyForm form;  // Wigley I
-  form.length_m = L;
-  form.beam_m = B;
-  form.draft_m = L / 16;
-  const Mesh body = MakeWigley(form, 40, 8);
-  WaveResponseSettings s;
-  s.omega_radps = std::sqrt(kG * 2 * kPi / lambda);
-  s.direction_rad = kPi;
-  s.min_domain_m = 1.2 * L;
-  s.domain_wavelengths = 3.0;
-  s.beach_wavelengths = 1.5;
-  s.far_field_wavelengths = 0.5;
+  WaveResponseSettings s = ShipScaleHeadSeas();
   s.panels_per_wavelength = 30;
   s.steps_per_period = 60;
-  auto r = RunWaveResponse(body, s);
+  auto r = RunWaveResponse(ShipScaleWigley(), s);
   ASSERT_TRUE(r.has_value()) << r.error();
-  const double sf = kRho * kG * B * B / L;
+  const double sf = kRho * kG * kShipB * kShipB / kShipL;
   const double near = -r->drift.total(0) / sf;
   std::printf("Wigley I fixed, head seas, lambda/L 1: sigma_X near %.4f; N %d+%d\n", near, r->n_body, r->n_fs);
   PrintTerms(*r, sf);
   EXPECT_GT(near, 0.0);  // added resistance
-  ASSERT_GE(r->far_field_maruo_contours.size(), 2u);
-  for (const auto& [d, m] : r->far_field_maruo_contours) {
-    const double maruo = -m.fx_n / sf;
-    std::printf("Wigley I: Maruo %.1f wavelengths out sigma_X %.4f (%+.1f %% of near)\n", d, maruo,
-                100 * (maruo / near - 1));
-    EXPECT_NEAR(maruo, near, 0.03 * near) << d << " wavelengths out";
-  }
+  ExpectMaruoEqualsNear(*r, sf, near, "Wigley I");
 }
 
 // The same hull free in surge, heave and pitch: the motion terms of eq. (9) (hydrostatic_n1, pressure_n1, delta_grad
@@ -298,24 +314,13 @@ GTEST_TEST(WigleyDriftTest, FixedInHeadSeasNearFieldEqualsFarField) {
 // agree within 1.0 % at 20 free-surface panels per wavelength (-1.0, +0.3, +0.2 % on the three contours); the
 // S-175's flat end faces are what this hull does not have (docs/seakeeping.md, "Flat end faces in motion").
 GTEST_TEST(WigleyDriftTest, FreeInHeadSeasNearFieldEqualsFarField) {
-  const double L = 175.0, B = L / 10, lambda = L;
-  WigleyForm form;  // Wigley I
-  form.length_m = L;
-  form.beam_m = B;
-  form.draft_m = L / 16;
-  const Mesh body = MakeWigley(form, 40, 8);
-  WaveResponseSettings s;
-  s.omega_radps = std::sqrt(kG * 2 * kPi / lambda);
-  s.direction_rad = kPi;
-  s.min_domain_m = 1.2 * L;
-  s.domain_wavelengths = 3.0;
-  s.beach_wavelengths = 1.5;
-  s.far_field_wavelengths = 0.5;
+  const Mesh body = ShipScaleWigley();
+  WaveResponseSettings s = ShipScaleHeadSeas();
   s.steps_per_period = 80;
   const Hydrostatics h = ComputeHydrostatics(body, kRho, kG, 0.0);
   const double m = kRho * h.volume_m3;
   const Eigen::Vector3d r_g(h.centre_of_buoyancy_m.x(), 0.0, 0.0);
-  const Eigen::Vector3d k_gyr(0.35 * B, 0.25 * L, 0.25 * L);
+  const Eigen::Vector3d k_gyr(0.35 * kShipB, 0.25 * kShipL, 0.25 * kShipL);
   s.free = true;
   s.motion.mass = RigidBodyMassMatrix(m, r_g, m * k_gyr.cwiseProduct(k_gyr).asDiagonal().toDenseMatrix());
   s.motion.restoring = RestoringMatrix(h);
@@ -325,24 +330,18 @@ GTEST_TEST(WigleyDriftTest, FreeInHeadSeasNearFieldEqualsFarField) {
   s.analysis_periods = 6;
   auto r = RunWaveResponse(body, s);
   ASSERT_TRUE(r.has_value()) << r.error();
-  const double sf = kRho * kG * B * B / L;
+  const double sf = kRho * kG * kShipB * kShipB / kShipL;
   const double near = -r->drift.total(0) / sf;
-  const double k = 2 * kPi / lambda;
   std::printf("Wigley I free, head seas, lambda/L 1: sigma_X near %.4f; |xi1| %.3f, |xi3| %.3f, |xi5|/k %.3f; "
               "N %d+%d\n",
-              near, std::abs(r->motion(0)), std::abs(r->motion(2)), std::abs(r->motion(4)) / k, r->n_body, r->n_fs);
+              near, std::abs(r->motion(0)), std::abs(r->motion(2)), std::abs(r->motion(4)) / kShipK, r->n_body,
+              r->n_fs);
   PrintTerms(*r, sf);
   EXPECT_GT(near, 0.0);
   // the motion terms are not small here: without them the sum would be another number
   EXPECT_GT(std::abs(r->drift.delta_grad(0) / sf), 0.25 * near);
-  EXPECT_GT(std::abs(r->motion(4)) / k, 0.3);  // it pitches
-  ASSERT_GE(r->far_field_maruo_contours.size(), 2u);
-  for (const auto& [d, mf] : r->far_field_maruo_contours) {
-    const double maruo = -mf.fx_n / sf;
-    std::printf("Wigley I free: Maruo %.1f wavelengths out sigma_X %.4f (%+.1f %% of near)\n", d, maruo,
-                100 * (maruo / near - 1));
-    EXPECT_NEAR(maruo, near, 0.03 * near) << d << " wavelengths out";
-  }
+  EXPECT_GT(std::abs(r->motion(4)) / kShipK, 0.3);  // it pitches
+  ExpectMaruoEqualsNear(*r, sf, near, "Wigley I free");
 }
 
 // Radiation alone (WaveResponseSettings::radiation_mode): a hull pitching in calm water, so the far field is the
@@ -353,7 +352,7 @@ GTEST_TEST(WigleyDriftTest, FreeInHeadSeasNearFieldEqualsFarField) {
 // where the coarser outer rings carry it less well). The S-175 fails the same check (near 0.430 against 0.465,
 // docs/seakeeping.md, "Flat end faces in motion, and the free S-175's head-sea gap"): reported there.
 GTEST_TEST(RadiationDriftTest, AsymmetricWigleyPitchingNearFieldEqualsMomentumFlux) {
-  const double L = 175.0, B = L / 10, T = L / 16, lambda = L;
+  const double L = kShipL, B = kShipB, T = kShipT;
   HullOffsets off;
   off.name = "asymmetric Wigley";
   off.lpp_m = L;
@@ -371,19 +370,13 @@ GTEST_TEST(RadiationDriftTest, AsymmetricWigleyPitchingNearFieldEqualsMomentumFl
     off.sections.push_back(sec);
   }
   const Mesh body = MakeShipHull(off, T, 40, 8);
-  WaveResponseSettings s;
-  const double k = 2 * kPi / lambda;
-  s.omega_radps = std::sqrt(kG * k);
-  s.min_domain_m = 1.2 * L;
-  s.domain_wavelengths = 3.0;
-  s.beach_wavelengths = 1.5;
-  s.far_field_wavelengths = 0.5;
+  WaveResponseSettings s = ShipScaleHeadSeas();  // the wave's frequency and domain; radiation alone: no wave
   s.steps_per_period = 60;
   s.radiation_mode = 4;
   s.radiation_amplitude = 0.01;
   auto r = RunWaveResponse(body, s);
   ASSERT_TRUE(r.has_value()) << r.error();
-  const double sf = kRho * kG * B * B / L / (k * k);  // per (k xi_5a)^2
+  const double sf = kRho * kG * B * B / L / (kShipK * kShipK);  // per (k xi_5a)^2
   const double near = r->drift.total(0) / sf;
   std::printf("asymmetric Wigley pitching, lambda/L 1: near field %.4f per (k xi5a)^2 in sigma_X units\n", near);
   PrintTerms(*r, sf);
