@@ -48,6 +48,11 @@ expect2 "--roll-damping-ratio applies to a free body" hemisphere --ka 1 --roll-d
 expect2 "--gyration applies to a free body" hemisphere --ka 1 --gyration 0.5,0.5,0.5
 expect2 "--periods" hemisphere --ka 1 --periods 4 --ramp-periods 3 --analysis-periods 3
 expect2 "--steps-per-period" hemisphere --ka 1 --steps-per-period 2
+expect2 "--radiation spin" hemisphere --ka 1 --radiation spin
+expect2 "--radiation prescribes" hemisphere --ka 1 --radiation heave --free
+expect2 "--radiation prescribes" "$root/config/ships/s175.yaml" --lambda-over-l 1 --radiation pitch --fixed
+expect2 "--radiation prescribes" "$root/config/ships/s175.yaml" --lambda-over-l 1 --radiation pitch --dof heave
+expect2 "--steps-per-period" "$root/config/ships/s175.yaml" --lambda-over-l 1 --radiation pitch --steps-per-period 2
 
 # a coarse fixed hemisphere in head seas at ka 1: fast settings (a few seconds)
 fast=(--n-azimuth 16 --n-polar 6 --panels-per-wavelength 10 --steps-per-period 24 --periods 10 --ramp-periods 2
@@ -127,5 +132,44 @@ a, b = (json.load(open(f))[0] for f in sys.argv[1:3])
 assert b["run"]["deterministic"] is True and a["run"]["deterministic"] is False
 assert abs(b["fx_nd"] - a["fx_nd"]) <= 1e-8 * abs(a["fx_nd"]), (a["fx_nd"], b["fx_nd"])
 print(f"--deterministic: fx_nd {b['fx_nd']!r} against {a['fx_nd']!r}")
+PY
+# --radiation: the S-175 pitching in calm water on a coarse mesh (a second): no incident wave, so no Maruo form; the
+# near field and the radiated waves' momentum flux agree in sign and roughly in size (on this 20 x 4 mesh within
+# 40 %; the converged comparison is docs/seakeeping.md's), the flux is the same on both contours, no sway force or
+# yaw moment on a hull symmetric about y = 0, and the result scales as (xi/k)^2 (per kA as the motions)
+rad=(--lambda-over-l 1 --n-length 20 --n-girth 4 --panels-per-wavelength 8 --steps-per-period 24 --periods 10
+     --ramp-periods 2 --analysis-periods 3)
+"$bin" panel drift "$root/config/ships/s175.yaml" --radiation pitch "${rad[@]}" --json --out "$tmp/rad" \
+  > "$tmp/rad.json" 2> "$tmp/rad.err" || { cat "$tmp/rad.err"; fail "S-175 --radiation pitch"; }
+for f in drift.csv drift_history.csv drift_history.svg; do
+  f=s175_radiation_pitch_$f
+  [[ -s "$tmp/rad/$f" ]] || fail "--radiation --out: missing $f"
+done
+"$bin" panel drift "$root/config/ships/s175.yaml" --radiation pitch "${rad[@]}" > "$tmp/rad.txt" 2> /dev/null \
+  || fail "S-175 --radiation pitch, text"
+grep -q "radiation alone in pitch" "$tmp/rad.txt" || fail "--radiation: the text table's title"
+python3 - "$tmp/rad.json" <<'PY'
+import json, math, sys
+rows = json.load(open(sys.argv[1]))
+assert isinstance(rows, list) and len(rows) == 1
+r = rows[0]
+assert r["radiation"]["mode"] == "pitch" and "(xi/k)^2" in r["radiation"]["normalised_per"], r["radiation"]
+assert "far_field_maruo" not in r and "motions" not in r and "excitation" not in r and "heading_deg" not in r
+assert r["body"]["radiation"] == "pitch" and r["body"]["free"] is False
+f = r["radiation"]["force_per_unit_amplitude"]
+assert f["pitch"]["amplitude"] > 0 and f["heave"]["amplitude"] > 0
+assert f["roll"]["amplitude"] < 1e-6 * f["pitch"]["amplitude"], f
+near, far = r["sigma_x"], r["far_field"]["sigma_x"]
+assert math.isfinite(near) and math.isfinite(far) and near * far > 0, (near, far)
+assert abs(near / far - 1) < 0.4, (near, far)
+flux = [c["momentum_flux"]["sigma_x"] for c in r["far_field_contours"]]
+assert len(flux) >= 2 and all(abs(x / flux[0] - 1) < 0.1 for x in flux), flux
+assert all("maruo" not in c for c in r["far_field_contours"])
+assert abs(r["sigma_y"]) < 1e-6 * abs(near) and abs(r["sigma_n"]) < 1e-6 * abs(near), r
+# per (xi/k)^2: the dimensional force per rad^2 is sigma_x rho g B^2/L / k^2
+k, B, L = r["k_1pm"], r["beam_m"], r["lpp_m"]
+fx_per_rad2 = r["drift_force"]["fx_n_per_m2"]
+assert abs(-fx_per_rad2 * k**2 / (1025 * 9.81 * B**2 / L) / near - 1) < 1e-9, (fx_per_rad2, near)
+print(f"S-175 radiating in pitch (20 x 4): sigma_x {near:.4f}, momentum flux {far:.4f}, contours {flux}")
 PY
 echo "panel drift CLI: ok"

@@ -47,6 +47,29 @@ double CharacteristicLength(const PanelMeshResult& r) {
   return ymax;
 }
 
+// The time domain's and free surface's settings; empty when fine.
+std::optional<std::string> CheckRunOptions(const PanelDriftOptions& o) {
+  if (!(o.panels_per_wavelength >= 4 && std::isfinite(o.panels_per_wavelength)))
+    return "--panels-per-wavelength: at least 4";
+  if (o.steps_per_period < 8) return "--steps-per-period: at least 8";
+  if (o.analysis_periods < 1 || o.ramp_periods < 0 || o.ramp_periods + o.analysis_periods > o.periods)
+    return "--periods must cover --ramp-periods and --analysis-periods";
+  if (!(o.beach_wavelengths > 0 && o.domain_wavelengths > o.beach_wavelengths && std::isfinite(o.domain_wavelengths)))
+    return "--domain-wavelengths must exceed --beach-wavelengths (> 0)";
+  if (!(o.beach_strength >= 0 && std::isfinite(o.beach_strength))) return "--beach-strength: expected >= 0";
+  // (RunWaveResponse moves a contour that would lie in the beach inwards to the beach's inner edge)
+  if (!(o.far_field_wavelengths > 0 && std::isfinite(o.far_field_wavelengths)))
+    return fmt::format("--far-field-wavelengths {}: expected a positive number of wavelengths",
+                       o.far_field_wavelengths);
+  if (o.min_domain_m && !(std::isfinite(*o.min_domain_m) && *o.min_domain_m >= 0))
+    return "--min-domain: expected a length >= 0 [m]";
+  if (o.max_fs_panel_m && !(std::isfinite(*o.max_fs_panel_m) && *o.max_fs_panel_m > 0))
+    return "--max-fs-panel: expected a positive length [m]";
+  if (o.solve_mode != "operator" && o.solve_mode != "lu")
+    return fmt::format("--solve-mode {}: expected operator or lu", o.solve_mode);
+  return std::nullopt;
+}
+
 // Checks that need no mesh; empty when fine.
 std::optional<std::string> CheckOptions(const PanelDriftOptions& o, bool analytic) {
   if (analytic) {
@@ -69,6 +92,14 @@ std::optional<std::string> CheckOptions(const PanelDriftOptions& o, bool analyti
     return fmt::format("--heading {}: expected degrees in [-360, 360] (180 head seas, 90 beam seas from starboard)",
                        o.heading_deg);
   if (o.free && o.fixed) return "--free and --fixed: give one";
+  if (o.radiation) {
+    if (std::find(kModeNames.begin(), kModeNames.end(), *o.radiation) == kModeNames.end())
+      return fmt::format("--radiation {}: expected one of surge, sway, heave, roll, pitch, yaw", *o.radiation);
+    if (o.free || o.fixed || !o.dof.empty() || o.gyration_m || o.roll_damping_ratio)
+      return "--radiation prescribes the body's motion (no incident wave): drop --free, --fixed, --dof, --gyration "
+             "and --roll-damping-ratio";
+    return CheckRunOptions(o);
+  }
   for (const auto& d : o.dof)
     if (std::find(kModeNames.begin(), kModeNames.end(), d) == kModeNames.end())
       return fmt::format("--dof {}: expected a list of surge, sway, heave, roll, pitch, yaw", d);
@@ -88,25 +119,7 @@ std::optional<std::string> CheckOptions(const PanelDriftOptions& o, bool analyti
   if (o.roll_damping_ratio && !(std::isfinite(*o.roll_damping_ratio) && *o.roll_damping_ratio >= 0 &&
                                 *o.roll_damping_ratio < 1))
     return fmt::format("--roll-damping-ratio {}: expected a fraction of critical in [0, 1)", *o.roll_damping_ratio);
-  if (!(o.panels_per_wavelength >= 4 && std::isfinite(o.panels_per_wavelength)))
-    return "--panels-per-wavelength: at least 4";
-  if (o.steps_per_period < 8) return "--steps-per-period: at least 8";
-  if (o.analysis_periods < 1 || o.ramp_periods < 0 || o.ramp_periods + o.analysis_periods > o.periods)
-    return "--periods must cover --ramp-periods and --analysis-periods";
-  if (!(o.beach_wavelengths > 0 && o.domain_wavelengths > o.beach_wavelengths && std::isfinite(o.domain_wavelengths)))
-    return "--domain-wavelengths must exceed --beach-wavelengths (> 0)";
-  if (!(o.beach_strength >= 0 && std::isfinite(o.beach_strength))) return "--beach-strength: expected >= 0";
-  // (RunWaveResponse moves a contour that would lie in the beach inwards to the beach's inner edge)
-  if (!(o.far_field_wavelengths > 0 && std::isfinite(o.far_field_wavelengths)))
-    return fmt::format("--far-field-wavelengths {}: expected a positive number of wavelengths",
-                       o.far_field_wavelengths);
-  if (o.min_domain_m && !(std::isfinite(*o.min_domain_m) && *o.min_domain_m >= 0))
-    return "--min-domain: expected a length >= 0 [m]";
-  if (o.max_fs_panel_m && !(std::isfinite(*o.max_fs_panel_m) && *o.max_fs_panel_m > 0))
-    return "--max-fs-panel: expected a positive length [m]";
-  if (o.solve_mode != "operator" && o.solve_mode != "lu")
-    return fmt::format("--solve-mode {}: expected operator or lu", o.solve_mode);
-  return std::nullopt;
+  return CheckRunOptions(o);
 }
 
 // C about the mesh origin -> about the point r (a rigid displacement: xi_O = T xi_r, T = [I S(r); 0 I]).
@@ -165,8 +178,20 @@ struct Setup {
   double mass_kg = 0, roll_zeta = 0, a44_inf = 0, b44 = 0;
   double waterline_length_m = 0;  // x extent of the mesh's waterline
   std::string roll_zeta_source;
+  int radiation_mode = -1;  // --radiation: the mode oscillated (0..5), -1 waves
   nlohmann::json facts = nlohmann::json::object();
 };
+
+// The scales of one case: radiation alone in a rotation is per (xi / k)^2, as the motions are per k A, so the
+// forces per rad^2 that RunWaveResponse gives are multiplied by k^2.
+Setup ForCase(const Setup& s, double k_1pm) {
+  Setup c = s;
+  if (s.radiation_mode >= 3) {
+    c.force_scale /= k_1pm * k_1pm;
+    c.moment_scale /= k_1pm * k_1pm;
+  }
+  return c;
+}
 
 // The nondimensional drift triple of a 6-vector of forces per A^2: (fx_nd, fy_nd, mz_nd) or (sigma_x, sigma_y,
 // sigma_n).
@@ -191,8 +216,15 @@ nlohmann::json MaruoNd(const Setup& s, double fx, double fy) {
 
 double Deg(std::complex<double> z) { return std::arg(z) * 180 / kPi; }
 
-nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& c) {
+// A row's Maruo value of key k, NaN where there is none (--radiation: no incident wave).
+double MaruoOf(const nlohmann::json& row, const std::string& k) {
+  return row.contains("far_field_maruo") ? row.at("far_field_maruo").at(k).get<double>() : std::nan("");
+}
+
+nlohmann::json CaseJson(const Setup& s0, const PanelDriftOptions& o, const Case& c) {
   const panel::WaveResponseResult& r = c.r;
+  const Setup s = ForCase(s0, r.k_1pm);
+  const bool radiation = s.radiation_mode >= 0;
   const panel::DriftTerms& d = r.drift;
   nlohmann::json j;
   if (s.ship) j["lambda_over_l"] = c.param;
@@ -209,13 +241,15 @@ nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& 
   ff["ring"] = r.far_field.ring;
   ff["distance_m"] = r.far_field.mean_distance_m;
   j["far_field"] = ff;
-  // Maruo's form on the same contour
-  const double nan_m = r.far_field_maruo.ring < 0 ? std::nan("") : 0.0;
-  nlohmann::json fm = MaruoNd(s, r.far_field_maruo.fx_n + nan_m, r.far_field_maruo.fy_n + nan_m);
-  fm["ring"] = r.far_field_maruo.ring;
-  fm["scattered_power_w_per_m2"] = r.far_field_maruo.scattered_power_w;
-  fm["dissipated_power_w_per_m2"] = r.far_field_maruo.dissipated_power_w;
-  j["far_field_maruo"] = fm;
+  // Maruo's form on the same contour (an incident wave's: not with --radiation)
+  if (!radiation) {
+    const double nan_m = r.far_field_maruo.ring < 0 ? std::nan("") : 0.0;
+    nlohmann::json fm = MaruoNd(s, r.far_field_maruo.fx_n + nan_m, r.far_field_maruo.fy_n + nan_m);
+    fm["ring"] = r.far_field_maruo.ring;
+    fm["scattered_power_w_per_m2"] = r.far_field_maruo.scattered_power_w;
+    fm["dissipated_power_w_per_m2"] = r.far_field_maruo.dissipated_power_w;
+    j["far_field_maruo"] = fm;
+  }
   nlohmann::json contours = nlohmann::json::array();
   for (std::size_t i = 0; i < r.far_field_contours.size() && i < r.far_field_maruo_contours.size(); ++i) {
     const auto& [wl, f] = r.far_field_contours[i];
@@ -223,14 +257,31 @@ nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& 
     nlohmann::json row = {{"wavelengths_out", wl}, {"ring", f.ring}, {"distance_m", f.mean_distance_m},
                           {"ring_points_per_wavelength", f.ring_points_per_wavelength},
                           {"momentum_flux", DriftNd(s, f.fx_n, f.fy_n, f.mz_nm)}};
-    row["maruo"] = MaruoNd(s, m.fx_n, m.fy_n);
+    if (!radiation) row["maruo"] = MaruoNd(s, m.fx_n, m.fy_n);
     contours.push_back(row);
   }
   j["far_field_contours"] = contours;
   j["drift_force"] = {{"fx_n_per_m2", d.total(0)}, {"fy_n_per_m2", d.total(1)}, {"fz_n_per_m2", d.total(2)},
                       {"mx_nm_per_m2", d.total(3)}, {"my_nm_per_m2", d.total(4)}, {"mz_nm_per_m2", d.total(5)},
                       {"moment_point_m", {s.ref.x(), s.ref.y(), s.ref.z()}}};
-  j["heading_deg"] = o.heading_deg;
+  if (radiation) {
+    const std::string& mode = kModeNames[static_cast<std::size_t>(s.radiation_mode)];
+    const bool rotation = s.radiation_mode >= 3;
+    j["radiation"] = {
+        {"mode", mode},
+        {"normalised_per", rotation ? "(xi/k)^2, xi the rotation's amplitude [rad]" : "xi^2, xi the amplitude [m]"},
+        {"force_per_unit_amplitude",
+         [&] {
+           nlohmann::json f = nlohmann::json::object();
+           for (int i = 0; i < 6; ++i)
+             f[kModeNames[static_cast<std::size_t>(i)]] = {{"amplitude", std::abs(r.excitation(i))},
+                                                            {"phase_deg", Deg(r.excitation(i))}};
+           return f;
+         }()},
+        {"force_units", rotation ? "N/rad, N m/rad" : "N/m, N m/m"}};
+  } else {
+    j["heading_deg"] = o.heading_deg;
+  }
   j["omega_radps"] = r.omega_radps;
   j["k_1pm"] = r.k_1pm;
   j["wavelength_m"] = r.wavelength_m;
@@ -245,7 +296,9 @@ nlohmann::json CaseJson(const Setup& s, const PanelDriftOptions& o, const Case& 
   } else {
     j["length_m"] = s.lc;
   }
-  if (s.free) {
+  if (radiation) {
+    // the motion is prescribed; the radiation force is under "radiation"
+  } else if (s.free) {
     nlohmann::json m = nlohmann::json::object();
     for (int i = 0; i < 6; ++i) {
       const std::complex<double> q = r.motion(i);
@@ -321,7 +374,10 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
 
   Setup s;
   s.ship = body.kind == "ship";
-  s.free = s.ship ? !opt.fixed : opt.free;
+  s.radiation_mode = opt.radiation ? static_cast<int>(std::find(kModeNames.begin(), kModeNames.end(), *opt.radiation) -
+                                                       kModeNames.begin())
+                                   : -1;
+  s.free = s.radiation_mode < 0 && (s.ship ? !opt.fixed : opt.free);
   std::vector<std::string> dof = opt.dof;
   if (dof.empty()) dof = s.ship ? kModeNames : std::vector<std::string>{"surge", "sway", "heave"};
   for (const auto& d : dof)
@@ -405,6 +461,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
              {"kind", body.kind},
              {"title", body.title},
              {"free", s.free},
+             {"radiation", opt.radiation ? nlohmann::json(*opt.radiation) : nlohmann::json(nullptr)},
              {"heading_deg", opt.heading_deg},
              {"direction_rad", opt.heading_deg * kPi / 180},
              {"reference_point_m", {s.ref.x(), s.ref.y(), s.ref.z()}},
@@ -444,6 +501,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     w.g_mps2 = g;
     w.reference_point = s.ref;
     w.free = s.free;
+    w.radiation_mode = s.radiation_mode;  // (amplitude 1 m or rad: the results are per its square)
     if (s.free) {
       w.motion.mass = s.mass;
       w.motion.restoring = s.restoring;
@@ -484,8 +542,8 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     for (const std::string& k : DriftKeys(s)) {
       line.append(fmt::format("{} {:.4g} (far field {:.4g}", k, row[k].get<double>(),
                               row["far_field"][k].get<double>()));
-      if (row["far_field_maruo"].contains(k))
-        line.append(fmt::format(", Maruo {:.4g}", row["far_field_maruo"][k].get<double>()));
+      if (row.contains("far_field_maruo") && row.at("far_field_maruo").contains(k))
+        line.append(fmt::format(", Maruo {:.4g}", MaruoOf(row, k)));
       line.append(")  ");
     }
     Progress(fmt::format("{}: {}({} + {} panels, dt {:.4g} s; setup {:.1f} s, stepping {:.1f} s)", head, line,
@@ -496,12 +554,15 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
 
   // ---- files ----
   if (opt.out_dir) {
-    const std::string stem = fmt::format("{}/{}_h{}", *opt.out_dir, body.name, opt.heading_deg);
+    const std::string stem = opt.radiation ? fmt::format("{}/{}_radiation_{}", *opt.out_dir, body.name, *opt.radiation)
+                                           : fmt::format("{}/{}_h{}", *opt.out_dir, body.name, opt.heading_deg);
     const std::string pname = s.ship ? "lambda_over_l" : "ka";
     const std::vector<std::string> keys = DriftKeys(s);
     {
       std::ofstream csv(stem + "_drift.csv");
-      csv << "# shipsim panel drift " << opt.body.body << " --heading " << opt.heading_deg
+      csv << "# shipsim panel drift " << opt.body.body
+          << (opt.radiation ? " --radiation " + *opt.radiation + " (per xi^2, rotations per (xi/k)^2)"
+                            : fmt::format(" --heading {}", opt.heading_deg))
           << (s.ship ? "; sigma_x = -Fx/(rho g A^2 B^2/L), sigma_y = Fy/(rho g A^2 B^2/L), sigma_n = Mz/(rho g A^2 B^2)"
                      : "; F/(rho g A^2 a), Mz/(rho g A^2 a^2)")
           << ", about G; terms of eq. (9) and the far field\n";
@@ -514,9 +575,11 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
         };
         for (const auto& [term, v] : row["terms"].items()) put(term, v);
         put("far_field", row["far_field"]);
-        nlohmann::json m = row["far_field_maruo"];
-        m[keys[2]] = std::nan("");  // force only
-        put("far_field_maruo", m);
+        if (row.contains("far_field_maruo")) {
+          nlohmann::json m = row.at("far_field_maruo");
+          m[keys[2]] = std::nan("");  // force only
+          put("far_field_maruo", m);
+        }
       }
     }
     {
@@ -526,7 +589,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
       csv << pname << ",time_s,t_over_period," << keys[0] << "," << keys[1] << "," << keys[2] << "\n";
       for (const auto& c : cases)
         for (std::size_t k = 0; k < c.r.time_s.size(); ++k) {
-          const nlohmann::json v = DriftNd(s, c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
+          const nlohmann::json v = DriftNd(ForCase(s, c.r.k_1pm), c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
           csv << fmt::format("{},{},{},{},{},{}\n", c.param, c.r.time_s[k], c.r.time_s[k] / c.r.period_s,
                              v[keys[0]].get<double>(), v[keys[1]].get<double>(), v[keys[2]].get<double>());
         }
@@ -535,14 +598,17 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
                                                      "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
     std::vector<PlotPanel> panels;
     for (int q = 0; q < 3; ++q) {
-      PlotPanel p{fmt::format("{}, heading {} deg: running mean of the drift ({} window)", body.name, opt.heading_deg,
+      PlotPanel p{fmt::format("{}, {}: running mean of the drift ({} window)", body.name,
+                              opt.radiation ? "radiation alone in " + *opt.radiation
+                                            : fmt::format("heading {} deg", opt.heading_deg),
                               "one-period"),
                   "t / T", keys[static_cast<std::size_t>(q)], {}, {}, {}, false};
       for (std::size_t i = 0; i < cases.size(); ++i) {
         const Case& c = cases[i];
         PlotSeries ser{{}, {}, fmt::format("{} {}", pname, c.param), colours[i % colours.size()]};
+        const Setup sc = ForCase(s, c.r.k_1pm);
         for (std::size_t k = 0; k < c.r.time_s.size(); ++k) {
-          const nlohmann::json v = DriftNd(s, c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
+          const nlohmann::json v = DriftNd(sc, c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
           ser.x.push_back(c.r.time_s[k] / c.r.period_s);
           ser.y.push_back(v[keys[static_cast<std::size_t>(q)]].get<double>());
         }
@@ -561,7 +627,11 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
   if (opt.json) {
     std::printf("%s\n", rows.dump(2).c_str());
   } else {
-    std::printf("# %s, heading %g deg, %s; %s\n", body.title.c_str(), opt.heading_deg, s.free ? "free" : "fixed",
+    const std::string what =
+        opt.radiation
+            ? fmt::format("radiation alone in {} (no waves; per xi^2, rotations per (xi/k)^2)", *opt.radiation)
+            : fmt::format("heading {} deg, {}", opt.heading_deg, s.free ? "free" : "fixed");
+    std::printf("# %s, %s; %s\n", body.title.c_str(), what.c_str(),
                 s.ship ? "sigma_x = -Fx/(rho g A^2 B^2/L), sigma_y = Fy/(..), sigma_n = Mz/(rho g A^2 B^2)"
                        : "F/(rho g A^2 a), Mz/(rho g A^2 a^2)");
     const std::vector<std::string> keys = DriftKeys(s);
@@ -573,7 +643,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
                   r[s.ship ? "lambda_over_l" : "ka"].get<double>(), r[keys[0]].get<double>(),
                   r[keys[1]].get<double>(), r[keys[2]].get<double>(), r["far_field"][keys[0]].get<double>(),
                   r["far_field"][keys[1]].get<double>(), r["far_field"][keys[2]].get<double>(),
-                  r["far_field_maruo"][keys[0]].get<double>(), r["far_field_maruo"][keys[1]].get<double>());
+                  MaruoOf(r, keys[0]), MaruoOf(r, keys[1]));
   }
   return 0;
 }
@@ -610,11 +680,17 @@ CommandHandler AddPanelDriftCommand(CLI::App* panel) {
   c->add_option("--roll-damping-ratio", opt->roll_damping_ratio,
                 "viscous roll damping as a fraction of critical, B44 = 2 zeta sqrt(C44 (I44 + A44_inf)) (default: "
                 "the ship file's mmg.roll.viscous_damping_ratio; analytic bodies 0)");
+  c->add_option("--radiation", opt->radiation,
+                "radiation alone: oscillate the body in this mode (surge, sway, heave, roll, pitch, yaw) with no "
+                "incident wave; the drift is then the radiated waves' own and the far field their momentum flux (no "
+                "Maruo form), per xi^2 (rotations per (xi/k)^2), nondimensional as above: a check of eq. (9)'s "
+                "motion terms (docs/seakeeping.md); --heading is unused");
   c->add_flag("--json", opt->json,
               "stdout: a JSON array, one object per ka / lambda/L: ka, fx_nd, fy_nd, mz_nd (or lambda_over_l, "
               "sigma_x, sigma_y, sigma_n), terms, far_field, motions (free) or excitation (fixed), run");
   c->add_option("--out", opt->out_dir,
-                "write <body>_h<heading>_drift.csv (terms, far field), _drift_history.csv and .svg here");
+                "write <body>_h<heading>_drift.csv (terms, far field), _drift_history.csv and .svg here "
+                "(<body>_radiation_<mode>_... with --radiation)");
   const std::string g = "Time domain (ships' defaults, in brackets, keep a ship run near 4,500 panels and a minute "
                         "per wavelength)";
   auto* ppw = c->add_option("--panels-per-wavelength", opt->panels_per_wavelength,

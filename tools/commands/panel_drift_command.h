@@ -58,6 +58,10 @@ struct PanelDriftOptions {
   std::vector<std::string> dof;                // free modes (default: analytic surge,sway,heave; ship all six)
   std::optional<std::vector<double>> gyration_m;  // kxx, kyy, kzz about G
   std::optional<double> roll_damping_ratio;    // overrides the ship file's viscous_damping_ratio
+  // Radiation alone: the body oscillated in this mode (surge ... yaw) with no incident wave, so the drift is the
+  // radiated waves' own and the far field their momentum flux (a check of eq. (9)'s motion terms); per xi^2
+  // (translations) or (xi / k)^2 (rotations), nondimensional as the wave drift
+  std::optional<std::string> radiation;
   bool json = false;
   std::optional<std::string> out_dir;
   double panels_per_wavelength = 20;
