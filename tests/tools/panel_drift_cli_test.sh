@@ -145,9 +145,12 @@ for f in drift.csv drift_history.csv drift_history.svg; do
   f=s175_radiation_pitch_$f
   [[ -s "$tmp/rad/$f" ]] || fail "--radiation --out: missing $f"
 done
-"$bin" panel drift "$root/config/ships/s175.yaml" --radiation pitch "${rad[@]}" > "$tmp/rad.txt" 2> /dev/null \
-  || fail "S-175 --radiation pitch, text"
-grep -q "radiation alone in pitch" "$tmp/rad.txt" || fail "--radiation: the text table's title"
+grep -q -- "--radiation pitch" "$tmp/rad/s175_radiation_pitch_drift.csv" || fail "--radiation: the CSV's header"
+# the text table without a Maruo form (its columns nan), on the fast hemisphere
+"$bin" panel drift hemisphere --ka 1 "${fast[@]}" --radiation heave > "$tmp/rad.txt" 2> /dev/null \
+  || fail "hemisphere --radiation heave, text"
+grep -q "radiation alone in heave" "$tmp/rad.txt" || fail "--radiation: the text table's title"
+tail -1 "$tmp/rad.txt" | grep -q "nan *nan$" || { cat "$tmp/rad.txt"; fail "--radiation: Maruo columns not nan"; }
 python3 - "$tmp/rad.json" <<'PY'
 import json, math, sys
 rows = json.load(open(sys.argv[1]))
