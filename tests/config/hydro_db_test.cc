@@ -252,6 +252,67 @@ TEST(HydroDbFile, ClassicHeaderWithAHugeNameLength) {
   ExpectError(file, "", "not a readable NetCDF file");
 }
 
+// Found by tests/fuzz (hydro_db target) in CI at 8534f40: a classic header whose variable declares a rank of
+// 1.1e9 makes libnetcdf 4.9.0 malloc 8.9 GB in nc_open, past tools/fuzz's 8 GB limit for the name-length case
+// above. The loader now walks a classic header itself before nc_open and bounds every count by the bytes left
+// (config/hydro_db_file.cc CheckClassicHeader): the error names the rank and the byte.
+TEST(HydroDbFile, ClassicHeaderWithAHugeRankIsCaughtBeforeNetcdf) {
+  TempDir dir;
+  for (const auto& [input, what] : std::vector<std::pair<std::string, std::string>>{
+           {"oom-classic-rank-1.1e9", "a variable of rank 1107362304 (NetCDF allows 1024)"},
+           {"crash-classic-name-length-4GiB", "a dimension name of 4294967295 bytes"},
+           {"classic_truncated", "7 variables in a header of 200 bytes"}}) {
+    std::ifstream in(std::string(SHIPSIM_SOURCE_DIR) + "/tests/fuzz/corpus/hydro_db/" + input, std::ios::binary);
+    ASSERT_TRUE(in) << input;
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 1u);
+    const std::string file = dir.File(input + ".nc");
+    std::ofstream(file, std::ios::binary) << bytes.substr(1);  // minus the fuzz target's mode byte
+    ExpectError(file, "", "a corrupt classic header: " + what);
+  }
+}
+
+// The header walk must pass every well-formed classic file: the three classic formats (CDF-1, 64-bit offset,
+// CDF-5), with an unlimited dimension, attributes of several types on the file and on variables, variables of rank
+// 0 to 3. They are not databases, so the loader reports what is missing, never a corrupt header.
+TEST(HydroDbFile, WellFormedClassicHeadersPassTheWalk) {
+  TempDir dir;
+  for (const int format : {0, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
+    const std::string file = dir.File("classic_" + std::to_string(format) + ".nc");
+    int nc = -1;
+    ASSERT_EQ(nc_create(file.c_str(), NC_CLOBBER | format, &nc), NC_NOERR);
+    int d_om = 0, d_dir = 0, d_rec = 0, d_len = 0, v = 0;
+    ASSERT_EQ(nc_def_dim(nc, "omega", 3, &d_om), NC_NOERR);
+    ASSERT_EQ(nc_def_dim(nc, "wave_direction", 2, &d_dir), NC_NOERR);
+    ASSERT_EQ(nc_def_dim(nc, "rec", NC_UNLIMITED, &d_rec), NC_NOERR);
+    ASSERT_EQ(nc_def_dim(nc, "strlen", 13, &d_len), NC_NOERR);
+    ASSERT_EQ(nc_put_att_text(nc, NC_GLOBAL, "title", 9, "a classic"), NC_NOERR);
+    const double values[3] = {1, 2, 3};
+    ASSERT_EQ(nc_put_att_double(nc, NC_GLOBAL, "values", NC_DOUBLE, 3, values), NC_NOERR);
+    const short flags[3] = {1, 2, 3};
+    ASSERT_EQ(nc_put_att_short(nc, NC_GLOBAL, "flags", NC_SHORT, 3, flags), NC_NOERR);
+    ASSERT_EQ(nc_def_var(nc, "omega", NC_DOUBLE, 1, &d_om, &v), NC_NOERR);
+    ASSERT_EQ(nc_put_att_text(nc, v, "units", 5, "rad/s"), NC_NOERR);
+    const int dims3[3] = {d_om, d_dir, d_len};
+    ASSERT_EQ(nc_def_var(nc, "cube", NC_FLOAT, 3, dims3, &v), NC_NOERR);
+    ASSERT_EQ(nc_def_var(nc, "scalar", NC_BYTE, 0, nullptr, &v), NC_NOERR);
+    ASSERT_EQ(nc_def_var(nc, "records", NC_INT, 1, &d_rec, &v), NC_NOERR);
+    const signed char one = 1;
+    ASSERT_EQ(nc_put_att_schar(nc, v, "tiny", NC_BYTE, 1, &one), NC_NOERR);
+    ASSERT_EQ(nc_enddef(nc), NC_NOERR);
+    const int rec[2] = {4, 5};
+    const size_t start = 0, count = 2;
+    ASSERT_EQ(nc_put_vara_int(nc, v, &start, &count, rec), NC_NOERR);
+    ASSERT_EQ(nc_close(nc), NC_NOERR);
+    auto r = LoadHydroDatabase(file);
+    ASSERT_FALSE(r.has_value()) << format;
+    for (const auto& d : r.error()) {
+      EXPECT_EQ(d.message.find("corrupt classic header"), std::string::npos) << format << ": " << d.message;
+      EXPECT_EQ(d.message.find("not a readable NetCDF file"), std::string::npos) << format << ": " << d.message;
+    }
+  }
+}
+
 TEST(HydroDbFile, UnsupportedVersion) {
   TempDir dir;
   const auto path = BadFile(dir, "v99.nc", [](int nc) {
