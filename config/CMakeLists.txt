@@ -9,6 +9,7 @@ add_library(shipsim_config
   autopilot_file.cc # the reference autopilot's gains file
   hull_offsets.cc   # ShipX .mgf hull offsets
   hydro_db_file.cc  # the hydrodynamic database: NetCDF-4 in Capytaine's layout, the VERES importer
+  netcdf_classic_header.cc  # a classic NetCDF header checked before libnetcdf opens it
 )
 add_library(shipsim::config ALIAS shipsim_config)
 target_include_directories(shipsim_config PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -22,6 +21,8 @@
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
+
+#include "config/netcdf_classic_header.h"
 
 namespace shipsim::config {
 
@@ -483,95 +484,12 @@ Diagnostics ValidateHydroDatabase(const HydroDatabase& db, const std::string& fi
 }
 
 
-namespace {
-
-// A classic NetCDF file's header ("CDF" 1, 2 or 5), walked before nc_open: libnetcdf 4.9.0 allocates what the
-// header's counts say before it finds the file too short for them (a corrupt variable's rank of 3.7e8 asked for
-// 8.8 GB; found by tests/fuzz/hydro_db_fuzz.cc). Every list's count is bounded by the bytes left in the header,
-// a rank by NC_MAX_VAR_DIMS, a name by NC_MAX_NAME. Empty when the header is consistent; else what is wrong and
-// at which byte.
-std::optional<std::string> CheckClassicHeader(const std::vector<unsigned char>& b) {
-  if (b.size() < 4 || b[0] != 'C' || b[1] != 'D' || b[2] != 'F') return std::nullopt;  // not classic
-  const int version = b[3];
-  if (version != 1 && version != 2 && version != 5)
-    return fmt::format("classic NetCDF version byte {} (expected 1, 2 or 5)", version);
-  const bool wide = version == 5;  // CDF-5: 64-bit counts and sizes
-  size_t p = 4;
-  std::string bad;
-  auto fail = [&](std::string what) {
-    if (bad.empty()) bad = fmt::format("{} at byte {}", what, p);
-    return false;
-  };
-  auto uint = [&](int bytes, uint64_t& v) {
-    if (b.size() - p < static_cast<size_t>(bytes)) return fail("the header ends early");
-    v = 0;
-    for (int i = 0; i < bytes; ++i) v = (v << 8) | b[p++];
-    return true;
-  };
-  auto count = [&](uint64_t& v) { return uint(wide ? 8 : 4, v); };
-  auto skip = [&](uint64_t n, const char* what) {
-    if (n > b.size() - p) return fail(fmt::format("{} of {} bytes runs past the header", what, n));
-    p += static_cast<size_t>(n);
-    return true;
-  };
-  auto name = [&](const char* what) {
-    uint64_t n = 0;
-    if (!count(n)) return false;
-    if (n > NC_MAX_NAME) return fail(fmt::format("a {} name of {} bytes (NetCDF allows {})", what, n, NC_MAX_NAME));
-    return skip((n + 3) / 4 * 4, "a name");
-  };
-  // a list's tag and count; each element takes at least 8 bytes, so a count beyond what is left is corrupt
-  auto list = [&](uint64_t tag_expected, const char* what, uint64_t& n) {
-    uint64_t tag = 0;
-    if (!uint(4, tag) || !count(n)) return false;
-    if (tag == 0 && n == 0) return true;  // ABSENT
-    if (tag != tag_expected) return fail(fmt::format("the {} list's tag {} (expected {} or absent)", what, tag, tag_expected));
-    if (n > (b.size() - p) / 8) return fail(fmt::format("{} {}s in a header of {} bytes", n, what, b.size()));
-    return true;
-  };
-  auto attributes = [&]() {
-    uint64_t n = 0;
-    if (!list(0x0C, "attribute", n)) return false;
-    for (uint64_t i = 0; i < n; ++i) {
-      uint64_t type = 0, len = 0;
-      if (!name("attribute") || !uint(4, type) || !count(len)) return false;
-      static constexpr int kSize[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
-      if (type < 1 || type > (wide ? 11u : 6u)) return fail(fmt::format("an attribute of type {}", type));
-      const uint64_t size = static_cast<uint64_t>(kSize[type]);
-      if (len > (b.size() - p) / size) return fail(fmt::format("an attribute of {} values runs past the header", len));
-      if (!skip((len * size + 3) / 4 * 4, "an attribute's values")) return false;
-    }
-    return true;
-  };
-  uint64_t numrecs = 0, n = 0;
-  if (!count(numrecs) || !list(0x0A, "dimension", n)) return bad;
-  for (uint64_t i = 0; i < n; ++i) {
-    uint64_t len = 0;
-    if (!name("dimension") || !count(len)) return bad;
-  }
-  if (!attributes() || !list(0x0B, "variable", n)) return bad;
-  for (uint64_t i = 0; i < n; ++i) {
-    uint64_t rank = 0, type = 0, vsize = 0, begin = 0;
-    if (!name("variable") || !count(rank)) return bad;
-    if (rank > NC_MAX_VAR_DIMS) {
-      fail(fmt::format("a variable of rank {} (NetCDF allows {})", rank, NC_MAX_VAR_DIMS));
-      return bad;
-    }
-    if (!skip(rank * (wide ? 8 : 4), "a variable's dimension ids") || !attributes() || !uint(4, type) ||
-        !count(vsize) || !uint(version == 1 ? 4 : 8, begin))
-      return bad;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
 std::expected<HydroDatabase, Diagnostics> LoadHydroDatabase(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     return std::unexpected(Diagnostics{{path, 0, "", "no such file (hydrodynamic database, NetCDF-4)"}});
   {
-    // the classic format's header first (CheckClassicHeader): at most its first 16 MB are read
+    // the classic format's header first (netcdf_classic_header.h): at most its first 16 MB are read
     std::ifstream in(path, std::ios::binary);
     std::vector<unsigned char> head(4);
     in.read(reinterpret_cast<char*>(head.data()), 4);
@@ -582,7 +500,7 @@ std::expected<HydroDatabase, Diagnostics> LoadHydroDatabase(const std::string& p
       head.resize(n);
       in.read(reinterpret_cast<char*>(head.data()) + 4, static_cast<std::streamsize>(n - 4));
       head.resize(4 + static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-      if (auto bad = CheckClassicHeader(head))
+      if (auto bad = CheckNetcdfClassicHeader(head))
         return std::unexpected(Diagnostics{{path, 0, "", "not a readable NetCDF file: a corrupt classic header: " + *bad}});
     }
   }

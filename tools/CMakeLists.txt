@@ -16,6 +16,7 @@ add_library(shipsim_tools_lib STATIC
   commands/maneuver_command.cc
   commands/panel_command.cc
   commands/panel_drift_command.cc
+  commands/panel_drift_options.cc
   commands/panel_radiation_command.cc
   commands/run_command.cc
   commands/station_command.cc

@@ -255,7 +255,7 @@ TEST(HydroDbFile, ClassicHeaderWithAHugeNameLength) {
 // Found by tests/fuzz (hydro_db target) in CI at 8534f40: a classic header whose variable declares a rank of
 // 1.1e9 makes libnetcdf 4.9.0 malloc 8.9 GB in nc_open, past tools/fuzz's 8 GB limit for the name-length case
 // above. The loader now walks a classic header itself before nc_open and bounds every count by the bytes left
-// (config/hydro_db_file.cc CheckClassicHeader): the error names the rank and the byte.
+// (config/netcdf_classic_header.h): the error names the rank and the byte.
 TEST(HydroDbFile, ClassicHeaderWithAHugeRankIsCaughtBeforeNetcdf) {
   TempDir dir;
   for (const auto& [input, what] : std::vector<std::pair<std::string, std::string>>{

@@ -76,6 +76,12 @@ struct PanelDriftOptions {
 
 int PanelDriftMain(const PanelDriftOptions& opt);
 
+// The six modes' names in their order (surge, sway, heave, roll, pitch, yaw): --dof, --radiation, the JSON keys.
+const std::vector<std::string>& PanelDriftModeNames();
+// The checks that need no mesh (panel_drift_options.cc): empty when fine, else the message naming the flag.
+// analytic: BODY is one of the analytic bodies (else a ship file).
+std::optional<std::string> CheckPanelDriftOptions(const PanelDriftOptions& o, bool analytic);
+
 // Adds `drift` under the `panel` group (tools/commands/panel_command.h).
 CommandHandler AddPanelDriftCommand(CLI::App* panel);
 
