@@ -512,12 +512,14 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
       csv << "# running mean of the total drift over " << "the drift window, per A^2, nondimensional as " << keys[0]
           << "..\n";
       csv << pname << ",time_s,t_over_period," << keys[0] << "," << keys[1] << "," << keys[2] << "\n";
-      for (const auto& c : cases)
+      for (const auto& c : cases) {
+        const Setup sc = ForCase(s, c.r.k_1pm);
         for (std::size_t k = 0; k < c.r.time_s.size(); ++k) {
-          const nlohmann::json v = DriftNd(ForCase(s, c.r.k_1pm), c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
+          const nlohmann::json v = DriftNd(sc, c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
           csv << fmt::format("{},{},{},{},{},{}\n", c.param, c.r.time_s[k], c.r.time_s[k] / c.r.period_s,
                              v[keys[0]].get<double>(), v[keys[1]].get<double>(), v[keys[2]].get<double>());
         }
+      }
     }
     static const std::vector<std::string> colours = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
                                                      "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
