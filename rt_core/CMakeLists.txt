@@ -39,6 +39,7 @@ target_link_libraries(shipsim_analysis PUBLIC shipsim_rt_core)
 add_library(shipsim_panel
   panel/analytic_hydrostatics.cc
   panel/body_meshes.cc
+  panel/convection.cc
   panel/bvp.cc
   panel/det_linalg.cc
   panel/drift.cc
@@ -53,6 +54,7 @@ add_library(shipsim_panel
   panel/mesh_types.cc
   panel/radiation.cc
   panel/spline_gradient.cc
+  panel/step_spectrum.cc
   panel/surface_gradient.cc
   panel/time_domain.cc
   panel/wave_response.cc

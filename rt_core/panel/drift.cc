@@ -45,6 +45,10 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
   if (body.size() != solver.system().n_body())
     return std::unexpected("drift: the body mesh has " + std::to_string(body.size()) +
                            " panels, the solver was built for " + std::to_string(solver.system().n_body()));
+  if (solver.forward_speed())
+    return std::unexpected(std::string(
+        "drift: the solver runs at forward speed; eq. (9)'s terms at speed (the steady-unsteady cross terms and the "
+        "moving frame's d/dt) are not implemented yet: the zero-speed integrator would give a wrong answer"));
   auto grad = SurfaceGradient::Build(body, o.gradient);
   if (!grad) return std::unexpected("drift: body surface gradient: " + grad.error());
   auto wl = WaterlineOperator::Build(body, o.waterline_order);

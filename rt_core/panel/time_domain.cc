@@ -25,10 +25,11 @@ std::array<double, 3> Ramp::Eval(double t) const {
 
 namespace {
 
-// Smallest edge of the free-surface panels (and which panel).
-std::pair<double, int> SmallestEdge(const Mesh& fs) {
+// Smallest edge of the free-surface panels (and which panel); the largest in *dx_max.
+std::pair<double, int> SmallestEdge(const Mesh& fs, double* dx_max = nullptr) {
   double dx_min = std::numeric_limits<double>::infinity();
   int which = -1;
+  if (dx_max) *dx_max = 0;
   for (int k = 0; k < fs.size(); ++k) {
     const Panel& p = fs.panels[static_cast<std::size_t>(k)];
     const int nv = p.v[3] == p.v[2] ? 3 : 4;
@@ -36,6 +37,7 @@ std::pair<double, int> SmallestEdge(const Mesh& fs) {
       const double l = (fs.vertices[static_cast<std::size_t>(p.v[static_cast<std::size_t>(e)])] -
                         fs.vertices[static_cast<std::size_t>(p.v[static_cast<std::size_t>((e + 1) % nv)])])
                            .norm();
+      if (dx_max && l > *dx_max) *dx_max = l;
       if (l > 0 && l < dx_min) {
         dx_min = l;
         which = k;
@@ -101,6 +103,26 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
     s.nu_(i) = o.beach_nu_max_1ps * p.beach_weight;
   }
   const int n = s.nb_ + s.nf_;
+  if (o.forward_speed_mps != 0) {
+    if (!std::isfinite(o.forward_speed_mps))
+      return std::unexpected(std::string("forward speed: must be finite"));
+    if (fs.rows <= 0 || s.nf_ == 0)
+      return std::unexpected(std::string("forward speed needs a structured free surface (the O-grid of "
+                                         "free_surface_mesh.h): the U d/dx terms are taken on its spline"));
+    auto conv = UniformStreamConvection::Build(fs, o.forward_speed_mps, o.dt_s);
+    if (!conv) return std::unexpected("forward speed: " + conv.error());
+    s.convection_.emplace(std::move(*conv));
+    auto grad = SurfaceGradient::Build(body);
+    if (!grad) return std::unexpected("forward speed: the body's surface gradient (for U dphi/dx): " + grad.error());
+    s.body_gradient_.emplace(std::move(*grad));
+    s.zeta_foot_.setZero(s.nf_);
+    s.phi_foot_.setZero(s.nf_);
+    s.phiz_foot_.setZero(s.nf_);
+    s.fs_dx_.setZero(s.nf_);
+    s.pt_body_.setZero(s.nb_);
+    s.body_grad_.setZero(3, s.nb_);
+  }
+  s.phix_body_.setZero(s.nb_);
   s.zeta_.setZero(s.nf_);
   s.zeta_prev_.setZero(s.nf_);
   s.zeta_now_.setZero(s.nf_);
@@ -155,8 +177,21 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
     r.omega_max_radps = std::sqrt(std::max(0.0, lambda) * o.g_mps2);
     // 5 % margin: the iteration converges from below, and eigenvalues next to the largest converge slowly
     r.dt_limit_s = r.omega_max_radps > 0 ? 1.9 / r.omega_max_radps : std::numeric_limits<double>::infinity();
-    const auto [dx_min, which] = SmallestEdge(fs);
+    double dx_max = 0;
+    const auto [dx_min, which] = SmallestEdge(fs, &dx_max);
     r.dt_estimate_s = 2.0 * std::sqrt(dx_min / (kPi * o.g_mps2));
+    if (s.convection_) {
+      const double u = std::abs(o.forward_speed_mps);
+      r.courant_min_panel = u * o.dt_s / dx_min;
+      r.courant_max_panel = dx_max > 0 ? u * o.dt_s / dx_max : 0;
+      r.panel_froude_min_panel = u / std::sqrt(o.g_mps2 * dx_min);
+      r.panel_froude_max_panel = dx_max > 0 ? u / std::sqrt(o.g_mps2 * dx_max) : 0;
+      // the filter scales with the Courant number up to 0.1: the interpolation's growth is of the order of the
+      // shift (it is the identity at U = 0), and U -> 0 must give the zero-speed step
+      s.filter_eps_ = o.speed_filter * std::min(1.0, r.courant_min_panel / 0.1);
+      r.inflow_panels = s.convection_->inflow_count(UniformStreamConvection::kFull);
+      r.clamped_panels = s.convection_->clamped_count(UniformStreamConvection::kFull);
+    }
     char buf[600];
     if (!(lambda > 0)) {
       std::snprintf(buf, sizeof buf,
@@ -219,6 +254,19 @@ std::expected<void, std::string> RankineTimeDomain::SetFreeMotion(const FreeMoti
   return {};
 }
 
+std::expected<void, std::string> RankineTimeDomain::SetFreeSurfaceState(const Eigen::VectorXd& zeta_half,
+                                                                         const Eigen::VectorXd& phi) {
+  if (zeta_half.size() != nf_ || phi.size() != nf_)
+    return std::unexpected("free-surface state: " + std::to_string(zeta_half.size()) + " elevations and " +
+                           std::to_string(phi.size()) + " potentials for " + std::to_string(nf_) + " panels");
+  zeta_ = zeta_half;
+  zeta_prev_ = zeta_half;
+  zeta_now_ = zeta_half;
+  phi_fs_ = phi;
+  SolveAndForces();
+  return {};
+}
+
 void RankineTimeDomain::Motion(double t, Vector6d& xi, Vector6d& xi_dot, Vector6d& xi_ddot) const {
   xi.setZero();
   xi_dot.setZero();
@@ -246,7 +294,9 @@ waves::PlaneWave RankineTimeDomain::IncidentPlaneWave() const {
 
 double RankineTimeDomain::IncidentElevation(const Eigen::Vector3d& x, double t) const {
   if (!wave_.active()) return 0;
-  return Ramp{wave_.ramp_s}.Eval(t)[0] * waves::Elevation(IncidentPlaneWave(), x.x(), x.y(), t);
+  // the wave is fixed in space: body point x is at x + U t there (exactly x at zero speed)
+  const double xs = forward_speed() ? x.x() + o_.forward_speed_mps * t : x.x();
+  return Ramp{wave_.ramp_s}.Eval(t)[0] * waves::Elevation(IncidentPlaneWave(), xs, x.y(), t);
 }
 
 void RankineTimeDomain::IncidentOnBody(double t) {
@@ -259,12 +309,19 @@ void RankineTimeDomain::IncidentOnBody(double t) {
   const waves::PlaneWave w = IncidentPlaneWave();
   const auto [r, r1, r2] = Ramp{wave_.ramp_s}.Eval(t);
   (void)r2;
+  // At forward speed the body point x is at x + U t in the wave's frame, and the body condition needs the time
+  // derivative in the moving frame, d/dt + U d/dx of the fixed frame's; for a plane wave d/dx = -(k cos b / omega)
+  // d/dt, so that is (omega_e / omega) d/dt, omega_e the encounter frequency. The pressure's -rho (d/dt - U d/dx)
+  // phi_I is the fixed frame's d/dt: phiIt_body_ as at zero speed.
+  const double u = o_.forward_speed_mps;
+  const double encounter = forward_speed() ? 1.0 - u * w.k_1pm * dmath::Cos(w.to_rad) / w.omega_radps : 1.0;
   for (int i = 0; i < nb_; ++i) {
     // the ramped potential r(t) phi_I: its gradient r grad phi_I, and d/dt of both (r' phi_I + r phi_I,t)
-    const waves::WavePoint p = waves::AtPoint(w, o_.rho_kgpm3, o_.g_mps2, body_centroids_(0, i),
-                                              body_centroids_(1, i), -body_centroids_(2, i), t);
+    const double xs = forward_speed() ? body_centroids_(0, i) + u * t : body_centroids_(0, i);
+    const waves::WavePoint p =
+        waves::AtPoint(w, o_.rho_kgpm3, o_.g_mps2, xs, body_centroids_(1, i), -body_centroids_(2, i), t);
     const Eigen::Vector3d grad(p.vx_mps, p.vy_mps, p.w_up_mps);
-    const Eigen::Vector3d grad_t(p.ax_mps2, p.ay_mps2, p.a_up_mps2);
+    const Eigen::Vector3d grad_t = encounter * Eigen::Vector3d(p.ax_mps2, p.ay_mps2, p.a_up_mps2);
     const Eigen::Vector3d n = body_normals_.col(i);
     dphiI_dn_(i) = r * grad.dot(n);
     dphiIt_dn_(i) = (r1 * grad + r * grad_t).dot(n);
@@ -282,6 +339,11 @@ void RankineTimeDomain::NormalComponent(const Vector6d& v, Eigen::Ref<Eigen::Vec
   }
 }
 
+void RankineTimeDomain::AddMTerms(const Vector6d& v, Eigen::Ref<Eigen::VectorXd> out) const {
+  const double u = o_.forward_speed_mps;
+  for (int i = 0; i < nb_; ++i) out(i) += u * (v(4) * body_normals_(2, i) - v(5) * body_normals_(1, i));
+}
+
 Vector6d RankineTimeDomain::Integrate(const Eigen::Ref<const Eigen::VectorXd>& f) const {
   Vector6d sum = Vector6d::Zero();
   for (int i = 0; i < nb_; ++i)
@@ -294,20 +356,50 @@ void RankineTimeDomain::SolveAndForces() {
   // k1: phi (body Neumann, free-surface Dirichlet); k2: phi_t (free motion: without the A_inf part)
   auto k1 = known_.col(0), k2 = known_.col(1);
   NormalComponent(xi_dot_, k1.head(nb_));
+  if (forward_speed()) AddMTerms(xi_, k1.head(nb_));
   k1.head(nb_) -= dphiI_dn_;
   k1.tail(nf_) = phi_fs_;
   if (kind_ == MotionKind::kPrescribed) {
     NormalComponent(xi_ddot_, k2.head(nb_));
+    if (forward_speed()) AddMTerms(xi_dot_, k2.head(nb_));
+    k2.head(nb_) -= dphiIt_dn_;
+  } else if (forward_speed()) {
+    k2.head(nb_).setZero();
+    AddMTerms(xi_dot_, k2.head(nb_));  // free: the xi_ddot part is A_inf's
     k2.head(nb_) -= dphiIt_dn_;
   } else {
     k2.head(nb_) = -dphiIt_dn_;
   }
   k2.tail(nf_) = -o_.g_mps2 * zeta_now_;
+  if (forward_speed() && o_.speed_in_free_surface) {
+    convection_->Dx(phi_fs_, fs_dx_);
+    k2.tail(nf_) += o_.forward_speed_mps * fs_dx_;  // phi_t = U phi_x - g zeta on z = 0
+  }
   auto x1 = unknown_.col(0);
   system_.SolveStep(k1, k2, x1, phit_body_);
   phi_body_ = x1.head(nb_);
   phiz_fs_ = x1.tail(nf_);
-  f_dist_ = o_.rho_kgpm3 * Integrate(phit_body_);
+  if (forward_speed()) {
+    // dphi/dx = the tangential gradient's x + n_x dphi/dn; the pressure's phi_t - U phi_x
+    body_gradient_->Tangential(phi_body_, body_grad_);
+    for (int i = 0; i < nb_; ++i) phix_body_(i) = body_grad_(0, i) + body_normals_(0, i) * k1(i);
+    pt_body_ = phit_body_ - o_.forward_speed_mps * phix_body_;
+    // the forces in the m-term form (Tuck's theorem: int n_j U dphi/dx dS = int m_j phi dS for a flow tangent to
+    // the hull): F_j = rho int (phi_t n_j - m_j phi) dS, which keeps the Timman-Newman reciprocity of the linear
+    // problem; the direct integral of U phi_x differs from it by what the uniform stream's flow through the hull
+    // makes (docs/seakeeping.md measures both)
+    f_dist_ = o_.rho_kgpm3 * Integrate(phit_body_);
+    double s5 = 0, s6 = 0;
+    for (int i = 0; i < nb_; ++i) {
+      s5 += body_area_(i) * body_normals_(2, i) * phi_body_(i);
+      s6 += body_area_(i) * body_normals_(1, i) * phi_body_(i);
+    }
+    const double u = o_.forward_speed_mps;
+    f_dist_(4) -= o_.rho_kgpm3 * u * s5;   // m_5 = U n_3
+    f_dist_(5) += o_.rho_kgpm3 * u * s6;   // m_6 = -U n_2
+  } else {
+    f_dist_ = o_.rho_kgpm3 * Integrate(phit_body_);
+  }
   f_fk_ = o_.rho_kgpm3 * Integrate(phiIt_body_);
   if (kind_ == MotionKind::kFree) {
     f_rest_.noalias() = -free_.restoring * xi_;
@@ -322,11 +414,15 @@ void RankineTimeDomain::SolveAndForces() {
 void RankineTimeDomain::Step() {
   const double dt = o_.dt_s, g = o_.g_mps2;
   zeta_prev_ = zeta_;
-  // kinematic condition, explicit in phi_z^n, with the beach
-  zeta_.array() += dt * (phiz_fs_.array() - 2.0 * nu_.array() * zeta_.array() +
-                         nu_.array().square() / g * phi_fs_.array());
-  // dynamic condition, implicit in the new zeta
-  phi_fs_ -= (dt * g) * zeta_;
+  if (forward_speed() && o_.speed_in_free_surface) {
+    StepFreeSurfaceAtSpeed();
+  } else {
+    // kinematic condition, explicit in phi_z^n, with the beach
+    zeta_.array() += dt * (phiz_fs_.array() - 2.0 * nu_.array() * zeta_.array() +
+                           nu_.array().square() / g * phi_fs_.array());
+    // dynamic condition, implicit in the new zeta
+    phi_fs_ -= (dt * g) * zeta_;
+  }
   // zeta is the half-step value zeta^{n+1/2} of the leapfrog reading of the scheme; phi_t = -g zeta at t^{n+1}
   // needs zeta at t^{n+1}: second-order extrapolation from the last two half steps
   zeta_now_ = 1.5 * zeta_ - 0.5 * zeta_prev_;
@@ -346,6 +442,32 @@ void RankineTimeDomain::Step() {
     Motion(t_, xi_, xi_dot_, xi_ddot_);
   }
   SolveAndForces();
+}
+
+// The free-surface conditions at forward speed (convection.h has the derivation of both schemes).
+void RankineTimeDomain::StepFreeSurfaceAtSpeed() {
+  const double dt = o_.dt_s, g = o_.g_mps2, u = o_.forward_speed_mps;
+  UniformStreamConvection& c = *convection_;
+  if (o_.convection == Convection::kSemiLagrangian) {
+    // along the water's paths: the old values at the foot x + U dt, phi_z^n at the path's midpoint in time
+    c.Shift(zeta_, UniformStreamConvection::kFull, zeta_foot_);
+    c.Shift(phi_fs_, UniformStreamConvection::kFull, phi_foot_);
+    c.Shift(phiz_fs_, UniformStreamConvection::kHalf, phiz_foot_);
+    zeta_.array() = zeta_foot_.array() + dt * (phiz_foot_.array() - 2.0 * nu_.array() * zeta_foot_.array() +
+                                               nu_.array().square() / g * phi_foot_.array());
+    c.Shift(zeta_, UniformStreamConvection::kHalf, zeta_foot_);  // zeta^{n+1/2} at the midpoint
+    phi_fs_ = phi_foot_ - (dt * g) * zeta_foot_;
+    // the spline's interpolation on the O-grid is not a contraction: without this weak fourth-difference filter
+    // the step matrix has eigenvalues up to 1.01 (docs/seakeeping.md, the spectrum test)
+    c.Filter(zeta_, filter_eps_);
+    c.Filter(phi_fs_, filter_eps_);
+  } else {
+    c.Dx(zeta_, fs_dx_);
+    zeta_.array() += dt * (phiz_fs_.array() + u * fs_dx_.array() - 2.0 * nu_.array() * zeta_.array() +
+                           nu_.array().square() / g * phi_fs_.array());
+    c.Dx(phi_fs_, fs_dx_);
+    phi_fs_ += (dt * u) * fs_dx_ - (dt * g) * zeta_;
+  }
 }
 
 }  // namespace shipsim::panel

@@ -20,6 +20,18 @@
 //   (M + A_inf) xi_ddot = F_memory + F_diffraction + F_Froude-Krylov - C xi - B_extra xi_dot
 // is explicit. Linear pressure p = -rho phi_t - rho g z; forces F_j = rho int phi_t n_j dS.
 //
+// Forward speed (TimeDomainOptions::forward_speed_mps = U, Neumann-Kelvin: the free surface linearised about the
+// uniform stream -U in the frame moving with the body at +U along x): the free-surface conditions gain U d/dx,
+//   (d/dt - U d/dx) zeta = phi_z (+ beach),     (d/dt - U d/dx) phi = -g zeta,
+// marched along the water's paths (convection.h: semi-Lagrangian, with its derivation); the body condition gains the
+// m-terms of the uniform stream (Timman & Newman 1962; source paper eq. 4): dphi/dn = sum_j (xi_dot_j n_j + xi_j
+// m_j) - dphi_I/dn with m_5 = U n_3, m_6 = -U n_2 (the others 0); the pressure is p = -rho (d/dt - U d/dx) phi, so
+// the forces take rho int (phi_t - U phi_x) n_j dS with phi_x = the tangential gradient (surface_gradient.h) plus
+// n_x dphi/dn. phi_t is the time derivative in the moving frame throughout; on z = 0 its Dirichlet value is
+// U phi_x - g zeta. The incident wave is fixed in space: at body point x and time t it is evaluated at x + U t, so
+// the body meets it at the encounter frequency omega - k U cos(b). With U = 0 nothing of this runs and the
+// zero-speed step is unchanged to the bit.
+//
 // Step() allocates nothing (through operator new; tested in both solve modes), throws nothing and takes no locks of
 // its own; the products run in OpenBLAS, whose threaded kernels synchronise their own worker threads (set
 // OPENBLAS_NUM_THREADS=1 for a worker that must not). It can run on the seakeeping worker.
@@ -28,10 +40,13 @@
 #include <Eigen/Core>
 #include <array>
 #include <expected>
+#include <optional>
 #include <string>
 
 #include "rt_core/panel/bvp.h"
+#include "rt_core/panel/convection.h"
 #include "rt_core/panel/mesh.h"
+#include "rt_core/panel/surface_gradient.h"
 #include "rt_core/waves.h"
 
 namespace shipsim::panel {
@@ -81,6 +96,19 @@ struct TimeDomainOptions {
   double g_mps2 = 9.81;
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  // rotations and moments about this point
   double beach_nu_max_1ps = 0;  // damping rate at the outer edge of the beach
+  // U: the body moves at this speed along +x (m/s; negative: astern). 0: zero speed. See the file comment.
+  double forward_speed_mps = 0;
+  Convection convection = Convection::kSemiLagrangian;  // how U d/dx is marched (convection.h)
+  // false: the free surface keeps its zero-speed conditions (the body still meets the waves at the encounter
+  // frequency, with the m-terms and the U-terms of the forces): the approximation of strip theory and of the
+  // zero-speed Green function codes, and the check that the m-terms reproduce Salvesen, Tuck & Faltinsen's speed
+  // corrections (docs/seakeeping.md).
+  bool speed_in_free_surface = true;
+  // eps of UniformStreamConvection::Filter, applied to zeta and phi after each semi-Lagrangian step at speed
+  // (0.02 made every mesh tried stable; the default has a margin and damps a wave of 20 panels per wavelength by
+  // 3e-5 of its amplitude per step), scaled by min(1, Courant / 0.1) with the Courant number U dt / dx of the
+  // smallest free-surface panel. 0: no filter.
+  double speed_filter = 0.05;
 };
 
 // The reference's estimate of the limit, dt <= 2 sqrt(dx/(pi g)) with dx the smallest free-surface panel edge
@@ -99,6 +127,13 @@ struct StabilityReport {
   double dt_estimate_s = 0;       // CheckStability's panel-size estimate, for comparison
   int iterations = 0;
   bool converged = true;          // false: k_max after the iteration limit, times 1.05
+  // At forward speed, for the record (the semi-Lagrangian march has no Courant limit; convection.h): the Courant
+  // number U dt / dx and the panel Froude number U / sqrt(g dx), for the smallest and the largest free-surface
+  // panel edge dx.
+  double courant_min_panel = 0, courant_max_panel = 0;
+  double panel_froude_min_panel = 0, panel_froude_max_panel = 0;
+  int inflow_panels = 0;          // free-surface panels whose path starts outside the outer edge (value 0 there)
+  int clamped_panels = 0;         // ... inside the body's waterline (the waterline's value; convection.h)
 };
 
 class RankineTimeDomain {
@@ -115,6 +150,11 @@ class RankineTimeDomain {
 
   void Step();
 
+  // Sets the free surface's state, zeta at the last half step (zeta^{n-1/2} of the leapfrog reading) and phi at
+  // time_s(), and solves for the rest (phi_z, the body's phi and the forces) with the body's state as it is. For
+  // the analysis of the step as a linear map (step_spectrum.h) and for restarts. Errors: sizes that do not match.
+  std::expected<void, std::string> SetFreeSurfaceState(const Eigen::VectorXd& zeta_half, const Eigen::VectorXd& phi);
+
   double time_s() const { return t_; }
   long steps() const { return steps_; }
   const Matrix6d& infinite_frequency_added_mass() const { return a_inf_; }
@@ -129,16 +169,23 @@ class RankineTimeDomain {
   const Vector6d& restoring_force() const { return f_rest_; }
   // wave elevation of the disturbance at time_s() (extrapolated from the half steps, see Step())
   const Eigen::VectorXd& fs_elevation() const { return zeta_now_; }
+  const Eigen::VectorXd& fs_elevation_half() const { return zeta_; }  // zeta at the last half step
   const Eigen::VectorXd& fs_potential() const { return phi_fs_; }
   const Eigen::VectorXd& fs_phi_z() const { return phiz_fs_; }
   const Eigen::VectorXd& body_potential() const { return phi_body_; }
   const Eigen::VectorXd& body_phi_t() const { return phit_body_; }
+  // At forward speed: dphi/dx on the body (tangential gradient + n_x dphi/dn) and the pressure's
+  // phi_t - U phi_x (= body_phi_t() at zero speed, where body_phi_x() is not computed and stays 0).
+  const Eigen::VectorXd& body_phi_x() const { return phix_body_; }
+  const Eigen::VectorXd& body_pressure_phi_t() const { return forward_speed() ? pt_body_ : phit_body_; }
+  bool forward_speed() const { return o_.forward_speed_mps != 0; }
   const Matrix6Xd& generalised_normals() const { return normals_; }
   BoundarySystem& system() { return system_; }
   const BoundarySystem& system() const { return system_; }
   const TimeDomainOptions& options() const { return o_; }
   const AiryWave& incident_wave() const { return wave_; }
   bool free_motion() const { return kind_ == MotionKind::kFree; }
+  bool moving() const { return kind_ != MotionKind::kFixed; }  // a prescribed or free motion is set
   // The infinite-frequency potentials psi_j on the body (n_body x 6: dpsi_j/dn = n_j, psi_j = 0 on z = 0). With free
   // motion the disturbance's total phi_t on the body is body_phi_t() + body_psi() * acceleration().
   const Eigen::MatrixXd& body_psi() const { return psi_body_; }
@@ -158,6 +205,8 @@ class RankineTimeDomain {
   void IncidentOnBody(double t);  // fills dphiI_dn_, dphiIt_dn_, phiIt_body_
   void SolveAndForces();
   void NormalComponent(const Vector6d& v, Eigen::Ref<Eigen::VectorXd> out) const;  // out_i = N_i . v
+  void AddMTerms(const Vector6d& v, Eigen::Ref<Eigen::VectorXd> out) const;        // out_i += U (v_5 n3 - v_6 n2)
+  void StepFreeSurfaceAtSpeed();
   Vector6d Integrate(const Eigen::Ref<const Eigen::VectorXd>& f) const;                           // sum_i N_i A_i f_i
 
   TimeDomainOptions o_;
@@ -190,6 +239,12 @@ class RankineTimeDomain {
   Eigen::VectorXd zeta_, zeta_prev_, zeta_now_, phi_fs_, phiz_fs_, phi_body_, phit_body_;
   Eigen::VectorXd dphiI_dn_, dphiIt_dn_, phiIt_body_;
   Eigen::MatrixXd known_, unknown_;  // N x 2
+  // forward speed only
+  std::optional<UniformStreamConvection> convection_;
+  std::optional<SurfaceGradient> body_gradient_;
+  Eigen::VectorXd zeta_foot_, phi_foot_, phiz_foot_, fs_dx_, phix_body_, pt_body_;
+  Eigen::Matrix3Xd body_grad_;
+  double filter_eps_ = 0;  // speed_filter scaled with the Courant number (Create)
 };
 
 }  // namespace shipsim::panel

@@ -1,0 +1,125 @@
+#include "rt_core/panel/convection.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+namespace shipsim::panel {
+
+std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Build(const Mesh& fs, double speed_mps,
+                                                                                   double dt_s) {
+  if (!std::isfinite(speed_mps) || !(dt_s > 0))
+    return std::unexpected(std::string("convection: the speed must be finite and the time step positive"));
+  auto spline = SplineGradient::Build(fs);
+  if (!spline) return std::unexpected("convection: the free surface's spline: " + spline.error());
+  UniformStreamConvection c;
+  c.n_ = fs.size();
+  const int rows = spline->rows(), cols = spline->cols();
+  for (int f = 0; f < 2; ++f) {
+    const double shift = (f == kFull ? 1.0 : 0.5) * speed_mps * dt_s;
+    c.s_[f].resize(static_cast<std::size_t>(c.n_));
+    c.t_[f].resize(static_cast<std::size_t>(c.n_));
+    c.inflow_[f].assign(static_cast<std::size_t>(c.n_), 0);
+    c.weight_[f].assign(static_cast<std::size_t>(c.n_), 1.0);
+    for (int k = 0; k < c.n_; ++k) {
+      const int i = k / cols, j = k % cols;
+      const Eigen::Vector3d& centroid = fs.panels[static_cast<std::size_t>(k)].centroid;
+      const Eigen::Vector2d target(centroid.x() + shift, centroid.y());
+      // Newton on (x, y)(s, t) = target from the centroid's own parameters; the step is limited to one panel so
+      // that it cannot jump across the grid's seam or out of the domain on a first guess
+      double s = i + 0.5, t = j + 0.5;
+      bool converged = false;
+      for (int it = 0; it < 50; ++it) {
+        const Eigen::Vector2d r = target - spline->Position(s, t);
+        const double scale = std::max(1.0, target.norm());
+        if (r.norm() <= 1e-10 * scale) {
+          converged = true;
+          break;
+        }
+        const Eigen::Matrix2d jac = spline->Jacobian(s, t);
+        if (!(std::abs(jac.determinant()) > 0)) break;
+        Eigen::Vector2d d = jac.inverse() * r;
+        const double len = d.norm();
+        if (len > 1.0) d /= len;
+        s += d.x();
+        t += d.y();
+        if (spline->periodic_cols()) t = t - cols * std::floor(t / cols);
+        if (s > rows + 2.0) break;  // well outside the outer edge: inflow
+        if (s < -2.0) s = -2.0;
+      }
+      if (!converged && !(s > rows)) {
+        char buf[300];
+        std::snprintf(buf, sizeof buf,
+                      "convection: the path through free-surface panel %d (centroid %.4g, %.4g m) does not start "
+                      "on the free surface's grid at x + %.4g m (the inverse mapping did not converge)",
+                      k, centroid.x(), centroid.y(), shift);
+        return std::unexpected(std::string(buf));
+      }
+      double weight = 1.0;
+      if (s > rows) {
+        c.inflow_[f][static_cast<std::size_t>(k)] = 1;
+        ++c.inflow_count_[f];
+        weight = 0.0;
+      } else if (s > rows - 0.5) {
+        weight = (rows - s) / 0.5;  // undisturbed water from outside: linear to 0 at the outer edge
+        s = rows - 0.5;
+        ++c.inflow_count_[f];
+      } else if (s < 0.5) {
+        s = 0.5;
+        ++c.clamped_count_[f];
+      }
+      c.weight_[f][static_cast<std::size_t>(k)] = weight;
+      c.s_[f][static_cast<std::size_t>(k)] = s;
+      c.t_[f][static_cast<std::size_t>(k)] = t;
+    }
+  }
+  c.coefficients_.assign(static_cast<std::size_t>(spline->coefficient_count()), 0.0);
+  c.dfdy_.setZero(c.n_);
+  c.work_.setZero(c.n_);
+  c.rows_ = rows;
+  c.cols_ = cols;
+  c.periodic_ = spline->periodic_cols();
+  c.spline_.emplace(std::move(*spline));
+  return c;
+}
+
+bool UniformStreamConvection::Shift(Eigen::Ref<const Eigen::VectorXd> f, Foot foot,
+                                    Eigen::Ref<Eigen::VectorXd> out) noexcept {
+  if (!spline_ || f.size() != n_ || out.size() != n_) return false;
+  if (!spline_->Fit(f.data(), coefficients_.data())) return false;
+  const std::span<const double> c(coefficients_);
+  const std::vector<double>& s = s_[foot];
+  const std::vector<double>& t = t_[foot];
+  const std::vector<char>& inflow = inflow_[foot];
+  for (int k = 0; k < n_; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    out(k) = inflow[u] ? 0.0 : weight_[foot][u] * spline_->Evaluate(c, s[u], t[u]).value;
+  }
+  return true;
+}
+
+bool UniformStreamConvection::Dx(Eigen::Ref<const Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> dfdx) noexcept {
+  if (!spline_ || f.size() != n_ || dfdx.size() != n_) return false;
+  return spline_->Apply(f, dfdx, dfdy_);
+}
+
+void UniformStreamConvection::Filter(Eigen::Ref<Eigen::VectorXd> f, double eps) noexcept {
+  if (f.size() != n_ || eps == 0) return;
+  const int rows = rows_, cols = cols_;
+  auto at = [&](int i, int j) { return f(i * cols + j); };
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      double d4 = 0;
+      if (periodic_ || (j >= 2 && j + 2 < cols)) {
+        const int jm2 = (j - 2 + cols) % cols, jm1 = (j - 1 + cols) % cols, jp1 = (j + 1) % cols,
+                  jp2 = (j + 2) % cols;
+        d4 += at(i, jm2) - 4 * at(i, jm1) + 6 * at(i, j) - 4 * at(i, jp1) + at(i, jp2);
+      }
+      if (i >= 2 && i + 2 < rows) d4 += at(i - 2, j) - 4 * at(i - 1, j) + 6 * at(i, j) - 4 * at(i + 1, j) + at(i + 2, j);
+      work_(i * cols + j) = d4;
+    }
+  f -= (eps / 16.0) * work_;
+}
+
+}  // namespace shipsim::panel

@@ -1,0 +1,77 @@
+// The free surface carried by the uniform stream at forward speed: the U d/dx terms of the Neumann-Kelvin
+// free-surface conditions, for the time-domain solver (time_domain.h).
+//
+// In the frame moving with the body at +U along x the linearised free surface obeys
+//   (d/dt - U d/dx) zeta = phi_z,     (d/dt - U d/dx) phi = -g zeta      (source paper eqs. 5-6, uniform stream),
+// i.e. the zero-speed conditions along the paths of the water, which passes the body at -U: the water at x at t
+// was at x + U dt at t - dt. Two ways to march the U d/dx part (derivation and eigenvalues: docs/seakeeping.md,
+// "Forward speed: the free surface in the uniform stream"):
+//  * semi-Lagrangian (the default): the zero-speed step taken along those paths, each term at the point of the
+//    path at its own time level: zeta^{n+1/2}(x) = zeta^{n-1/2}(x + U dt) + dt phi_z^n(x + U dt / 2), then
+//    phi^{n+1}(x) = phi^n(x + U dt) - g dt zeta^{n+1/2}(x + U dt / 2). For one Fourier mode the step matrix is
+//    S^2 times the zero-speed one (S the half-step shift), so its eigenvalues are those of the zero-speed scheme
+//    (on the unit circle for omega_max dt <= 2) times |S|^2 <= 1: no Courant limit.
+//  * explicit: zeta += dt (phi_z + U zeta_x), phi += dt (U phi_x - g zeta_new). Its determinant is
+//    |1 + i U k dt|^2 > 1 per mode: it grows for every time step (kept for the comparison the eigenvalue test makes).
+// The values off the centroids come from the free surface's bi-quadratic B-spline (spline_gradient.h), whose
+// interpolation damps the shortest waves (|S| < 1 there) and is exact at the centroids, so U -> 0 recovers the
+// zero-speed step. Paths that start outside the outer edge bring undisturbed water (value 0: the inflow); paths
+// that start inside the body's waterline (the water just astern of a transom, when U dt is more than the first ring's
+// width) take the value on the waterline (s clamped to 0).
+//
+// Build() allocates (off the real-time path); Shift() and Dx() allocate nothing, take no locks, throw nothing. One
+// instance serves one thread at a time (the spline's workspace).
+#pragma once
+
+#include <Eigen/Core>
+#include <expected>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rt_core/panel/mesh.h"
+#include "rt_core/panel/spline_gradient.h"
+
+namespace shipsim::panel {
+
+enum class Convection { kSemiLagrangian, kExplicit };
+
+class UniformStreamConvection {
+ public:
+  // From the structured free-surface mesh, the forward speed (either sign; the stream is -U) and the time step.
+  // Errors: a mesh the spline cannot take (named), a path whose foot the inverse mapping cannot find (named).
+  static std::expected<UniformStreamConvection, std::string> Build(const Mesh& free_surface, double speed_mps,
+                                                                   double dt_s);
+
+  enum Foot { kFull = 0, kHalf = 1 };  // x + U dt, x + U dt / 2
+  // out_i = f at the foot of the path through centroid i (f given at the centroids). False only for a moved-from
+  // instance or sizes that do not match.
+  bool Shift(Eigen::Ref<const Eigen::VectorXd> f, Foot foot, Eigen::Ref<Eigen::VectorXd> out) noexcept;
+  // df/dx at the centroids (from the same spline).
+  bool Dx(Eigen::Ref<const Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> dfdx) noexcept;
+
+  // f -= eps/16 (delta_s^4 + delta_t^4) f: the fourth differences in the grid's index directions (t periodic when
+  // the grid is; along s the rows with two neighbours on each side), a damping of the grid-scale waves that leaves
+  // resolved ones alone to fourth order (per direction the factor 1 - eps (1 - cos theta)^2 / 4 on a mode
+  // theta = k h). eps 1 is Longuet-Higgins & Cokelet's five-point smoothing.
+  void Filter(Eigen::Ref<Eigen::VectorXd> f, double eps) noexcept;
+
+  int size() const noexcept { return n_; }
+  int inflow_count(Foot foot) const noexcept { return inflow_count_[foot]; }  // paths from outside the outer edge
+  int clamped_count(Foot foot) const noexcept { return clamped_count_[foot]; }  // paths from inside the waterline
+
+ private:
+  UniformStreamConvection() = default;
+  std::optional<SplineGradient> spline_;
+  int n_ = 0;
+  std::vector<double> s_[2], t_[2];
+  std::vector<char> inflow_[2];
+  std::vector<double> weight_[2];
+  int inflow_count_[2] = {0, 0}, clamped_count_[2] = {0, 0};
+  std::vector<double> coefficients_;
+  Eigen::VectorXd dfdy_, work_;
+  int rows_ = 0, cols_ = 0;
+  bool periodic_ = false;
+};
+
+}  // namespace shipsim::panel

@@ -1,0 +1,249 @@
+// Forward speed in the time-domain Rankine solver (Neumann-Kelvin; time_domain.h, convection.h): the zero-speed
+// limit, the eigenvalues of the step matrix (the semi-Lagrangian march stable, the explicit one not: the derivation
+// in convection.h and docs/seakeeping.md), the incident wave met at the encounter frequency, the no-allocation rule
+// at speed, and the m-terms against Salvesen, Tuck & Faltinsen's speed corrections (with Timman-Newman's
+// reciprocity) on Wigley I.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "rt_core/panel/bvp.h"
+#include "rt_core/panel/mesh.h"
+#include "rt_core/panel/radiation.h"
+#include "rt_core/panel/step_spectrum.h"
+#include "rt_core/panel/time_domain.h"
+#include "rt_core/det_math.h"
+#include "tests/rt_core/counting_allocator.h"
+
+namespace shipsim::panel {
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kG = 9.81;
+
+struct Problem {
+  Mesh body, fs;
+  TimeDomainOptions o;
+};
+
+// A hemisphere of radius 1 m, 40 steps per period at ka = 1. U in units of sqrt(g a).
+Problem SmallHemisphere(double froude_a, double max_panel_m = 0.5, double outer_m = 8.0, double beach = 1.0) {
+  Problem s;
+  s.body = MakeHemisphere(1.0, 16, 6);
+  FreeSurfaceSpec spec;
+  spec.outer_distance_m = outer_m;
+  spec.max_panel_m = max_panel_m;
+  spec.beach_width_m = 0.4 * outer_m;
+  s.fs = MakeFreeSurface(s.body, spec);
+  s.o.dt_s = 2 * kPi / std::sqrt(kG) / 40;
+  s.o.beach_nu_max_1ps = beach * std::sqrt(kG);
+  s.o.forward_speed_mps = froude_a * std::sqrt(kG);
+  return s;
+}
+
+std::expected<RankineTimeDomain, std::string> Solver(const Problem& s) {
+  auto sys = BoundarySystem::Build(s.body, s.fs);
+  if (!sys) return std::unexpected(sys.error());
+  return RankineTimeDomain::Create(s.body, s.fs, std::move(*sys), s.o);
+}
+
+std::vector<Vector6d> HeaveForces(const Problem& s, int steps) {
+  auto td = Solver(s);
+  EXPECT_TRUE(td) << td.error();
+  if (!td) return {};
+  PrescribedMotion m;
+  m.mode = 2;
+  m.amplitude = 0.01;
+  m.omega_radps = std::sqrt(kG);
+  m.ramp_s = 2 * kPi / m.omega_radps;
+  EXPECT_TRUE(td->SetPrescribedMotion(m).has_value());
+  std::vector<Vector6d> f;
+  for (int k = 0; k < steps; ++k) {
+    td->Step();
+    f.push_back(td->disturbance_force());
+  }
+  return f;
+}
+
+GTEST_TEST(PanelForwardSpeedTest, TheZeroSpeedLimitIsTheZeroSpeedSolver) {
+  // U = 1e-7 sqrt(g a) takes the whole forward-speed path (convection, m-terms, U phi_x); the forces must agree
+  // with U = 0's to the order of U
+  const auto a = HeaveForces(SmallHemisphere(0.0), 80), b = HeaveForces(SmallHemisphere(1e-7), 80);
+  ASSERT_EQ(a.size(), b.size());
+  double fmax = 0, dmax = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    fmax = std::max(fmax, a[k].cwiseAbs().maxCoeff());
+    dmax = std::max(dmax, (a[k] - b[k]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(fmax, 1.0);
+  EXPECT_LT(dmax, 1e-5 * fmax) << "max force " << fmax << " N, max difference " << dmax << " N";
+  // and at a real speed the heave of a hemisphere pitches it: the moment the zero-speed solver does not have
+  const auto c = HeaveForces(SmallHemisphere(0.3), 80);
+  double pitch = 0;
+  for (const auto& f : c) pitch = std::max(pitch, std::abs(f(4)));
+  double pitch0 = 0;
+  for (const auto& f : a) pitch0 = std::max(pitch0, std::abs(f(4)));
+  EXPECT_GT(pitch, 1e3 * std::max(pitch0, 1e-12)) << pitch << " vs " << pitch0;
+}
+
+GTEST_TEST(PanelForwardSpeedTest, TheSemiLagrangianStepIsStableAndTheExplicitOneIsNot) {
+  // The step matrix's eigenvalues (step_spectrum.h) without the beach, so that nothing damps by construction:
+  // zero speed is neutral (|lambda| = 1, symplectic Euler with omega_max dt < 2); at U = 0.4 sqrt(g a) the
+  // semi-Lagrangian march keeps |lambda| <= 1 (convection.h: S^2 times the zero-speed eigenvalues), and the explicit
+  // one has |lambda| > 1 (det = |1 + i U k dt|^2 per mode).
+  // Without the weak fourth-difference filter the semi-Lagrangian step has a few eigenvalues just above 1 (the
+  // spline's interpolation on a graded O-grid is not a contraction): the filter is what makes it stable.
+  struct Case {
+    double froude;
+    Convection scheme;
+    double filter;
+  };
+  for (const Case c : {Case{0.0, Convection::kSemiLagrangian, 0.05}, Case{0.4, Convection::kSemiLagrangian, 0.05},
+                       Case{0.1, Convection::kSemiLagrangian, 0.05}, Case{0.4, Convection::kSemiLagrangian, 0.0},
+                       Case{0.4, Convection::kExplicit, 0.0}}) {
+    Problem s = SmallHemisphere(c.froude, 0.8, 5.0, 0.0);
+    s.o.convection = c.scheme;
+    s.o.speed_filter = c.filter;
+    auto td = Solver(s);
+    ASSERT_TRUE(td) << td.error();
+    auto sp = ComputeStepSpectrum(*td);
+    ASSERT_TRUE(sp) << sp.error();
+    const StabilityReport& r = td->stability();
+    std::printf("U/sqrt(ga) %.1f %s, filter %.2f: %d fs panels, spectral radius %.9f (%d unstable), Courant %.3f-%.3f, panel "
+                "Froude %.3f-%.3f; build %.1f s, eigen %.1f s\n",
+                c.froude, c.scheme == Convection::kExplicit ? "explicit" : "semi-Lagrangian", c.filter,
+                td->system().n_fs(),
+                sp->spectral_radius, sp->unstable_count, r.courant_max_panel, r.courant_min_panel,
+                r.panel_froude_max_panel, r.panel_froude_min_panel, sp->build_s, sp->eigen_s);
+    if (c.froude == 0) {
+      EXPECT_NEAR(sp->spectral_radius, 1.0, 1e-8);
+    } else if (c.scheme == Convection::kSemiLagrangian && c.filter > 0) {
+      EXPECT_LE(sp->spectral_radius, 1.0 + 1e-9);
+      EXPECT_EQ(sp->unstable_count, 0);
+      EXPECT_GT(r.courant_min_panel, 0.25 * c.froude);  // a real Courant number, not a vanishing one
+    } else if (c.scheme == Convection::kSemiLagrangian) {
+      EXPECT_GT(sp->spectral_radius, 1.0 + 1e-4);
+    } else {
+      EXPECT_GT(sp->spectral_radius, 1.01);
+      EXPECT_GT(sp->unstable_count, 10);
+    }
+  }
+}
+
+GTEST_TEST(PanelForwardSpeedTest, TheBodyMeetsTheWaveAtTheEncounterFrequency) {
+  // Held fixed in head waves at U = 0.3 sqrt(g a): the Froude-Krylov force has the zero-speed amplitude (the same
+  // wave over the same hull) at omega_e = omega + k U, and nothing at omega.
+  double amp[2] = {0, 0}, off = 0;
+  for (int run = 0; run < 2; ++run) {
+    const Problem s = SmallHemisphere(run == 0 ? 0.0 : 0.3);
+    auto td = Solver(s);
+    ASSERT_TRUE(td) << td.error();
+    const double w = std::sqrt(kG), k = 1.0;  // ka = 1
+    td->SetIncidentWave({0.1, w, kPi, 0.0, 0.0});
+    const double we = w + k * s.o.forward_speed_mps;
+    const int steps = 400;
+    double c = 0, sn = 0, c0 = 0, s0 = 0;
+    for (int n = 0; n < steps; ++n) {
+      td->Step();
+      const double t = td->time_s(), f = td->froude_krylov_force()(2);
+      c += f * std::cos(we * t), sn += f * std::sin(we * t);
+      c0 += f * std::cos(w * t), s0 += f * std::sin(w * t);
+    }
+    amp[run] = 2.0 / steps * std::hypot(c, sn);
+    if (run == 1) off = 2.0 / steps * std::hypot(c0, s0);
+  }
+  EXPECT_GT(amp[0], 100.0);
+  EXPECT_NEAR(amp[1], amp[0], 0.02 * amp[0]);  // the windows are not whole periods: a few per cent of leakage
+  EXPECT_LT(off, 0.1 * amp[0]);
+}
+
+GTEST_TEST(PanelForwardSpeedTest, StepAtSpeedAllocatesNothing) {
+  for (Convection scheme : {Convection::kSemiLagrangian, Convection::kExplicit}) {
+    Problem s = SmallHemisphere(0.2);
+    s.o.convection = scheme;
+    auto td = Solver(s);
+    ASSERT_TRUE(td) << td.error();
+    td->SetIncidentWave({0.1, std::sqrt(kG), kPi, 0.0, 3.0});
+    FreeMotion fm;
+    fm.mass.diagonal() << 2100, 2100, 2100, 500, 500, 500;
+    fm.restoring(2, 2) = 1025 * kG * kPi;
+    fm.restoring(4, 4) = 500;
+    fm.free = {false, false, true, false, true, false};
+    ASSERT_TRUE(td->SetFreeMotion(fm).has_value());
+    td->Step();
+    shipsim::testing::AllocationCounter counter;
+    for (int k = 0; k < 30; ++k) td->Step();
+    EXPECT_EQ(counter.count(), 0);
+    EXPECT_GT(std::abs(td->position()(2)), 0.0);
+  }
+}
+
+GTEST_TEST(PanelForwardSpeedTest, BadForwardSpeedInputIsRefusedWithTheReason) {
+  Problem s = SmallHemisphere(std::nan(""));
+  auto td = Solver(s);
+  ASSERT_FALSE(td);
+  EXPECT_NE(td.error().find("forward speed"), std::string::npos) << td.error();
+  // an unstructured free surface (rows 0) has no spline for U d/dx
+  Problem u = SmallHemisphere(0.2);
+  u.fs.rows = 0;
+  auto tu = Solver(u);
+  ASSERT_FALSE(tu);
+  EXPECT_NE(tu.error().find("structured free surface"), std::string::npos) << tu.error();
+}
+
+// With the free surface at zero speed (TimeDomainOptions::speed_in_free_surface = false) the speed enters through
+// the m-terms and the forces' m-term form alone, and for a slender hull with pointed ends that is Salvesen, Tuck &
+// Faltinsen's (1970) speed correction of the zero-speed coefficients, exactly derived from the same two things:
+//   A35 = A35^0 - U B33^0 / w^2,  B35 = B35^0 + U A33^0,  A53 = A53^0 + U B33^0 / w^2,  B53 = B53^0 - U A33^0,
+//   A55 = A55^0 + U^2 A33^0 / w^2,  B55 = B55^0 + U^2 B33^0 / w^2
+// (A35^0 = A53^0 = B35^0 = B53^0 = 0 on a fore-aft symmetric hull), and with it the Timman-Newman reciprocity
+// A35(U) = A53(-U) = -A53(U) there. Wigley I (panel_method_reference.md 1c) at Fn 0.2, oscillating at
+// w = sqrt(2 pi g / L). The full Neumann-Kelvin free surface does not keep the reciprocity of the pressure forces
+// (docs/seakeeping.md: the free surface's Green identity leaves a waterline integral); it is reported there.
+GTEST_TEST(PanelForwardSpeedTest, TheMTermsGiveSalvesenTuckFaltinsenWithTheFreeSurfaceAtZeroSpeed) {
+  const WigleyForm form;  // Wigley I: L 3 m, B 0.3 m, T 0.1875 m, c = (0.2, 0, 1)
+  const Mesh body = MakeWigley(form, 24, 4);
+  const double l = form.length_m, u = 0.2 * std::sqrt(kG * l);
+  auto run = [&](int mode, double speed) {
+    RadiationSettings st;
+    st.mode = mode;
+    st.length_m = l;
+    st.ka = 2 * kPi;  // k L
+    st.panels_per_wavelength = 12;
+    st.domain_wavelengths = 3.0;
+    st.min_domain_lengths = 1.5;
+    st.beach_wavelengths = 1.2;
+    st.steps_per_period = 30;
+    st.periods = 10;
+    st.ramp_periods = 3;
+    st.analysis_periods = 4;
+    st.forward_speed_mps = speed;
+    st.speed_in_free_surface = false;
+    auto r = RunRadiation(body, st);
+    EXPECT_TRUE(r) << r.error();
+    return r ? *r : RadiationResult{};
+  };
+  const RadiationResult h0 = run(2, 0.0), p0 = run(4, 0.0), h = run(2, u), p = run(4, u);
+  const double w2 = h0.omega_radps * h0.omega_radps;
+  const double a33 = h0.added_mass, b33 = h0.damping, a55 = p0.added_mass, b55 = p0.damping;
+  const double a35 = p.added_mass_column(2), b35 = p.damping_column(2);  // heave force of the pitch motion
+  const double a53 = h.added_mass_column(4), b53 = h.damping_column(4);  // pitch moment of the heave motion
+  std::printf("Wigley I, Fn 0.2, kL 2 pi, zero-speed free surface: A35 %.4g (STF %.4g)  A53 %.4g (%.4g)  B35 %.4g "
+              "(%.4g)  B53 %.4g (%.4g)  A55 %.4g (%.4g)  B55 %.4g (%.4g)\n",
+              a35, -u * b33 / w2, a53, u * b33 / w2, b35, u * a33, b53, -u * a33, p.added_mass, a55 + u * u * a33 / w2,
+              p.damping, b55 + u * u * b33 / w2);
+  EXPECT_NEAR(a35, -u * b33 / w2, 0.03 * u * b33 / w2);
+  EXPECT_NEAR(a53, u * b33 / w2, 0.03 * u * b33 / w2);
+  EXPECT_NEAR(b35, u * a33, 0.03 * u * a33);
+  EXPECT_NEAR(b53, -u * a33, 0.03 * u * a33);
+  EXPECT_NEAR(p.added_mass, a55 + u * u * a33 / w2, 0.02 * p.added_mass);
+  EXPECT_NEAR(p.damping, b55 + u * u * b33 / w2, 0.02 * p.damping);
+  EXPECT_NEAR(a35, -a53, 0.02 * std::abs(a53));  // Timman-Newman on a fore-aft symmetric hull
+  EXPECT_NEAR(b35, -b53, 0.02 * std::abs(b53));
+  // and the speed is there: the coupling is not the zero-speed one (0 by symmetry)
+  EXPECT_LT(std::abs(h0.added_mass_column(4)), 1e-6 * a55);
+}
+
+}  // namespace
+}  // namespace shipsim::panel
