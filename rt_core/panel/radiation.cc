@@ -55,6 +55,8 @@ std::expected<RankineTimeDomain, std::string> SetUp(const Mesh& body, const Radi
   run.options.rho_kgpm3 = s.rho_kgpm3;
   run.options.g_mps2 = s.g_mps2;
   run.options.beach_nu_max_1ps = s.beach_strength * run.omega_radps;
+  run.options.forward_speed_mps = s.forward_speed_mps;
+  run.options.speed_in_free_surface = s.speed_in_free_surface;
   auto system = BoundarySystem::Build(body, run.fs, s.system, progress);
   if (!system) return std::unexpected(system.error());
   run.timings = system->timings();
@@ -80,6 +82,7 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   res.n_fs = run.fs.size();
   res.dt_s = run.options.dt_s;
   res.timings = run.timings;
+  res.stability = td->stability();
   const double w = run.omega_radps, period = run.period_s;
   double volume = s.volume_m3;
   if (!(volume > 0)) volume = ComputeHydrostatics(body, s.rho_kgpm3, s.g_mps2, 0.0).volume_m3;
@@ -94,7 +97,7 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   if (auto st = td->SetPrescribedMotion(m); !st) return std::unexpected(st.error());
   const long total = static_cast<long>(s.periods) * s.steps_per_period;
   const long first = total - static_cast<long>(s.analysis_periods) * s.steps_per_period;
-  double fc = 0, fsn = 0;
+  Vector6d fc = Vector6d::Zero(), fsn = Vector6d::Zero();
   res.time_s.reserve(static_cast<std::size_t>(total));
   res.force.reserve(static_cast<std::size_t>(total));
   const auto t0 = std::chrono::steady_clock::now();
@@ -106,8 +109,8 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
     if (k >= first) {
       double sn = 0, c = 0;
       dmath::SinCos(w * t, &sn, &c);  // the det_math path: the same bits on every CPU
-      fc += f * c;
-      fsn += f * sn;
+      fc += c * td->disturbance_force();
+      fsn += sn * td->disturbance_force();
     }
     if (progress && (k % s.steps_per_period == 0 || k + 1 == total))
       progress("time stepping", static_cast<double>(k + 1) / static_cast<double>(total));
@@ -116,8 +119,10 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   const double nsamp = static_cast<double>(total - first);
   fc *= 2.0 / nsamp;
   fsn *= 2.0 / nsamp;
-  res.added_mass = fsn / (s.amplitude * w * w);
-  res.damping = -fc / (s.amplitude * w);
+  res.added_mass_column = fsn / (s.amplitude * w * w);
+  res.damping_column = -fc / (s.amplitude * w);
+  res.added_mass = res.added_mass_column(s.mode);
+  res.damping = res.damping_column(s.mode);
   res.body_phi = td->body_potential();
   res.body_phi_t = td->body_phi_t();
   res.fs_elevation = td->fs_elevation();

@@ -36,6 +36,10 @@ struct RadiationSettings {
   int ramp_periods = 3;
   int analysis_periods = 5;           // the last ones
   double amplitude = 0.01;            // of the motion, in m (or rad); the problem is linear
+  // Forward speed U (m/s, the body moving along +x; time_domain.h): ka is then that of the frequency the body
+  // oscillates at (the encounter frequency), and the coefficients include the speed's m-term and U d/dx parts.
+  double forward_speed_mps = 0;
+  bool speed_in_free_surface = true;  // TimeDomainOptions::speed_in_free_surface
   BoundarySystemOptions system;
 };
 
@@ -43,10 +47,14 @@ struct RadiationResult {
   double ka = 0, omega_radps = 0, wavelength_m = 0;
   double added_mass = 0, damping = 0;          // kg, kg/s (or kg m^2, kg m^2/s)
   double added_mass_nd = 0, damping_nd = 0;
+  // The force in every mode j from the oscillation in `mode` k: A_jk, B_jk (SI: kg, kg m, kg m^2 ..., /s for B),
+  // so added_mass == added_mass_column(mode). The cross-coupling terms A_35, A_53 ... at forward speed.
+  Vector6d added_mass_column = Vector6d::Zero(), damping_column = Vector6d::Zero();
   double a_inf_nd = 0;                         // A_inf / (rho V) of the same mode
   int n_body = 0, n_fs = 0;
   double dt_s = 0, fs_outer_m = 0, fs_panel_m = 0;
   BoundarySystem::Timings timings;
+  StabilityReport stability;  // of the run's time stepper (at speed: its Courant and panel Froude numbers)
   double stepping_s = 0;
   // the force history of the last run (time, force of the mode), for plots
   std::vector<double> time_s, force;

@@ -159,4 +159,30 @@ expect_bad_radiation "--ka 0: expected" hemisphere --ka 0,1
 expect_bad_radiation "--ka" hemisphere
 expect_bad_radiation "unknown body" sphere --ka 1
 expect_bad_radiation "--periods must cover" hemisphere --ka 1 --periods 4
+expect_bad_radiation "--froude-number 2: expected" hemisphere --ka 1 --froude-number 2
+expect_bad_radiation "--zero-speed-free-surface: only with" hemisphere --ka 1 --zero-speed-free-surface
+
+# --froude-number: the cross-coupling columns. Wigley I at Fn 0.2 oscillating at kL = 2 pi (ka 0.31416 on the
+# half-beam): with the free surface at zero speed the pitch motion's heave force is Salvesen, Tuck & Faltinsen's
+# A35 = -U B33/w^2, B35 = U A33 from the zero-speed heave run (rt_core_panel_forward_speed_test has the full set);
+# the Neumann-Kelvin run has the speed's own keys.
+wig=(wigley --ka 0.31416 --panels 24 --panels-per-wavelength 10 --steps-per-period 24 --periods 9
+     --analysis-periods 3 --domain-wavelengths 3 --beach-wavelengths 1.2 --json)
+"$bin" panel radiation "${wig[@]}" --mode heave > "$tmp/w0.json" 2> /dev/null
+"$bin" panel radiation "${wig[@]}" --mode pitch --froude-number 0.2 --zero-speed-free-surface > "$tmp/wz.json" 2> /dev/null
+"$bin" panel radiation "${wig[@]}" --mode pitch --froude-number 0.2 > "$tmp/wnk.json" 2> "$tmp/wnk.err"
+python3 - "$tmp/w0.json" "$tmp/wz.json" "$tmp/wnk.json" <<'PY' || fail "radiation --froude-number"
+import json, sys
+h0, pz, pnk = (json.load(open(f))[0] for f in sys.argv[1:4])
+assert "added_mass_column" not in h0, h0  # only at speed
+u, w = pz["forward_speed_mps"], pz["omega_radps"]
+assert abs(u - 0.2 * (9.81 * 3.0) ** 0.5) < 1e-9 and pz["froude_length_m"] == 3.0, pz
+a35, b35 = pz["added_mass_column"]["heave"], pz["damping_column"]["heave"]
+assert abs(a35 / (-u * h0["damping"] / w**2) - 1) < 0.03, (a35, h0)
+assert abs(b35 / (u * h0["added_mass"]) - 1) < 0.03, (b35, h0)
+assert pz["added_mass_column"]["pitch"] == pz["added_mass"] and pz["speed_in_free_surface"] is False
+assert pnk["speed_in_free_surface"] is True and pnk["courant_number_max"] > pnk["courant_number_min"] > 0, pnk
+assert set(pnk["damping_column_nd"]) == {"surge", "sway", "heave", "roll", "pitch", "yaw"}, pnk
+assert 0.4 < pnk["tau"] < 0.6, pnk
+PY
 echo "panel cli tests passed"

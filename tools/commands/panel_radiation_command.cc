@@ -82,6 +82,22 @@ double ReferenceVolume(const PanelMeshResult& r) {
   return r.hydrostatics.volume_m3;
 }
 
+// The length of the Froude number: a ship's Lpp, the waterline's length of the other bodies.
+double FroudeLength(const PanelMeshResult& r) {
+  if (r.reference.is_object() && r.reference.contains("lpp_m")) return r.reference["lpp_m"].get<double>();
+  double lo = 0, hi = 0;
+  bool any = false;
+  for (const auto& v : r.body.vertices)
+    if (std::abs(v.z()) < 1e-9) {
+      lo = any ? std::min(lo, v.x()) : v.x();
+      hi = any ? std::max(hi, v.x()) : v.x();
+      any = true;
+    }
+  return hi - lo;
+}
+
+const char* const kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
 panel::RadiationSettings Settings(const PanelRadiationOptions& opt, int mode, double ka, double a,
                                   const PanelMeshResult& body) {
   panel::RadiationSettings s;
@@ -100,6 +116,8 @@ panel::RadiationSettings Settings(const PanelRadiationOptions& opt, int mode, do
   s.beach_wavelengths = opt.beach_wavelengths;
   s.beach_strength = opt.beach_strength;
   s.system.mode = opt.solve_mode == "lu" ? panel::SolveMode::kLu : panel::SolveMode::kOperator;
+  s.forward_speed_mps = opt.froude_number * std::sqrt(body.g_mps2 * FroudeLength(body));
+  s.speed_in_free_surface = !opt.zero_speed_free_surface;
   return s;
 }
 
@@ -117,6 +135,10 @@ std::optional<std::string> CheckOptions(const PanelRadiationOptions& opt) {
     return "--domain-wavelengths must exceed --beach-wavelengths (> 0)";
   if (opt.solve_mode != "operator" && opt.solve_mode != "lu")
     return fmt::format("--solve-mode {}: expected operator or lu", opt.solve_mode);
+  if (!(std::isfinite(opt.froude_number) && std::abs(opt.froude_number) <= 1.0))
+    return fmt::format("--froude-number {}: expected -1 <= Fn <= 1 (negative: astern)", opt.froude_number);
+  if (opt.zero_speed_free_surface && opt.froude_number == 0)
+    return "--zero-speed-free-surface: only with a --froude-number other than 0";
   return std::nullopt;
 }
 
@@ -233,6 +255,31 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
                           {"dt_s", r->dt_s},
                           {"free_surface_extent_m", r->fs_outer_m},
                           {"free_surface_panel_m", r->fs_panel_m}};
+    if (opt.froude_number != 0) {
+      const double rho_v = body.rho_kgpm3 * ReferenceVolume(body);
+      nlohmann::json am, bm, amd, bmd;
+      for (int j = 0; j < 6; ++j) {
+        const double sc = rho_v * std::pow(a, (j >= 3 ? 1 : 0) + (mode >= 3 ? 1 : 0));
+        am[kModeNames[j]] = r->added_mass_column(j);
+        bm[kModeNames[j]] = r->damping_column(j);
+        amd[kModeNames[j]] = r->added_mass_column(j) / sc;
+        bmd[kModeNames[j]] = r->damping_column(j) / (sc * r->omega_radps);
+      }
+      const double l = FroudeLength(body);
+      row["froude_number"] = opt.froude_number;
+      row["froude_length_m"] = l;
+      row["forward_speed_mps"] = opt.froude_number * std::sqrt(body.g_mps2 * l);
+      row["tau"] = std::abs(row["forward_speed_mps"].get<double>()) * r->omega_radps / body.g_mps2;
+      row["speed_in_free_surface"] = !opt.zero_speed_free_surface;
+      row["added_mass_column"] = am;
+      row["damping_column"] = bm;
+      row["added_mass_column_nd"] = amd;
+      row["damping_column_nd"] = bmd;
+      row["courant_number_max"] = r->stability.courant_min_panel;
+      row["courant_number_min"] = r->stability.courant_max_panel;
+      row["panel_froude_number_max"] = r->stability.panel_froude_min_panel;
+      row["panel_froude_number_min"] = r->stability.panel_froude_max_panel;
+    }
     if (ref) {
       row["reference_added_mass_nd"] = Interp(ref->ka, ref->a, r->ka);
       row["reference_damping_nd"] = Interp(ref->ka, ref->b, r->ka);
@@ -423,6 +470,13 @@ CommandHandler AddPanelRadiationCommand(CLI::App* panel) {
       ->capture_default_str()->group(g);
   c->add_option("--solve-mode", opt->solve_mode, "operator (A^-1 R formed once) | lu (substitution per step)")
       ->capture_default_str()->group(g);
+  c->add_option("--froude-number", opt->froude_number,
+                "forward speed U / sqrt(g L) (L: the ship's Lpp, the waterline length of the other bodies; negative: "
+                "astern); ka is then of the encounter frequency, and the rows have the cross-coupling terms")
+      ->capture_default_str();
+  c->add_flag("--zero-speed-free-surface", opt->zero_speed_free_surface,
+              "with --froude-number: keep the zero-speed free-surface conditions (speed in the body condition's "
+              "m-terms and the forces only, as strip theory)");
   return {c, [opt] { return PanelRadiationMain(*opt); }};
 }
 

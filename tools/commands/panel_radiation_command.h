@@ -7,6 +7,11 @@
 // per ka, the last state as VTK (<name>_<mode>_ka<ka>_fields.vtp: potential, phi_t, pressure on the body;
 // elevation, potential, velocity on the free surface, the horizontal velocity from the B-spline gradient) and a
 // PNG of the wave elevation.
+// --froude-number F runs at forward speed (Neumann-Kelvin, rt_core/panel/time_domain.h); every row then also has
+// the cross-coupling terms: `added_mass_column` and `damping_column`, objects keyed surge..yaw with A_jk, B_jk
+// (SI) of the force in mode j from the oscillation in --mode k, and their Hulme-style nondimensional values
+// (`..._nd`: over rho V a^p, p the number of rotational indices, B also over omega); `froude_number`,
+// `forward_speed_mps`, `froude_length_m`, and the Courant and panel Froude numbers of the run.
 #pragma once
 
 #include <optional>
@@ -30,6 +35,10 @@ struct PanelRadiationOptions {
   int periods = 14, ramp_periods = 3, analysis_periods = 5;
   double domain_wavelengths = 5.0, beach_wavelengths = 2.0, beach_strength = 1.0;
   std::string solve_mode = "operator";    // operator | lu
+  // Forward speed: Fn = U / sqrt(g L), L the ship's Lpp (the body's waterline length for the analytic bodies);
+  // ka is then of the frequency of oscillation (the encounter frequency).
+  double froude_number = 0;
+  bool zero_speed_free_surface = false;   // TimeDomainOptions::speed_in_free_surface = false
 };
 
 int PanelRadiationMain(const PanelRadiationOptions& opt);
