@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <numbers>
 
@@ -13,6 +14,7 @@
 #include "rt_core/panel/mesh.h"
 #include "rt_core/panel/radiation.h"
 #include "rt_core/panel/step_spectrum.h"
+#include "rt_core/panel/surface_gradient.h"
 #include "rt_core/panel/time_domain.h"
 #include "rt_core/det_math.h"
 #include "tests/rt_core/counting_allocator.h"
@@ -243,6 +245,99 @@ GTEST_TEST(PanelForwardSpeedTest, TheMTermsGiveSalvesenTuckFaltinsenWithTheFreeS
   EXPECT_NEAR(b35, -b53, 0.02 * std::abs(b53));
   // and the speed is there: the coupling is not the zero-speed one (0 by symmetry)
   EXPECT_LT(std::abs(h0.added_mass_column(4)), 1e-6 * a55);
+}
+
+// With the Neumann-Kelvin free surface the pressure forces are not reciprocal: the free surface's Green identity for
+// phi_k(U) and phi~_j(-U) leaves a waterline integral (docs/forward_speed.md):
+//   F_jk(U) - F_kj(-U) = (rho/g) oint [2 i w U phi_k phi~_j + U^2 (phi_k phi~_j,x - phi~_j phi_k,x)] n_x dl
+// (complex amplitudes per unit displacement, e^{i w t}, n_x of the hull's horizontal normal out of the body). The
+// solver must satisfy it: the defect of Timman-Newman's A35(U) = A53(-U) (a third of |F53| here) is computed from
+// the forces of two runs and, independently, from the waterline values of the same two runs' potentials. Wigley I, 30 x 4 panels a side, Fn 0.2, kL 2 pi, 15 free-surface panels per wavelength: the two agree
+// within 15 % (11 % on 40 x 6 at 20 per wavelength: docs/forward_speed.md); a sign, a factor 2 or the U^2 term left
+// out (36 %) would not.
+struct WaterlineRun {
+  Eigen::VectorXcd phi, phi_x;  // on the waterline edges, per unit complex displacement
+  Eigen::Matrix<std::complex<double>, 6, 1> force;
+  double omega = 0;
+};
+
+WaterlineRun RunForWaterline(const Mesh& body, const WaterlineOperator& wl, int mode, double speed) {
+  RadiationSettings st;  // the free surface RunRadiation would size, and its time step
+  st.length_m = 3.0;
+  st.ka = 2 * kPi;
+  st.panels_per_wavelength = 15;
+  st.domain_wavelengths = 3.0;
+  st.min_domain_lengths = 1.5;
+  st.beach_wavelengths = 1.2;
+  const double w = std::sqrt(st.ka * kG / st.length_m), period = 2 * kPi / w;
+  const int steps_per_period = 40, periods = 12, analysis = 4;
+  const Mesh fs = MakeFreeSurface(body, RadiationFreeSurface(body, st));
+  TimeDomainOptions o;
+  o.dt_s = period / steps_per_period;
+  o.beach_nu_max_1ps = w;
+  o.forward_speed_mps = speed;
+  auto sys = BoundarySystem::Build(body, fs);
+  auto td = RankineTimeDomain::Create(body, fs, std::move(*sys), o);
+  EXPECT_TRUE(td) << td.error();
+  WaterlineRun r;
+  r.omega = w;
+  if (!td) return r;
+  PrescribedMotion m;
+  m.mode = mode;
+  m.amplitude = 0.01;
+  m.omega_radps = w;
+  m.ramp_s = 3 * period;
+  EXPECT_TRUE(td->SetPrescribedMotion(m).has_value());
+  const int ne = wl.size();
+  Eigen::VectorXd e(ne), ex(ne);
+  r.phi = Eigen::VectorXcd::Zero(ne);
+  r.phi_x = Eigen::VectorXcd::Zero(ne);
+  r.force.setZero();
+  const long total = static_cast<long>(periods) * steps_per_period, first = total - analysis * steps_per_period;
+  for (long k = 0; k < total; ++k) {
+    td->Step();
+    if (k < first) continue;
+    const double t = td->time_s();
+    const std::complex<double> ph(std::cos(w * t), -std::sin(w * t));
+    wl.Extrapolate(td->body_potential(), e);
+    wl.Extrapolate(td->body_phi_x(), ex);
+    r.phi += ph * e.cast<std::complex<double>>();
+    r.phi_x += ph * ex.cast<std::complex<double>>();
+    for (int j = 0; j < 6; ++j) r.force(j) += ph * td->disturbance_force()(j);
+  }
+  const std::complex<double> scale = 2.0 / static_cast<double>(total - first) / std::complex<double>(0, -m.amplitude);
+  r.phi *= scale;  // xi = a sin(w t) = Re(-i a e^{i w t})
+  r.phi_x *= scale;
+  r.force *= scale;
+  return r;
+}
+
+GTEST_TEST(PanelForwardSpeedTest, TheTimmanNewmanDefectIsTheFreeSurfaceWaterlineIntegral) {
+  const WigleyForm form;
+  const Mesh body = MakeWigley(form, 30, 4);
+  auto wl = WaterlineOperator::Build(body, 2);
+  ASSERT_TRUE(wl) << wl.error();
+  const double u = 0.2 * std::sqrt(kG * form.length_m), rho = 1025.0;
+  const WaterlineRun pitch_ahead = RunForWaterline(body, *wl, 4, u), heave_astern = RunForWaterline(body, *wl, 2, -u);
+  const double w = pitch_ahead.omega;
+  std::complex<double> line = 0;
+  for (int i = 0; i < wl->size(); ++i) {
+    const WaterlineEdge& ed = wl->edges()[static_cast<std::size_t>(i)];
+    const double nx = ed.normal.x() / std::hypot(ed.normal.x(), ed.normal.y());
+    const std::complex<double> pk = pitch_ahead.phi(i), pj = heave_astern.phi(i);
+    line += (std::complex<double>(0, 2 * w * u) * pk * pj +
+             u * u * (pk * heave_astern.phi_x(i) - pj * pitch_ahead.phi_x(i))) *
+            (nx * ed.length_m);
+  }
+  line *= rho / kG;
+  const std::complex<double> f35 = pitch_ahead.force(2), f53 = heave_astern.force(4), defect = f35 - f53;
+  std::printf("Wigley I Fn 0.2: F35(U) %.4g%+.4gi, F53(-U) %.4g%+.4gi: defect %.4g%+.4gi, waterline integral "
+              "%.4g%+.4gi (|difference| %.1f %% of |defect|)\n",
+              f35.real(), f35.imag(), f53.real(), f53.imag(), defect.real(), defect.imag(), line.real(), line.imag(),
+              100 * std::abs(defect - line) / std::abs(defect));
+  EXPECT_GT(std::abs(defect), 0.2 * std::abs(f53));  // the reciprocity really fails for these forces
+  EXPECT_LT(std::abs(defect - line), 0.2 * std::abs(defect));
+  EXPECT_NEAR(line.real(), defect.real(), 0.1 * std::abs(defect));
 }
 
 }  // namespace
