@@ -116,6 +116,21 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
       progress("time stepping", static_cast<double>(k + 1) / static_cast<double>(total));
   }
   res.stepping_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.tau = std::abs(s.forward_speed_mps) * w / s.g_mps2;
+  res.near_critical_tau = s.forward_speed_mps != 0 && std::abs(res.tau - 0.25) < 0.05;
+  res.periodicity_error = std::nan("");
+  if (s.analysis_periods >= 2) {
+    std::complex<double> a[2];
+    for (int p = 0; p < 2; ++p) {
+      const long k0 = total - static_cast<long>(2 - p) * s.steps_per_period;
+      for (long k = k0; k < k0 + s.steps_per_period; ++k) {
+        double sn = 0, c = 0;
+        dmath::SinCos(w * res.time_s[static_cast<std::size_t>(k)], &sn, &c);
+        a[p] += res.force[static_cast<std::size_t>(k)] * std::complex<double>(c, sn);
+      }
+    }
+    res.periodicity_error = std::abs(a[1] - a[0]) / std::abs(a[1]);
+  }
   const double nsamp = static_cast<double>(total - first);
   fc *= 2.0 / nsamp;
   fsn *= 2.0 / nsamp;

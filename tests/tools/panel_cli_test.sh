@@ -183,6 +183,12 @@ assert abs(b35 / (u * h0["added_mass"]) - 1) < 0.03, (b35, h0)
 assert pz["added_mass_column"]["pitch"] == pz["added_mass"] and pz["speed_in_free_surface"] is False
 assert pnk["speed_in_free_surface"] is True and pnk["courant_number_max"] > pnk["courant_number_min"] > 0, pnk
 assert set(pnk["damping_column_nd"]) == {"surge", "sway", "heave", "roll", "pitch", "yaw"}, pnk
-assert 0.4 < pnk["tau"] < 0.6, pnk
+assert 0.4 < pnk["tau"] < 0.6 and pnk["near_critical_tau"] is False, pnk
+assert pnk["periodicity_error"] < 0.05, pnk
 PY
+# Fn 0.1 at the same frequency is tau = U w / g = 0.25: flagged in the row and on stderr, not hung
+"$bin" panel radiation "${wig[@]}" --mode pitch --froude-number 0.1 > "$tmp/wc.json" 2> "$tmp/wc.err"
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))[0]; assert r["near_critical_tau"] is True and abs(r["tau"] - 0.25) < 0.01, r' \
+  "$tmp/wc.json" || fail "radiation: tau 1/4 not flagged"
+grep -q "warning: ka 0.31416: tau = U omega / g = 0.251 is within 0.05 of 1/4" "$tmp/wc.err" || fail "radiation: no tau warning"
 echo "panel cli tests passed"

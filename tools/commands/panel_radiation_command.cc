@@ -254,7 +254,8 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
                           {"n_free_surface", r->n_fs},
                           {"dt_s", r->dt_s},
                           {"free_surface_extent_m", r->fs_outer_m},
-                          {"free_surface_panel_m", r->fs_panel_m}};
+                          {"free_surface_panel_m", r->fs_panel_m},
+                          {"periodicity_error", r->periodicity_error}};
     if (opt.froude_number != 0) {
       const double rho_v = body.rho_kgpm3 * ReferenceVolume(body);
       nlohmann::json am, bm, amd, bmd;
@@ -269,7 +270,13 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
       row["froude_number"] = opt.froude_number;
       row["froude_length_m"] = l;
       row["forward_speed_mps"] = opt.froude_number * std::sqrt(body.g_mps2 * l);
-      row["tau"] = std::abs(row["forward_speed_mps"].get<double>()) * r->omega_radps / body.g_mps2;
+      row["tau"] = r->tau;
+      row["near_critical_tau"] = r->near_critical_tau;
+      if (r->near_critical_tau)
+        Progress(fmt::format("warning: ka {}: tau = U omega / g = {:.3f} is within 0.05 of 1/4: the waves sent "
+                             "upstream travel at the body's speed and pile up, the linear problem has no periodic "
+                             "solution, and these coefficients are not meaningful",
+                             r->ka, r->tau));
       row["speed_in_free_surface"] = !opt.zero_speed_free_surface;
       row["added_mass_column"] = am;
       row["damping_column"] = bm;

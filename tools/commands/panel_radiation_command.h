@@ -11,7 +11,9 @@
 // the cross-coupling terms: `added_mass_column` and `damping_column`, objects keyed surge..yaw with A_jk, B_jk
 // (SI) of the force in mode j from the oscillation in --mode k, and their Hulme-style nondimensional values
 // (`..._nd`: over rho V a^p, p the number of rotational indices, B also over omega); `froude_number`,
-// `forward_speed_mps`, `froude_length_m`, and the Courant and panel Froude numbers of the run.
+// `forward_speed_mps`, `froude_length_m`, `tau` and `near_critical_tau` (|tau - 1/4| < 0.05, with a warning on
+// stderr: no periodic solution there), and the Courant and panel Froude numbers of the run. Every row has
+// `periodicity_error` (RadiationResult).
 #pragma once
 
 #include <optional>
