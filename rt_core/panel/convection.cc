@@ -7,12 +7,54 @@
 
 namespace shipsim::panel {
 
+namespace {
+
+struct PathFoot {
+  double s = 0, t = 0;
+  bool converged = false;
+};
+
+// Newton on (x, y)(s, t) = target from the parameters (s0, t0); the step is limited to one panel so that it cannot
+// jump across the grid's seam or out of the domain on a first guess. Stops early once well outside the outer edge
+// (s > rows + 2) or stuck well inside the body (s at -2).
+PathFoot FindFoot(const SplineGradient& spline, const Eigen::Vector2d& target, double s0, double t0) {
+  PathFoot f{s0, t0, false};
+  const int rows = spline.rows(), cols = spline.cols();
+  const double scale = std::max(1.0, target.norm());
+  for (int it = 0; it < 50; ++it) {
+    const Eigen::Vector2d r = target - spline.Position(f.s, f.t);
+    if (r.norm() <= 1e-10 * scale) {
+      f.converged = true;
+      return f;
+    }
+    const Eigen::Matrix2d jac = spline.Jacobian(f.s, f.t);
+    if (!(std::abs(jac.determinant()) > 0)) return f;
+    Eigen::Vector2d d = jac.inverse() * r;
+    const double len = d.norm();
+    if (len > 1.0) d /= len;
+    f.s += d.x();
+    f.t += d.y();
+    if (spline.periodic_cols()) f.t -= cols * std::floor(f.t / cols);
+    if (f.s > rows + 2.0) return f;  // well outside the outer edge: inflow
+    if (f.s < -2.0) f.s = -2.0;
+  }
+  return f;
+}
+
+}  // namespace
+
 std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Build(const Mesh& fs, double speed_mps,
                                                                                    double dt_s) {
   if (!std::isfinite(speed_mps) || !(dt_s > 0))
     return std::unexpected(std::string("convection: the speed must be finite and the time step positive"));
   auto spline = SplineGradient::Build(fs);
   if (!spline) return std::unexpected("convection: the free surface's spline: " + spline.error());
+  if (spline->size() != fs.size())
+    return std::unexpected("convection: the free surface has " + std::to_string(fs.size()) +
+                           " panels beyond its structured grid's " + std::to_string(spline->size()));
+  if (!spline->periodic_cols())
+    return std::unexpected(std::string("convection: the free surface must be an O-grid round the body (periodic "
+                                       "columns): an open edge across the columns has no inflow treatment"));
   UniformStreamConvection c;
   c.n_ = fs.size();
   const int rows = spline->rows(), cols = spline->cols();
@@ -26,29 +68,10 @@ std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Bui
       const int i = k / cols, j = k % cols;
       const Eigen::Vector3d& centroid = fs.panels[static_cast<std::size_t>(k)].centroid;
       const Eigen::Vector2d target(centroid.x() + shift, centroid.y());
-      // Newton on (x, y)(s, t) = target from the centroid's own parameters; the step is limited to one panel so
-      // that it cannot jump across the grid's seam or out of the domain on a first guess
-      double s = i + 0.5, t = j + 0.5;
-      bool converged = false;
-      for (int it = 0; it < 50; ++it) {
-        const Eigen::Vector2d r = target - spline->Position(s, t);
-        const double scale = std::max(1.0, target.norm());
-        if (r.norm() <= 1e-10 * scale) {
-          converged = true;
-          break;
-        }
-        const Eigen::Matrix2d jac = spline->Jacobian(s, t);
-        if (!(std::abs(jac.determinant()) > 0)) break;
-        Eigen::Vector2d d = jac.inverse() * r;
-        const double len = d.norm();
-        if (len > 1.0) d /= len;
-        s += d.x();
-        t += d.y();
-        if (spline->periodic_cols()) t = t - cols * std::floor(t / cols);
-        if (s > rows + 2.0) break;  // well outside the outer edge: inflow
-        if (s < -2.0) s = -2.0;
-      }
-      if (!converged && !(s > rows)) {
+      const PathFoot foot = FindFoot(*spline, target, i + 0.5, j + 0.5);
+      double s = foot.s;
+      const double t = foot.converged ? foot.t : j + 0.5;  // (unconverged: only inside the body or the inflow)
+      if (!foot.converged && s > 0.5 && s <= rows) {
         char buf[300];
         std::snprintf(buf, sizeof buf,
                       "convection: the path through free-surface panel %d (centroid %.4g, %.4g m) does not start "
@@ -65,7 +88,7 @@ std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Bui
         weight = (rows - s) / 0.5;  // undisturbed water from outside: linear to 0 at the outer edge
         s = rows - 0.5;
         ++c.inflow_count_[f];
-      } else if (s < 0.5) {
+      } else if (s < 0.5) {  // from inside the body's waterline (converged or not): ring 0's centroid line
         s = 0.5;
         ++c.clamped_count_[f];
       }
@@ -105,7 +128,7 @@ bool UniformStreamConvection::Dx(Eigen::Ref<const Eigen::VectorXd> f, Eigen::Ref
 }
 
 void UniformStreamConvection::Filter(Eigen::Ref<Eigen::VectorXd> f, double eps) noexcept {
-  if (f.size() != n_ || eps == 0) return;
+  if (!spline_ || f.size() != n_ || work_.size() != n_ || eps == 0) return;
   const int rows = rows_, cols = cols_;
   auto at = [&](int i, int j) { return f(i * cols + j); };
   for (int i = 0; i < rows; ++i)

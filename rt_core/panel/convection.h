@@ -5,19 +5,22 @@
 //   (d/dt - U d/dx) zeta = phi_z,     (d/dt - U d/dx) phi = -g zeta      (source paper eqs. 5-6, uniform stream),
 // i.e. the zero-speed conditions along the paths of the water, which passes the body at -U: the water at x at t
 // was at x + U dt at t - dt. Two ways to march the U d/dx part (derivation and eigenvalues: docs/seakeeping.md,
-// "Forward speed: the free surface in the uniform stream"):
+// docs/forward_speed.md):
 //  * semi-Lagrangian (the default): the zero-speed step taken along those paths, each term at the point of the
 //    path at its own time level: zeta^{n+1/2}(x) = zeta^{n-1/2}(x + U dt) + dt phi_z^n(x + U dt / 2), then
 //    phi^{n+1}(x) = phi^n(x + U dt) - g dt zeta^{n+1/2}(x + U dt / 2). For one Fourier mode the step matrix is
 //    S^2 times the zero-speed one (S the half-step shift), so its eigenvalues are those of the zero-speed scheme
-//    (on the unit circle for omega_max dt <= 2) times |S|^2 <= 1: no Courant limit.
+//    (on the unit circle for omega_max dt <= 2) times |S|^2 <= 1: no Courant limit in the Fourier analysis. On a
+//    graded O-grid the spline's interpolation is not a contraction, and Filter() is what keeps the step stable
+//    (measured: docs/forward_speed.md).
 //  * explicit: zeta += dt (phi_z + U zeta_x), phi += dt (U phi_x - g zeta_new). Its determinant is
 //    |1 + i U k dt|^2 > 1 per mode: it grows for every time step (kept for the comparison the eigenvalue test makes).
 // The values off the centroids come from the free surface's bi-quadratic B-spline (spline_gradient.h), whose
 // interpolation damps the shortest waves (|S| < 1 there) and is exact at the centroids, so U -> 0 recovers the
 // zero-speed step. Paths that start outside the outer edge bring undisturbed water (value 0: the inflow); paths
 // that start inside the body's waterline (the water just astern of a transom, when U dt is more than the first ring's
-// width) take the value on the waterline (s clamped to 0).
+// width) take the value on ring 0's centroid line (s clamped to 1/2), as do paths whose foot the inverse mapping
+// cannot reach inside the body.
 //
 // Build() allocates (off the real-time path); Shift() and Dx() allocate nothing, take no locks, throw nothing. One
 // instance serves one thread at a time (the spline's workspace).

@@ -152,6 +152,10 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
 std::expected<ExcitationResult, std::string> RunExcitation(const Mesh& body, const RadiationSettings& s,
                                                            double direction_rad, const ProgressFn& progress) {
   if (auto bad = CheckSettings(s); !bad.empty()) return std::unexpected(bad);
+  if (s.forward_speed_mps != 0)
+    return std::unexpected(std::string("excitation at forward speed: not yet (the body meets the wave at the "
+                                       "encounter frequency, which this driver's time step, free surface and "
+                                       "analysis do not use)"));
   FrequencyRun run;
   auto td = SetUp(body, s, progress, run);
   if (!td) return std::unexpected(td.error());

@@ -109,9 +109,11 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
     if (fs.rows <= 0 || s.nf_ == 0)
       return std::unexpected(std::string("forward speed needs a structured free surface (the O-grid of "
                                          "free_surface_mesh.h): the U d/dx terms are taken on its spline"));
-    auto conv = UniformStreamConvection::Build(fs, o.forward_speed_mps, o.dt_s);
-    if (!conv) return std::unexpected("forward speed: " + conv.error());
-    s.convection_.emplace(std::move(*conv));
+    if (o.speed_in_free_surface) {
+      auto conv = UniformStreamConvection::Build(fs, o.forward_speed_mps, o.dt_s);
+      if (!conv) return std::unexpected("forward speed: " + conv.error());
+      s.convection_.emplace(std::move(*conv));
+    }
     auto grad = SurfaceGradient::Build(body);
     if (!grad) return std::unexpected("forward speed: the body's surface gradient (for U dphi/dx): " + grad.error());
     s.body_gradient_.emplace(std::move(*grad));
@@ -180,17 +182,19 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
     double dx_max = 0;
     const auto [dx_min, which] = SmallestEdge(fs, &dx_max);
     r.dt_estimate_s = 2.0 * std::sqrt(dx_min / (kPi * o.g_mps2));
-    if (s.convection_) {
+    if (o.forward_speed_mps != 0) {
       const double u = std::abs(o.forward_speed_mps);
-      r.courant_min_panel = u * o.dt_s / dx_min;
-      r.courant_max_panel = dx_max > 0 ? u * o.dt_s / dx_max : 0;
-      r.panel_froude_min_panel = u / std::sqrt(o.g_mps2 * dx_min);
-      r.panel_froude_max_panel = dx_max > 0 ? u / std::sqrt(o.g_mps2 * dx_max) : 0;
+      r.courant_smallest_panel = u * o.dt_s / dx_min;
+      r.courant_largest_panel = dx_max > 0 ? u * o.dt_s / dx_max : 0;
+      r.panel_froude_smallest_panel = u / std::sqrt(o.g_mps2 * dx_min);
+      r.panel_froude_largest_panel = dx_max > 0 ? u / std::sqrt(o.g_mps2 * dx_max) : 0;
       // the filter scales with the Courant number up to 0.1: the interpolation's growth is of the order of the
       // shift (it is the identity at U = 0), and U -> 0 must give the zero-speed step
-      s.filter_eps_ = o.speed_filter * std::min(1.0, r.courant_min_panel / 0.1);
-      r.inflow_panels = s.convection_->inflow_count(UniformStreamConvection::kFull);
-      r.clamped_panels = s.convection_->clamped_count(UniformStreamConvection::kFull);
+      s.filter_eps_ = o.speed_filter * std::min(1.0, r.courant_smallest_panel / 0.1);
+      if (s.convection_) {
+        r.inflow_panels = s.convection_->inflow_count(UniformStreamConvection::kFull);
+        r.clamped_panels = s.convection_->clamped_count(UniformStreamConvection::kFull);
+      }
     }
     char buf[600];
     if (!(lambda > 0)) {
@@ -379,27 +383,8 @@ void RankineTimeDomain::SolveAndForces() {
   system_.SolveStep(k1, k2, x1, phit_body_);
   phi_body_ = x1.head(nb_);
   phiz_fs_ = x1.tail(nf_);
-  if (forward_speed()) {
-    // dphi/dx = the tangential gradient's x + n_x dphi/dn; the pressure's phi_t - U phi_x
-    body_gradient_->Tangential(phi_body_, body_grad_);
-    for (int i = 0; i < nb_; ++i) phix_body_(i) = body_grad_(0, i) + body_normals_(0, i) * k1(i);
-    pt_body_ = phit_body_ - o_.forward_speed_mps * phix_body_;
-    // the forces in the m-term form (Tuck's theorem: int n_j U dphi/dx dS = int m_j phi dS for a flow tangent to
-    // the hull): F_j = rho int (phi_t n_j - m_j phi) dS, which keeps the Timman-Newman reciprocity of the linear
-    // problem; the direct integral of U phi_x differs from it by what the uniform stream's flow through the hull
-    // makes (docs/seakeeping.md measures both)
-    f_dist_ = o_.rho_kgpm3 * Integrate(phit_body_);
-    double s5 = 0, s6 = 0;
-    for (int i = 0; i < nb_; ++i) {
-      s5 += body_area_(i) * body_normals_(2, i) * phi_body_(i);
-      s6 += body_area_(i) * body_normals_(1, i) * phi_body_(i);
-    }
-    const double u = o_.forward_speed_mps;
-    f_dist_(4) -= o_.rho_kgpm3 * u * s5;   // m_5 = U n_3
-    f_dist_(5) += o_.rho_kgpm3 * u * s6;   // m_6 = -U n_2
-  } else {
-    f_dist_ = o_.rho_kgpm3 * Integrate(phit_body_);
-  }
+  if (forward_speed()) DisturbanceForceAtSpeed();
+  else f_dist_ = o_.rho_kgpm3 * Integrate(phit_body_);
   f_fk_ = o_.rho_kgpm3 * Integrate(phiIt_body_);
   if (kind_ == MotionKind::kFree) {
     f_rest_.noalias() = -free_.restoring * xi_;
@@ -444,6 +429,30 @@ void RankineTimeDomain::Step() {
   SolveAndForces();
 }
 
+// The body's dphi/dx and pressure (for output and the drift to come) and the disturbance force at speed.
+void RankineTimeDomain::DisturbanceForceAtSpeed() {
+  // dphi/dx = the tangential gradient's x + n_x dphi/dn (the body condition's, column 0 of the knowns); the
+  // pressure's phi_t - U phi_x
+  const auto phin = known_.col(0);
+  body_gradient_->Tangential(phi_body_, body_grad_);
+  for (int i = 0; i < nb_; ++i) phix_body_(i) = body_grad_(0, i) + body_normals_(0, i) * phin(i);
+  pt_body_ = phit_body_ - o_.forward_speed_mps * phix_body_;
+  // The forces in the m-term form (Tuck's theorem: int n_j U dphi/dx dS = int m_j phi dS for a flow tangent to the
+  // hull): F_j = rho int (phi_t n_j - m_j phi) dS. With the free surface at zero speed this keeps the
+  // Timman-Newman reciprocity exactly; with the Neumann-Kelvin free surface a waterline integral remains. The direct
+  // integral of U phi_x differs from it by what the uniform stream's flow through the hull makes
+  // (docs/forward_speed.md measures all three).
+  f_dist_ = o_.rho_kgpm3 * Integrate(phit_body_);
+  double s5 = 0, s6 = 0;
+  for (int i = 0; i < nb_; ++i) {
+    s5 += body_area_(i) * body_normals_(2, i) * phi_body_(i);
+    s6 += body_area_(i) * body_normals_(1, i) * phi_body_(i);
+  }
+  const double u = o_.forward_speed_mps;
+  f_dist_(4) -= o_.rho_kgpm3 * u * s5;  // m_5 = U n_3
+  f_dist_(5) += o_.rho_kgpm3 * u * s6;  // m_6 = -U n_2
+}
+
 // The free-surface conditions at forward speed (convection.h has the derivation of both schemes).
 void RankineTimeDomain::StepFreeSurfaceAtSpeed() {
   const double dt = o_.dt_s, g = o_.g_mps2, u = o_.forward_speed_mps;
@@ -458,7 +467,7 @@ void RankineTimeDomain::StepFreeSurfaceAtSpeed() {
     c.Shift(zeta_, UniformStreamConvection::kHalf, zeta_foot_);  // zeta^{n+1/2} at the midpoint
     phi_fs_ = phi_foot_ - (dt * g) * zeta_foot_;
     // the spline's interpolation on the O-grid is not a contraction: without this weak fourth-difference filter
-    // the step matrix has eigenvalues up to 1.01 (docs/seakeeping.md, the spectrum test)
+    // the step matrix has eigenvalues up to 1.01 (docs/forward_speed.md, the spectrum test)
     c.Filter(zeta_, filter_eps_);
     c.Filter(phi_fs_, filter_eps_);
   } else {

@@ -30,7 +30,7 @@
 // n_x dphi/dn. phi_t is the time derivative in the moving frame throughout; on z = 0 its Dirichlet value is
 // U phi_x - g zeta. The incident wave is fixed in space: at body point x and time t it is evaluated at x + U t, so
 // the body meets it at the encounter frequency omega - k U cos(b). With U = 0 nothing of this runs and the
-// zero-speed step is unchanged to the bit.
+// zero-speed step is unchanged to the bit. Derivation, eigenvalues and validation: docs/forward_speed.md.
 //
 // Step() allocates nothing (through operator new; tested in both solve modes), throws nothing and takes no locks of
 // its own; the products run in OpenBLAS, whose threaded kernels synchronise their own worker threads (set
@@ -127,11 +127,11 @@ struct StabilityReport {
   double dt_estimate_s = 0;       // CheckStability's panel-size estimate, for comparison
   int iterations = 0;
   bool converged = true;          // false: k_max after the iteration limit, times 1.05
-  // At forward speed, for the record (the semi-Lagrangian march has no Courant limit; convection.h): the Courant
-  // number U dt / dx and the panel Froude number U / sqrt(g dx), for the smallest and the largest free-surface
-  // panel edge dx.
-  double courant_min_panel = 0, courant_max_panel = 0;
-  double panel_froude_min_panel = 0, panel_froude_max_panel = 0;
+  // At forward speed, for the record: the Courant number U dt / dx and the panel Froude number U / sqrt(g dx), for
+  // the smallest and the largest free-surface panel edge dx (the semi-Lagrangian march has no Courant limit in the
+  // Fourier analysis; on the O-grid it is stable with its filter as measured: docs/forward_speed.md).
+  double courant_smallest_panel = 0, courant_largest_panel = 0;
+  double panel_froude_smallest_panel = 0, panel_froude_largest_panel = 0;
   int inflow_panels = 0;          // free-surface panels whose path starts outside the outer edge (value 0 there)
   int clamped_panels = 0;         // ... inside the body's waterline (the waterline's value; convection.h)
 };
@@ -207,6 +207,7 @@ class RankineTimeDomain {
   void NormalComponent(const Vector6d& v, Eigen::Ref<Eigen::VectorXd> out) const;  // out_i = N_i . v
   void AddMTerms(const Vector6d& v, Eigen::Ref<Eigen::VectorXd> out) const;        // out_i += U (v_5 n3 - v_6 n2)
   void StepFreeSurfaceAtSpeed();
+  void DisturbanceForceAtSpeed();
   Vector6d Integrate(const Eigen::Ref<const Eigen::VectorXd>& f) const;                           // sum_i N_i A_i f_i
 
   TimeDomainOptions o_;

@@ -80,13 +80,6 @@ GTEST_TEST(PanelForwardSpeedTest, TheZeroSpeedLimitIsTheZeroSpeedSolver) {
   }
   EXPECT_GT(fmax, 1.0);
   EXPECT_LT(dmax, 1e-5 * fmax) << "max force " << fmax << " N, max difference " << dmax << " N";
-  // and at a real speed the heave of a hemisphere pitches it: the moment the zero-speed solver does not have
-  const auto c = HeaveForces(SmallHemisphere(0.3), 80);
-  double pitch = 0;
-  for (const auto& f : c) pitch = std::max(pitch, std::abs(f(4)));
-  double pitch0 = 0;
-  for (const auto& f : a) pitch0 = std::max(pitch0, std::abs(f(4)));
-  EXPECT_GT(pitch, 1e3 * std::max(pitch0, 1e-12)) << pitch << " vs " << pitch0;
 }
 
 GTEST_TEST(PanelForwardSpeedTest, TheSemiLagrangianStepIsStableAndTheExplicitOneIsNot) {
@@ -101,9 +94,11 @@ GTEST_TEST(PanelForwardSpeedTest, TheSemiLagrangianStepIsStableAndTheExplicitOne
     Convection scheme;
     double filter;
   };
+  // (If the interpolation is ever made a contraction, the no-filter case stops being unstable: then the filter can
+  // go, and this case with it.) U = 1.5 sqrt(g a) takes the Courant number to the CLI runs' range (about 0.6).
   for (const Case c : {Case{0.0, Convection::kSemiLagrangian, 0.05}, Case{0.4, Convection::kSemiLagrangian, 0.05},
-                       Case{0.1, Convection::kSemiLagrangian, 0.05}, Case{0.4, Convection::kSemiLagrangian, 0.0},
-                       Case{0.4, Convection::kExplicit, 0.0}}) {
+                       Case{0.1, Convection::kSemiLagrangian, 0.05}, Case{1.5, Convection::kSemiLagrangian, 0.05},
+                       Case{0.4, Convection::kSemiLagrangian, 0.0}, Case{0.4, Convection::kExplicit, 0.0}}) {
     Problem s = SmallHemisphere(c.froude, 0.8, 5.0, 0.0);
     s.o.convection = c.scheme;
     s.o.speed_filter = c.filter;
@@ -116,14 +111,14 @@ GTEST_TEST(PanelForwardSpeedTest, TheSemiLagrangianStepIsStableAndTheExplicitOne
                 "Froude %.3f-%.3f; build %.1f s, eigen %.1f s\n",
                 c.froude, c.scheme == Convection::kExplicit ? "explicit" : "semi-Lagrangian", c.filter,
                 td->system().n_fs(),
-                sp->spectral_radius, sp->unstable_count, r.courant_max_panel, r.courant_min_panel,
-                r.panel_froude_max_panel, r.panel_froude_min_panel, sp->build_s, sp->eigen_s);
+                sp->spectral_radius, sp->unstable_count, r.courant_largest_panel, r.courant_smallest_panel,
+                r.panel_froude_largest_panel, r.panel_froude_smallest_panel, sp->build_s, sp->eigen_s);
     if (c.froude == 0) {
       EXPECT_NEAR(sp->spectral_radius, 1.0, 1e-8);
     } else if (c.scheme == Convection::kSemiLagrangian && c.filter > 0) {
       EXPECT_LE(sp->spectral_radius, 1.0 + 1e-9);
       EXPECT_EQ(sp->unstable_count, 0);
-      EXPECT_GT(r.courant_min_panel, 0.25 * c.froude);  // a real Courant number, not a vanishing one
+      EXPECT_GT(r.courant_smallest_panel, 0.25 * c.froude);  // a real Courant number, not a vanishing one
     } else if (c.scheme == Convection::kSemiLagrangian) {
       EXPECT_GT(sp->spectral_radius, 1.0 + 1e-4);
     } else {
@@ -158,6 +153,30 @@ GTEST_TEST(PanelForwardSpeedTest, TheBodyMeetsTheWaveAtTheEncounterFrequency) {
   EXPECT_GT(amp[0], 100.0);
   EXPECT_NEAR(amp[1], amp[0], 0.02 * amp[0]);  // the windows are not whole periods: a few per cent of leakage
   EXPECT_LT(off, 0.1 * amp[0]);
+}
+
+GTEST_TEST(PanelForwardSpeedTest, TheBodyConditionTakesTheIncidentWavesMovingFrameTimeDerivative) {
+  // At speed the body condition's d/dt of dphi_I/dn is the moving frame's, (omega_e / omega) times the fixed
+  // frame's: against a central difference of dphi_I/dn over the steps (U = 0.3 sqrt(g a), head seas: omega_e /
+  // omega = 1.3; with the fixed frame's derivative the difference is 29 % of it, measured).
+  const Problem s = SmallHemisphere(0.3);
+  auto td = Solver(s);
+  ASSERT_TRUE(td) << td.error();
+  td->SetIncidentWave({0.1, std::sqrt(kG), kPi, 0.0, 0.0});
+  std::vector<Eigen::VectorXd> phin, phint;  // dphi_I/dn and its d/dt after each step
+  for (int n = 0; n < 40; ++n) {
+    td->Step();
+    phin.push_back(td->incident_dphi_dn());
+    phint.push_back(td->incident_dphit_dn());
+  }
+  double err = 0, scale = 0;
+  for (std::size_t n = 1; n + 1 < phin.size(); ++n) {
+    const Eigen::VectorXd fd = (phin[n + 1] - phin[n - 1]) / (2 * s.o.dt_s);
+    err = std::max(err, (fd - phint[n]).cwiseAbs().maxCoeff());
+    scale = std::max(scale, phint[n].cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(scale, 0.01);
+  EXPECT_LT(err, 0.03 * scale) << "max |central difference - dphit_dn| " << err << " of " << scale;
 }
 
 GTEST_TEST(PanelForwardSpeedTest, StepAtSpeedAllocatesNothing) {
@@ -243,7 +262,7 @@ GTEST_TEST(PanelForwardSpeedTest, TheMTermsGiveSalvesenTuckFaltinsenWithTheFreeS
   EXPECT_NEAR(p.damping, b55 + u * u * b33 / w2, 0.02 * p.damping);
   EXPECT_NEAR(a35, -a53, 0.02 * std::abs(a53));  // Timman-Newman on a fore-aft symmetric hull
   EXPECT_NEAR(b35, -b53, 0.02 * std::abs(b53));
-  // and the speed is there: the coupling is not the zero-speed one (0 by symmetry)
+  // the zero-speed coupling is 0 by symmetry, so all of A35 and A53 above is the speed's
   EXPECT_LT(std::abs(h0.added_mass_column(4)), 1e-6 * a55);
 }
 

@@ -227,6 +227,9 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
   const PanelMeshResult& body = *built;
   for (const auto& p : body.quality.problems) Progress("warning: mesh quality: " + p);
   const double a = CharacteristicLength(body);
+  if (opt.froude_number != 0 && !(FroudeLength(body) > 0))
+    return Fail(2, "--froude-number: the body has no waterline to take the Froude number's length from");
+  if (opt.froude_number != 0 && ref) Progress("note: --reference is a zero-speed table: not compared at speed");
   if (opt.out_dir) {
     std::error_code ec;
     std::filesystem::create_directories(*opt.out_dir, ec);
@@ -282,12 +285,12 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
       row["damping_column"] = bm;
       row["added_mass_column_nd"] = amd;
       row["damping_column_nd"] = bmd;
-      row["courant_number_max"] = r->stability.courant_min_panel;
-      row["courant_number_min"] = r->stability.courant_max_panel;
-      row["panel_froude_number_max"] = r->stability.panel_froude_min_panel;
-      row["panel_froude_number_min"] = r->stability.panel_froude_max_panel;
+      row["courant_number_max"] = r->stability.courant_smallest_panel;
+      row["courant_number_min"] = r->stability.courant_largest_panel;
+      row["panel_froude_number_max"] = r->stability.panel_froude_smallest_panel;
+      row["panel_froude_number_min"] = r->stability.panel_froude_largest_panel;
     }
-    if (ref) {
+    if (ref && opt.froude_number == 0) {  // the references are zero-speed tables
       row["reference_added_mass_nd"] = Interp(ref->ka, ref->a, r->ka);
       row["reference_damping_nd"] = Interp(ref->ka, ref->b, r->ka);
     }
