@@ -4,8 +4,7 @@
 // In the frame moving with the body at +U along x the linearised free surface obeys
 //   (d/dt - U d/dx) zeta = phi_z,     (d/dt - U d/dx) phi = -g zeta      (source paper eqs. 5-6, uniform stream),
 // i.e. the zero-speed conditions along the paths of the water, which passes the body at -U: the water at x at t
-// was at x + U dt at t - dt. Two ways to march the U d/dx part (derivation and eigenvalues: docs/seakeeping.md,
-// docs/forward_speed.md):
+// was at x + U dt at t - dt. Two ways to march the U d/dx part (derivation and eigenvalues: docs/forward_speed.md):
 //  * semi-Lagrangian (the default): the zero-speed step taken along those paths, each term at the point of the
 //    path at its own time level: zeta^{n+1/2}(x) = zeta^{n-1/2}(x + U dt) + dt phi_z^n(x + U dt / 2), then
 //    phi^{n+1}(x) = phi^n(x + U dt) - g dt zeta^{n+1/2}(x + U dt / 2). For one Fourier mode the step matrix is

@@ -102,7 +102,7 @@ struct TimeDomainOptions {
   // false: the free surface keeps its zero-speed conditions (the body still meets the waves at the encounter
   // frequency, with the m-terms and the U-terms of the forces): the approximation of strip theory and of the
   // zero-speed Green function codes, and the check that the m-terms reproduce Salvesen, Tuck & Faltinsen's speed
-  // corrections (docs/seakeeping.md).
+  // corrections (docs/forward_speed.md).
   bool speed_in_free_surface = true;
   // eps of UniformStreamConvection::Filter, applied to zeta and phi after each semi-Lagrangian step at speed
   // (0.02 made every mesh tried stable; the default has a margin and damps a wave of 20 panels per wavelength by

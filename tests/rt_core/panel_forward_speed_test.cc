@@ -1,6 +1,6 @@
 // Forward speed in the time-domain Rankine solver (Neumann-Kelvin; time_domain.h, convection.h): the zero-speed
 // limit, the eigenvalues of the step matrix (the semi-Lagrangian march stable, the explicit one not: the derivation
-// in convection.h and docs/seakeeping.md), the incident wave met at the encounter frequency, the no-allocation rule
+// in convection.h and docs/forward_speed.md), the incident wave met at the encounter frequency, the no-allocation rule
 // at speed, and the m-terms against Salvesen, Tuck & Faltinsen's speed corrections (with Timman-Newman's
 // reciprocity) on Wigley I.
 #include <gtest/gtest.h>
@@ -221,7 +221,7 @@ GTEST_TEST(PanelForwardSpeedTest, BadForwardSpeedInputIsRefusedWithTheReason) {
 // (A35^0 = A53^0 = B35^0 = B53^0 = 0 on a fore-aft symmetric hull), and with it the Timman-Newman reciprocity
 // A35(U) = A53(-U) = -A53(U) there. Wigley I (panel_method_reference.md 1c) at Fn 0.2, oscillating at
 // w = sqrt(2 pi g / L). The full Neumann-Kelvin free surface does not keep the reciprocity of the pressure forces
-// (docs/seakeeping.md: the free surface's Green identity leaves a waterline integral); it is reported there.
+// (docs/forward_speed.md: the free surface's Green identity leaves a waterline integral); it is reported there.
 GTEST_TEST(PanelForwardSpeedTest, TheMTermsGiveSalvesenTuckFaltinsenWithTheFreeSurfaceAtZeroSpeed) {
   const WigleyForm form;  // Wigley I: L 3 m, B 0.3 m, T 0.1875 m, c = (0.2, 0, 1)
   const Mesh body = MakeWigley(form, 24, 4);
