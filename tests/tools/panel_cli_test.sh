@@ -166,8 +166,10 @@ expect_bad_radiation "--zero-speed-free-surface: only with" hemisphere --ka 1 --
 # half-beam): with the free surface at zero speed the pitch motion's heave force is Salvesen, Tuck & Faltinsen's
 # A35 = -U B33/w^2, B35 = U A33 from the zero-speed heave run (rt_core_panel_forward_speed_test has the full set);
 # the Neumann-Kelvin run has the speed's own keys.
-wig=(wigley --ka 0.31416 --panels 24 --panels-per-wavelength 10 --steps-per-period 24 --periods 9
-     --analysis-periods 3 --domain-wavelengths 3 --beach-wavelengths 1.2 --json)
+# (The mesh and windows are as coarse as the check allows: the STF relations are an identity of the m-terms and hold
+# to 0.3 % even here, and under ASan each of these runs costs 10-30 s.)
+wig=(wigley --ka 0.31416 --panels 16 --panels-per-wavelength 8 --steps-per-period 20 --periods 7
+     --analysis-periods 2 --domain-wavelengths 3 --beach-wavelengths 1.2 --json)
 "$bin" panel radiation "${wig[@]}" --mode heave > "$tmp/w0.json" 2> /dev/null
 "$bin" panel radiation "${wig[@]}" --mode pitch --froude-number 0.2 --zero-speed-free-surface > "$tmp/wz.json" 2> /dev/null
 "$bin" panel radiation "${wig[@]}" --mode pitch --froude-number 0.2 > "$tmp/wnk.json" 2> "$tmp/wnk.err"
