@@ -37,16 +37,6 @@ bool IsAnalytic(const std::string& body) {
   return body == "hemisphere" || body == "cylinder" || body == "box" || body == "wigley";
 }
 
-// The body's characteristic length for ka: radius of the round bodies, half-beam of the others (as `panel
-// radiation`).
-double CharacteristicLength(const PanelMeshResult& r) {
-  const auto& p = r.parameters;
-  if (r.kind == "hemisphere" || r.kind == "cylinder") return p.at("radius_m").get<double>();
-  double ymax = 0;
-  for (const auto& v : r.body.vertices) ymax = std::max(ymax, std::abs(v.y()));
-  return ymax;
-}
-
 // C about the mesh origin -> about the point r (a rigid displacement: xi_O = T xi_r, T = [I S(r); 0 I]).
 panel::Matrix6d MoveRestoring(const panel::Matrix6d& c_origin, const Eigen::Vector3d& r) {
   panel::Matrix6d t = panel::Matrix6d::Identity();
@@ -285,15 +275,9 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
   }
   if (auto bad = CheckPanelDriftOptions(opt, analytic)) return Fail(2, *bad);
 
-  auto built = BuildPanelMesh(mo, Progress);
-  if (!built) {
-    const auto& e = built.error();
-    if (e.diagnostics) std::fprintf(stderr, "%s\n", e.message.c_str());
-    else Progress(e.message);
-    return e.exit_code;
-  }
+  auto built = BuildPanelBody(mo, Progress);
+  if (!built) return built.error();
   const PanelMeshResult& body = *built;
-  for (const auto& p : body.quality.problems) Progress("warning: mesh quality: " + p);
   const panel::Hydrostatics& h = body.hydrostatics;
   const double rho = body.rho_kgpm3, g = body.g_mps2;
 

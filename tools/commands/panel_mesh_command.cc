@@ -348,6 +348,42 @@ std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOpt
   return r;
 }
 
+// The body's characteristic length for ka: radius of the round bodies, half-beam of the others.
+double CharacteristicLength(const PanelMeshResult& r) {
+  const auto& p = r.parameters;
+  if (r.kind == "hemisphere" || r.kind == "cylinder") return p.at("radius_m").get<double>();
+  double ymax = 0;
+  for (const auto& v : r.body.vertices) ymax = std::max(ymax, std::abs(v.y()));
+  return ymax;
+}
+
+// The length of the Froude number: a ship's Lpp, the waterline's length of the other bodies.
+double FroudeLength(const PanelMeshResult& r) {
+  if (r.reference.is_object() && r.reference.contains("lpp_m")) return r.reference["lpp_m"].get<double>();
+  double lo = 0, hi = 0;
+  bool any = false;
+  for (const auto& v : r.body.vertices)
+    if (std::abs(v.z()) < 1e-9) {
+      lo = any ? std::min(lo, v.x()) : v.x();
+      hi = any ? std::max(hi, v.x()) : v.x();
+      any = true;
+    }
+  return hi - lo;
+}
+
+std::expected<PanelMeshResult, int> BuildPanelBody(const PanelMeshOptions& opt,
+                                                   const std::function<void(const std::string&)>& say) {
+  auto built = BuildPanelMesh(opt, say);
+  if (!built) {
+    const auto& e = built.error();
+    if (e.diagnostics) std::fprintf(stderr, "%s\n", e.message.c_str());
+    else say(e.message);
+    return std::unexpected(e.exit_code);
+  }
+  for (const auto& p : built->quality.problems) say("warning: mesh quality: " + p);
+  return std::move(*built);
+}
+
 nlohmann::json PanelMeshJson(const PanelMeshResult& r, const nlohmann::json& files) {
   using nlohmann::json;
   const panel::Hydrostatics& h = r.hydrostatics;

@@ -70,6 +70,16 @@ struct PanelMeshResult {
 std::expected<PanelMeshResult, PanelMeshError> BuildPanelMesh(const PanelMeshOptions& opt,
                                                               const std::function<void(const std::string&)>& progress);
 
+// The body's characteristic length a of ka: the radius of the hemisphere and the cylinder, the half-beam of the
+// others. The Froude number's length: a ship's Lpp, the waterline's length of the other bodies (0: no waterline).
+double CharacteristicLength(const PanelMeshResult& r);
+double FroudeLength(const PanelMeshResult& r);
+
+// BuildPanelMesh for the commands that go on to solve on the body: a failure is reported (its diagnostics as they
+// are, else through `say`) and its exit code returned; the mesh-quality problems are passed to `say` as warnings.
+std::expected<PanelMeshResult, int> BuildPanelBody(const PanelMeshOptions& opt,
+                                                   const std::function<void(const std::string&)>& say);
+
 // The --json object: hydrostatics (SI keys), panel counts, quality, parameters; `files` (may be null) as given.
 nlohmann::json PanelMeshJson(const PanelMeshResult& r, const nlohmann::json& files);
 

@@ -18,6 +18,7 @@
 #include "tools/output/vtk_writer.h"
 
 namespace shipsim::tools {
+
 namespace {
 
 const std::map<std::string, int> kModes = {{"surge", 0}, {"sway", 1}, {"heave", 2},
@@ -66,34 +67,11 @@ double Interp(const std::vector<double>& x, const std::vector<double>& y, double
   return std::nan("");
 }
 
-// The body's characteristic length for ka: radius of the round bodies, half-beam of the others.
-double CharacteristicLength(const PanelMeshResult& r) {
-  const auto& p = r.parameters;
-  if (r.kind == "hemisphere" || r.kind == "cylinder") return p.at("radius_m").get<double>();
-  double ymax = 0;
-  for (const auto& v : r.body.vertices) ymax = std::max(ymax, std::abs(v.y()));
-  return ymax;
-}
-
 // The volume the nondimensional values divide by: the smooth body's exact volume for the analytic bodies (Hulme's
 // rho (2/3) pi a^3 for the hemisphere), the mesh's for ships.
 double ReferenceVolume(const PanelMeshResult& r) {
   if (r.reference.is_object() && r.reference.contains("volume_m3")) return r.reference["volume_m3"].get<double>();
   return r.hydrostatics.volume_m3;
-}
-
-// The length of the Froude number: a ship's Lpp, the waterline's length of the other bodies.
-double FroudeLength(const PanelMeshResult& r) {
-  if (r.reference.is_object() && r.reference.contains("lpp_m")) return r.reference["lpp_m"].get<double>();
-  double lo = 0, hi = 0;
-  bool any = false;
-  for (const auto& v : r.body.vertices)
-    if (std::abs(v.z()) < 1e-9) {
-      lo = any ? std::min(lo, v.x()) : v.x();
-      hi = any ? std::max(hi, v.x()) : v.x();
-      any = true;
-    }
-  return hi - lo;
 }
 
 const char* const kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
@@ -217,15 +195,9 @@ int PanelRadiationMain(const PanelRadiationOptions& opt) {
   }
   PanelMeshOptions mo = opt.body;
   mo.no_free_surface = true;  // sized per frequency below
-  auto built = BuildPanelMesh(mo, Progress);
-  if (!built) {
-    const auto& e = built.error();
-    if (e.diagnostics) std::fprintf(stderr, "%s\n", e.message.c_str());
-    else Progress(e.message);
-    return e.exit_code;
-  }
+  auto built = BuildPanelBody(mo, Progress);
+  if (!built) return built.error();
   const PanelMeshResult& body = *built;
-  for (const auto& p : body.quality.problems) Progress("warning: mesh quality: " + p);
   const double a = CharacteristicLength(body);
   if (opt.froude_number != 0 && !(FroudeLength(body) > 0))
     return Fail(2, "--froude-number: the body has no waterline to take the Froude number's length from");

@@ -45,6 +45,7 @@ struct PanelRadiationOptions {
 
 int PanelRadiationMain(const PanelRadiationOptions& opt);
 
+
 // `shipsim panel convergence hemisphere --mode M --ka K [--out DIR] [--reference CSV]`: A' and B' at one ka as the
 // body panels, the free-surface panels per wavelength, the free-surface extent and the time step are refined one
 // at a time from the defaults (CSV + SVG; stdout JSON rows). For docs/seakeeping.md.
