@@ -193,4 +193,32 @@ PY
 python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))[0]; assert r["near_critical_tau"] is True and abs(r["tau"] - 0.25) < 0.01, r' \
   "$tmp/wc.json" || fail "radiation: tau 1/4 not flagged"
 grep -q "warning: ka 0.31416: tau = U omega / g = 0.251 is within 0.05 of 1/4" "$tmp/wc.err" || fail "radiation: no tau warning"
+# panel spectrum: the step matrix's eigenvalues (docs/forward_speed.md). On a small free surface (192 panels) at
+# Fn 0.2: the semi-Lagrangian march with its filter at most 1, without the filter and explicit above 1.
+spec=(hemisphere --panels 16 --ka 1 --froude-number 0.2 --panels-per-wavelength 6 --domain-wavelengths 1.5
+      --beach-wavelengths 0.5 --json)
+"$bin" panel spectrum "${spec[@]}" --out "$tmp/sp" > "$tmp/sp.json" 2> "$tmp/sp.err"
+"$bin" panel spectrum "${spec[@]}" --scheme explicit > "$tmp/spx.json" 2> /dev/null
+"$bin" panel spectrum "${spec[@]}" --filter 0 > "$tmp/sp0.json" 2> /dev/null
+python3 - "$tmp/sp.json" "$tmp/spx.json" "$tmp/sp0.json" "$tmp/sp/hemisphere_spectrum.csv" <<'PY' || fail "panel spectrum"
+import csv, json, sys
+sl, ex, nf = (json.load(open(f)) for f in sys.argv[1:4])
+assert sl["scheme"] == "semi-lagrangian" and sl["filter"] == 0.05 and sl["n_fs"] == 192, sl
+assert sl["spectral_radius"] <= 1 + 1e-9 and sl["unstable_count"] == 0, sl
+assert ex["scheme"] == "explicit" and ex["spectral_radius"] > 1.05 and ex["unstable_count"] > 50, ex
+assert nf["filter"] == 0 and nf["spectral_radius"] > 1.001, nf
+rows = [r for r in csv.reader(l for l in open(sys.argv[4]) if not l.startswith("#"))][1:]
+assert len(rows) == 2 * sl["n_fs"], len(rows)
+assert abs(max(float(r[2]) for r in rows) - sl["spectral_radius"]) < 1e-12
+PY
+[[ -s "$tmp/sp/hemisphere_spectrum.svg" ]] || fail "panel spectrum: no svg"
+expect_bad_spectrum() {
+  local pattern=$1; shift
+  set +e; "$bin" panel spectrum "$@" > "$tmp/bad.out" 2> "$tmp/bad.err"; local rc=$?; set -e
+  [[ $rc -eq 2 ]] || fail "panel spectrum $* exit $rc"
+  grep -q -- "$pattern" "$tmp/bad.err" || { cat "$tmp/bad.err"; fail "panel spectrum $*: message"; }
+}
+expect_bad_spectrum "--scheme upwind: expected" hemisphere --scheme upwind
+expect_bad_spectrum "--filter 2: expected" hemisphere --filter 2
+expect_bad_spectrum "too many for a dense eigen-decomposition" hemisphere --panels 16 --max-fs 10
 echo "panel cli tests passed"

@@ -4,16 +4,18 @@
 
 #include "tools/commands/panel_drift_command.h"
 #include "tools/commands/panel_radiation_command.h"
+#include "tools/commands/panel_spectrum_command.h"
 #include "tools/commands/panel_mesh_command.h"
 
 namespace shipsim::tools {
 
 CommandHandler AddPanelCommand(CLI::App* parent) {
   CLI::App* panel = parent->add_subcommand(
-      "panel", "Panel method: meshes and hydrostatics, radiation added mass and damping, convergence, wave drift");
+      "panel", "Panel method: meshes and hydrostatics, radiation added mass and damping, convergence, wave drift, the "
+      "time step's eigenvalues");
   panel->require_subcommand(1);
   return AddCommandTable(panel, {AddPanelMeshCommand, AddPanelRadiationCommand, AddPanelConvergenceCommand,
-                                 AddPanelDriftCommand});
+                                 AddPanelDriftCommand, AddPanelSpectrumCommand});
 }
 
 }  // namespace shipsim::tools
