@@ -62,7 +62,6 @@ std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Bui
     const double shift = (f == kFull ? 1.0 : 0.5) * speed_mps * dt_s;
     c.s_[f].resize(static_cast<std::size_t>(c.n_));
     c.t_[f].resize(static_cast<std::size_t>(c.n_));
-    c.inflow_[f].assign(static_cast<std::size_t>(c.n_), 0);
     c.weight_[f].assign(static_cast<std::size_t>(c.n_), 1.0);
     for (int k = 0; k < c.n_; ++k) {
       const int i = k / cols, j = k % cols;
@@ -81,7 +80,6 @@ std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Bui
       }
       double weight = 1.0;
       if (s > rows) {
-        c.inflow_[f][static_cast<std::size_t>(k)] = 1;
         ++c.inflow_count_[f];
         weight = 0.0;
       } else if (s > rows - 0.5) {
@@ -102,7 +100,6 @@ std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Bui
   c.work_.setZero(c.n_);
   c.rows_ = rows;
   c.cols_ = cols;
-  c.periodic_ = spline->periodic_cols();
   c.spline_.emplace(std::move(*spline));
   return c;
 }
@@ -114,10 +111,10 @@ bool UniformStreamConvection::Shift(Eigen::Ref<const Eigen::VectorXd> f, Foot fo
   const std::span<const double> c(coefficients_);
   const std::vector<double>& s = s_[foot];
   const std::vector<double>& t = t_[foot];
-  const std::vector<char>& inflow = inflow_[foot];
+  const std::vector<double>& weight = weight_[foot];
   for (int k = 0; k < n_; ++k) {
     const auto u = static_cast<std::size_t>(k);
-    out(k) = inflow[u] ? 0.0 : weight_[foot][u] * spline_->Evaluate(c, s[u], t[u]).value;
+    out(k) = weight[u] == 0 ? 0.0 : weight[u] * spline_->Evaluate(c, s[u], t[u]).value;  // 0: from outside
   }
   return true;
 }
@@ -133,12 +130,9 @@ void UniformStreamConvection::Filter(Eigen::Ref<Eigen::VectorXd> f, double eps) 
   auto at = [&](int i, int j) { return f(i * cols + j); };
   for (int i = 0; i < rows; ++i)
     for (int j = 0; j < cols; ++j) {
-      double d4 = 0;
-      if (periodic_ || (j >= 2 && j + 2 < cols)) {
-        const int jm2 = (j - 2 + cols) % cols, jm1 = (j - 1 + cols) % cols, jp1 = (j + 1) % cols,
-                  jp2 = (j + 2) % cols;
-        d4 += at(i, jm2) - 4 * at(i, jm1) + 6 * at(i, j) - 4 * at(i, jp1) + at(i, jp2);
-      }
+      // t is periodic (Build accepts O-grids only); along s, the rows with two neighbours on each side
+      const int jm2 = (j - 2 + cols) % cols, jm1 = (j - 1 + cols) % cols, jp1 = (j + 1) % cols, jp2 = (j + 2) % cols;
+      double d4 = at(i, jm2) - 4 * at(i, jm1) + 6 * at(i, j) - 4 * at(i, jp1) + at(i, jp2);
       if (i >= 2 && i + 2 < rows) d4 += at(i - 2, j) - 4 * at(i - 1, j) + 6 * at(i, j) - 4 * at(i + 1, j) + at(i + 2, j);
       work_(i * cols + j) = d4;
     }

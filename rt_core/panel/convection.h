@@ -52,8 +52,8 @@ class UniformStreamConvection {
   // df/dx at the centroids (from the same spline).
   bool Dx(Eigen::Ref<const Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> dfdx) noexcept;
 
-  // f -= eps/16 (delta_s^4 + delta_t^4) f: the fourth differences in the grid's index directions (t periodic when
-  // the grid is; along s the rows with two neighbours on each side), a damping of the grid-scale waves that leaves
+  // f -= eps/16 (delta_s^4 + delta_t^4) f: the fourth differences in the grid's index directions (t periodic;
+  // along s the rows with two neighbours on each side), a damping of the grid-scale waves that leaves
   // resolved ones alone to fourth order (per direction the factor 1 - eps (1 - cos theta)^2 / 4 on a mode
   // theta = k h). eps 1 is Longuet-Higgins & Cokelet's five-point smoothing.
   void Filter(Eigen::Ref<Eigen::VectorXd> f, double eps) noexcept;
@@ -67,13 +67,11 @@ class UniformStreamConvection {
   std::optional<SplineGradient> spline_;
   int n_ = 0;
   std::vector<double> s_[2], t_[2];
-  std::vector<char> inflow_[2];
-  std::vector<double> weight_[2];
+  std::vector<double> weight_[2];  // 1 inside, 0 from outside the outer edge, between them next to it
   int inflow_count_[2] = {0, 0}, clamped_count_[2] = {0, 0};
   std::vector<double> coefficients_;
   Eigen::VectorXd dfdy_, work_;
   int rows_ = 0, cols_ = 0;
-  bool periodic_ = false;
 };
 
 }  // namespace shipsim::panel
