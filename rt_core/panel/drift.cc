@@ -45,10 +45,6 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
   if (body.size() != solver.system().n_body())
     return std::unexpected("drift: the body mesh has " + std::to_string(body.size()) +
                            " panels, the solver was built for " + std::to_string(solver.system().n_body()));
-  if (solver.forward_speed())
-    return std::unexpected(std::string(
-        "drift: the solver runs at forward speed; eq. (9)'s terms at speed (the steady-unsteady cross terms and the "
-        "moving frame's d/dt) are not implemented yet: the zero-speed integrator would give a wrong answer"));
   auto grad = SurfaceGradient::Build(body, o.gradient);
   if (!grad) return std::unexpected("drift: body surface gradient: " + grad.error());
   auto wl = WaterlineOperator::Build(body, o.waterline_order);
@@ -75,6 +71,12 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
   d.zeta_r_.setZero(d.waterline_.size());
   d.grad_phi_.setZero(3, nb);
   d.grad_phit_.setZero(3, nb);
+  if (solver.forward_speed()) {
+    d.grad_phi_d_.setZero(3, nb);
+    d.dn_phix_.setZero(nb);
+    d.component_.setZero(nb);
+    for (auto& m : d.hessian_work_) m.setZero(3, nb);
+  }
   return d;
 }
 
@@ -91,8 +93,12 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
   const Eigen::Vector3d xt = xi.head<3>(), alpha = xi.tail<3>();
   const Eigen::Matrix3d h = SecondOrderRotation(alpha);
 
-  // the disturbance's phi_t on the body (free motion: with its A_inf part psi xi_ddot)
-  phit_d_ = solver.body_phi_t();
+  // the disturbance's pressure phi_t (at speed phi_t - U phi_x) on the body (free motion: with the A_inf part
+  // psi xi_ddot of phi_t)
+  const double u = o.forward_speed_mps;
+  const bool speed = solver.forward_speed();
+  if (speed && dn_phix_.size() != nb) return;  // created for a solver at zero speed
+  phit_d_ = solver.body_pressure_phi_t();
   if (solver.free_motion()) {
     const Eigen::MatrixXd& psi = solver.body_psi();
     for (int i = 0; i < nb; ++i) {
@@ -112,6 +118,12 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
   (void)r2;
   const Eigen::Ref<const Eigen::VectorXd> dphi_dn = solver.body_dphi_dn();
   const Eigen::VectorXd& dphiit_dn = solver.incident_dphit_dn();
+  if (speed) {  // d/dn phi_x of the disturbance, for the normal part of grad (phi_t - U phi_x)
+    for (int i = 0; i < nb; ++i) grad_phi_d_.col(i) = grad_phi_.col(i) + normals_.col(i) * dphi_dn(i);
+    NormalDerivativeOfDx(gradient_, normals_, grad_phi_d_, component_, hessian_work_, dn_phix_);
+  }
+  // the incident wave is fixed in space: a body point x is at x + U t in its frame (time_domain.h)
+  const double x_shift = speed ? u * t : 0.0;
 
   for (int i = 0; i < nb; ++i) {
     const Eigen::Vector3d x = centroids_.col(i), n = normals_.col(i);
@@ -120,15 +132,18 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
     Eigen::Vector3d gi = Eigen::Vector3d::Zero(), git = Eigen::Vector3d::Zero();
     double phiit = 0;
     if (incident) {
-      const waves::WavePoint p = waves::AtPoint(w, rho, g, x.x(), x.y(), -x.z(), t);
+      const waves::WavePoint p = waves::AtPoint(w, rho, g, x.x() + x_shift, x.y(), -x.z(), t);
       const Eigen::Vector3d v(p.vx_mps, p.vy_mps, p.w_up_mps), a(p.ax_mps2, p.ay_mps2, p.a_up_mps2);
       gi = r0 * v;
       git = r1 * v + r0 * a;
       phiit = r1 * p.potential_m2ps + r0 * p.phi_t_m2ps2;
     }
-    // generalised normal times xi_ddot: the total dPhi_t/dn; the disturbance's is that minus the incident's
+    // generalised normal times xi_ddot: the total dPhi_t/dn; the disturbance's is that minus the incident's. At
+    // speed the body condition's m-terms add m . xi_dot (m_5 = U n_3, m_6 = -U n_2), the pressure's -U phi_x
+    // its -U d/dn phi_x, and the incident's (fixed-frame) pressure gradient is exact in git.
     const Vector6d gn = gen_normals_.col(i);
-    const double dphidt_dn = gn.dot(xi_ddot) - dphiit_dn(i);
+    double dphidt_dn = gn.dot(xi_ddot) - dphiit_dn(i);
+    if (speed) dphidt_dn += u * (solver.velocity()(4) * n.z() - solver.velocity()(5) * n.y()) - u * dn_phix_(i);
     const Eigen::Vector3d grad_phi = gi + grad_phi_.col(i) + n * dphi_dn(i);
     const Eigen::Vector3d grad_phit = git + grad_phit_.col(i) + n * dphidt_dn;
     const double phit = phiit + phit_d_(i);
@@ -156,7 +171,7 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
     const WaterlineEdge& we = edges[static_cast<std::size_t>(e)];
     double phiit = 0;
     if (incident) {
-      const waves::WavePoint p = waves::AtPoint(w, rho, g, we.midpoint.x(), we.midpoint.y(), 0.0, t);
+      const waves::WavePoint p = waves::AtPoint(w, rho, g, we.midpoint.x() + x_shift, we.midpoint.y(), 0.0, t);
       phiit = r1 * p.potential_m2ps + r0 * p.phi_t_m2ps2;
     }
     const double zeta = -(phiit + zeta_wl_(e)) / g;
@@ -170,6 +185,24 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
   }
   out.total = out.waterline + out.hydrostatic_n2 + out.velocity_squared + out.hydrostatic_n1 + out.pressure_n1 +
               out.delta_grad + out.displacement_2;
+}
+
+void NormalDerivativeOfDx(const SurfaceGradient& gradient, const Eigen::Matrix3Xd& normals,
+                          const Eigen::Matrix3Xd& grad_phi, Eigen::VectorXd& component,
+                          std::array<Eigen::Matrix3Xd, 3>& work, Eigen::Ref<Eigen::VectorXd> out) {
+  const Eigen::Index nb = normals.cols();
+  if (component.size() != nb) component.resize(nb);
+  for (int k = 0; k < 3; ++k) {
+    if (work[static_cast<std::size_t>(k)].cols() != nb) work[static_cast<std::size_t>(k)].resize(3, nb);
+    component = grad_phi.row(k).transpose();
+    gradient.Tangential(component, work[static_cast<std::size_t>(k)]);  // column i: P H e_k on panel i
+  }
+  for (Eigen::Index i = 0; i < nb; ++i) {
+    Eigen::Matrix3d t;
+    for (int k = 0; k < 3; ++k) t.col(k) = work[static_cast<std::size_t>(k)].col(i);
+    const Eigen::Vector3d n = normals.col(i);
+    out(i) = (t * n).x() - n.x() * t.trace();
+  }
 }
 
 void DriftRunningMean::Resize(int window) {

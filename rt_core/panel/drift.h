@@ -21,8 +21,16 @@
 //   displacement_2     rho g int_SB (H (x - x_r))_z N dS: the static pressure at the point's second-order vertical
 //                      displacement. Its horizontal part is rho g V (a4 a6, a5 a6): the mean of alpha x (alpha x
 //                      buoyancy), Pinkster's (1980) rotation term; it needs yaw together with roll or pitch.
-// total = the sum of all seven. At zero speed the U . grad parts of the paper's eq. (9) vanish; the forward-speed
-// terms (second derivatives of the basis flow and of phi) come with the forward-speed solver.
+// total = the sum of all seven.
+//
+// At forward speed (the solver's Neumann-Kelvin basis, time_domain.h: the uniform stream -U along x in the frame
+// moving with the body) the paper's pressure (d/dt - U . grad) Phi replaces Phi_t in pressure_n1, delta_grad and the
+// waterline's zeta = -(d/dt - U . grad) Phi / g, with d/dt the moving frame's. For the incident wave that is the fixed
+// frame's d/dt at x + U t (exact); for the disturbance it is the solver's body_pressure_phi_t(). The uniform stream
+// has no gradient and no steady pressure beyond the hydrostatic, so eq. (9) has no other speed terms in this basis
+// (a double-body basis would add its m-terms' second derivatives). The gradient of the disturbance's pressure
+// needs d/dn (phi_x): from phi's Hessian H on the body, whose tangential rows come from the tangential gradients of
+// grad phi's three components, the rest from H's symmetry and Laplace's trace H = 0 (NormalDerivativeOfDx below).
 //
 // Gradients: grad Phi = grad phi_I (exact) + the tangential gradient of phi_d on the body (surface_gradient.h) + n
 // (dphi_d/dn from the body boundary condition); the same for Phi_t, whose normal derivative is xi_ddot . N - dphi_I,t/dn.
@@ -30,6 +38,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <expected>
 #include <string>
 #include <vector>
@@ -86,7 +95,20 @@ class DriftIntegrator {
   // workspace
   Eigen::VectorXd phit_d_, zeta_wl_, zeta_r_;
   Eigen::Matrix3Xd grad_phi_, grad_phit_;
+  // forward speed only: grad phi of the disturbance, d/dn phi_x, NormalDerivativeOfDx's workspace
+  Eigen::Matrix3Xd grad_phi_d_;
+  Eigen::VectorXd dn_phix_, component_;
+  std::array<Eigen::Matrix3Xd, 3> hessian_work_;
 };
+
+// d/dn (d phi / dx) on each panel from grad phi (3 x nb, on the panels of `gradient`'s mesh) and the normals n (3 x
+// nb): with T = P H (P = I - n n^T, H the Hessian of phi), whose column k is the tangential gradient of d phi / dx_k,
+// H n = T n - (trace T) n (symmetry, and trace H = 0), so d/dn (phi_x) = (T n)_x - n_x trace T. work: 3 x nb
+// matrices, three of them (resized here if they do not fit: size them once off the real-time path). Exact to the
+// fit's order for a harmonic phi.
+void NormalDerivativeOfDx(const SurfaceGradient& gradient, const Eigen::Matrix3Xd& normals,
+                          const Eigen::Matrix3Xd& grad_phi, Eigen::VectorXd& component,
+                          std::array<Eigen::Matrix3Xd, 3>& work, Eigen::Ref<Eigen::VectorXd> out);
 
 // Running mean of DriftTerms over the last `window` samples (an encounter period of time steps, or several):
 // the mean of a periodic signal over a whole period, and a mean that follows a slowly changing heading and

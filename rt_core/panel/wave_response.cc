@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "rt_core/det_math.h"
@@ -11,15 +12,37 @@
 namespace shipsim::panel {
 namespace {
 constexpr double kPi = std::numbers::pi;
+constexpr double kMaxFreeSurfacePanels = 200000;  // about 640 GB of dense influence matrices: far beyond any machine here
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 }  // namespace
+
+double EncounterFrequency(double omega_radps, double direction_rad, double forward_speed_mps, double g_mps2) {
+  if (forward_speed_mps == 0) return omega_radps;
+  const double k = waves::DeepWaterWavenumber(omega_radps, g_mps2);
+  return omega_radps - k * forward_speed_mps * dmath::Cos(direction_rad);
+}
+
+double ShortestWavelengthAtSpeed(double omega_e_radps, double forward_speed_mps, double g_mps2) {
+  const double u = std::abs(forward_speed_mps), we = std::abs(omega_e_radps);
+  if (u == 0) return 2.0 * kPi * g_mps2 / (we * we);
+  const double tau = u * we / g_mps2;
+  const double k4 = g_mps2 / (2.0 * u * u) * (1.0 + 2.0 * tau + std::sqrt(1.0 + 4.0 * tau));
+  return 2.0 * kPi / k4;
+}
 
 FreeSurfaceSpec WaveResponseFreeSurface(const WaveResponseSettings& s) {
   const double k = waves::DeepWaterWavenumber(s.omega_radps, s.g_mps2);
   const double lambda = 2.0 * kPi / k;
   FreeSurfaceSpec fs;
   fs.max_panel_m = lambda / s.panels_per_wavelength;
+  if (s.forward_speed_mps != 0 && s.panels_per_short_wavelength > 0) {
+    const double we = s.radiation_mode >= 0
+                          ? s.omega_radps
+                          : EncounterFrequency(s.omega_radps, s.direction_rad, s.forward_speed_mps, s.g_mps2);
+    fs.max_panel_m = std::min(fs.max_panel_m, ShortestWavelengthAtSpeed(we, s.forward_speed_mps, s.g_mps2) /
+                                                  s.panels_per_short_wavelength);
+  }
   if (s.max_fs_panel_m > 0) fs.max_panel_m = std::min(fs.max_panel_m, s.max_fs_panel_m);
   fs.outer_distance_m = std::max(s.domain_wavelengths * lambda, s.min_domain_m);
   fs.beach_width_m = std::min(s.beach_wavelengths * lambda, 0.6 * fs.outer_distance_m);
@@ -38,6 +61,9 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
                            std::to_string(s.ramp_periods) + ") and the analysis window (" +
                            std::to_string(s.analysis_periods) + ")");
   if (s.drift_window_periods < 1) return std::unexpected("the drift window must be at least one period");
+  if (!std::isfinite(s.forward_speed_mps)) return std::unexpected("forward speed must be finite");
+  if (s.forward_speed_mps != 0 && !(s.panels_per_short_wavelength >= 0))
+    return std::unexpected("panels per short wavelength must be positive (or 0: not sized to the short waves)");
   const bool radiation = s.radiation_mode >= 0;
   if (s.radiation_mode < -1 || s.radiation_mode > 5)
     return std::unexpected("radiation mode " + std::to_string(s.radiation_mode) + " is not one of 0..5 (or -1: off)");
@@ -49,9 +75,31 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   res.omega_radps = s.omega_radps;
   res.k_1pm = waves::DeepWaterWavenumber(s.omega_radps, s.g_mps2);
   res.wavelength_m = 2.0 * kPi / res.k_1pm;
-  res.period_s = 2.0 * kPi / s.omega_radps;
+  // the frequency the body responds at: the encounter frequency (a prescribed radiation oscillates at omega itself)
+  const double we =
+      radiation ? s.omega_radps : EncounterFrequency(s.omega_radps, s.direction_rad, s.forward_speed_mps, s.g_mps2);
+  if (!(we > 1e-3 * s.omega_radps))
+    return std::unexpected("the encounter frequency " + std::to_string(we) + " rad/s (wave " +
+                           std::to_string(s.omega_radps) + " rad/s, speed " + std::to_string(s.forward_speed_mps) +
+                           " m/s) is not positive: the ship keeps pace with or outruns these following waves");
+  const bool speed = s.forward_speed_mps != 0;
+  res.encounter_omega_radps = we;
+  res.tau = std::abs(s.forward_speed_mps) * we / s.g_mps2;
+  res.near_critical_tau = speed && std::abs(res.tau - 0.25) < 0.05;
+  res.short_wavelength_m = ShortestWavelengthAtSpeed(we, s.forward_speed_mps, s.g_mps2);
+  res.period_s = 2.0 * kPi / we;
   res.dt_s = res.period_s / s.steps_per_period;
   res.fs_spec = WaveResponseFreeSurface(s);
+  // a lower bound of the free surface's size (its area over the largest panel's): the short waves at a small speed
+  // (2 pi U^2 / g) would ask for panels no machine holds
+  const double min_panels = kPi * res.fs_spec.outer_distance_m * res.fs_spec.outer_distance_m /
+                            (res.fs_spec.max_panel_m * res.fs_spec.max_panel_m);
+  if (!(min_panels < kMaxFreeSurfacePanels))
+    return std::unexpected("the free surface would need more than " + std::to_string(static_cast<long>(min_panels)) +
+                           " panels (panels of " + std::to_string(res.fs_spec.max_panel_m) + " m out to " +
+                           std::to_string(res.fs_spec.outer_distance_m) + " m; the shortest wave at speed is " +
+                           std::to_string(res.short_wavelength_m) +
+                           " m): lower the panels per (short) wavelength or the domain");
   Mesh fs;
   try {
     fs = MakeFreeSurface(body, res.fs_spec);
@@ -65,12 +113,15 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   o.rho_kgpm3 = s.rho_kgpm3;
   o.g_mps2 = s.g_mps2;
   o.reference_point = s.reference_point;
-  o.beach_nu_max_1ps = s.beach_strength * s.omega_radps;
+  o.beach_nu_max_1ps = s.beach_strength * we;
+  o.forward_speed_mps = s.forward_speed_mps;
+  o.speed_in_free_surface = s.speed_in_free_surface;
   auto system = BoundarySystem::Build(body, fs, s.system, progress);
   if (!system) return std::unexpected(system.error());
   res.timings = system->timings();
   auto td = RankineTimeDomain::Create(body, fs, std::move(*system), o);
   if (!td) return std::unexpected(td.error());
+  res.stability = td->stability();
   auto drift = DriftIntegrator::Create(body, *td, s.drift);
   if (!drift) return std::unexpected(drift.error());
 
@@ -105,6 +156,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   sum.SetZero();
   Vector6d fc = Vector6d::Zero(), fsn = Vector6d::Zero();
   Vector6d kc = Vector6d::Zero(), ks = Vector6d::Zero();
+  Eigen::Vector3cd period_last = Eigen::Vector3cd::Zero(), period_before = Eigen::Vector3cd::Zero();
   const int nf = fs.size();
   Eigen::VectorXd pc = Eigen::VectorXd::Zero(nf), psn = Eigen::VectorXd::Zero(nf);
   res.time_s.reserve(static_cast<std::size_t>(total));
@@ -127,9 +179,15 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
     res.position.push_back(td->position());
     if (k >= first) {
       double sn = 0, c = 0;
-      dmath::SinCos(s.omega_radps * t, &sn, &c);
+      dmath::SinCos(we * t, &sn, &c);
       const Vector6d f = td->disturbance_force() + td->froude_krylov_force();
       fc += c * f, fsn += sn * f;
+      // the last two periods' force amplitudes, for periodicity_error
+      const long from_end = total - 1 - k;
+      if (from_end < 2L * spp) {
+        Eigen::Vector3cd& p = from_end < spp ? period_last : period_before;
+        p += f.head<3>().cast<std::complex<double>>() * std::complex<double>(c, sn);
+      }
       kc += c * td->froude_krylov_force(), ks += sn * td->froude_krylov_force();
       for (int i = 0; i < DriftTerms::kCount; ++i) sum[i] += inst[i];
       const Eigen::VectorXd& phi = td->fs_potential();
@@ -153,7 +211,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   for (long k = first; k < total; ++k) {
     const double t = res.time_s[static_cast<std::size_t>(k)];
     double sn = 0, c = 0;
-    dmath::SinCos(s.omega_radps * t, &sn, &c);
+    dmath::SinCos(we * t, &sn, &c);
     const double tc = (t - res.time_s[static_cast<std::size_t>(first)]) / res.period_s;
     const Eigen::Vector4d row(1.0, tc, c, sn);
     ata += row * row.transpose();
@@ -167,6 +225,14 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   }
   if (!s.free) res.motion.setZero();
   for (int i = 0; i < DriftTerms::kCount; ++i) res.drift[i] = sum[i] * (inv_a2 / nsamp);
+  res.periodicity_error = s.analysis_periods >= 2 && period_last.norm() > 0
+                              ? (period_last - period_before).norm() / period_last.norm()
+                              : std::numeric_limits<double>::quiet_NaN();
+  if (speed) {  // the far-field forms are the zero-speed ones' (file comment)
+    res.far_field.ring = -1;
+    res.far_field_maruo.ring = -1;
+    return res;
+  }
 
   // far field: the total potential's complex amplitude on the free surface (incident: Phi_I = -i (g A / w) e^{i chi})
   Eigen::VectorXcd phi_total(nf), phi_dist(nf);
@@ -189,7 +255,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   if (s.free) {
     const Vector6cd xi = res.motion * s.amplitude_m;
     const std::complex<double> q = xi.adjoint() * s.motion.extra_damping.cast<std::complex<double>>() * xi;
-    dissipated_w = std::max(0.0, 0.5 * s.omega_radps * s.omega_radps * q.real());
+    dissipated_w = std::max(0.0, 0.5 * we * we * q.real());
   }
   res.dissipated_power_w = dissipated_w * inv_a2;
   // the waterline's own extent: the largest distance of a ring-0 vertex

@@ -68,12 +68,31 @@ struct WaveResponseSettings {
   // Far field: the control contour's distance from the waterline, in wavelengths (between the body and the beach)
   double far_field_wavelengths = 1.5;
 
+  // Forward speed U (m/s, along +x; time_domain.h, Neumann-Kelvin). The body then meets the wave at the encounter
+  // frequency omega_e = omega - k U cos(direction): the time step, the analysis and the drift's window are in
+  // encounter periods, and the amplitudes are those at omega_e. The free surface's panels are sized to the shortest
+  // wave the body makes at speed as well (ShortestWavelengthAtSpeed; panels_per_short_wavelength per wavelength; 0: not),
+  // its domain and beach to the incident wavelength. The far-field checks are the zero-speed ones' and are not
+  // computed at speed (ring -1). Following seas with omega_e <= 0 are refused (the ship outruns the waves: the
+  // response would be at |omega_e| with its phase reversed, which this driver does not analyse).
+  double forward_speed_mps = 0;
+  bool speed_in_free_surface = true;  // TimeDomainOptions::speed_in_free_surface
+  double panels_per_short_wavelength = 10;
+
   DriftOptions drift;
   BoundarySystemOptions system;
 };
 
 struct WaveResponseResult {
+  // period_s: the encounter period (the wave's at zero speed)
   double omega_radps = 0, k_1pm = 0, wavelength_m = 0, period_s = 0, dt_s = 0;
+  // At forward speed: omega_e, tau = U omega_e / g, near_critical_tau (|tau - 1/4| < 0.05: no periodic solution,
+  // radiation.h), the shortest wavelength at speed, the stepper's Courant and panel Froude numbers, and the change
+  // of the force amplitude over the last analysed period (radiation.h's periodicity_error; NaN with one period).
+  double encounter_omega_radps = 0, tau = 0, short_wavelength_m = 0;
+  bool near_critical_tau = false;
+  double periodicity_error = 0;
+  StabilityReport stability;
   Vector6cd motion = Vector6cd::Zero();      // RAOs (free body), per A
   // fixed body: the exciting force (Froude-Krylov + diffraction), per A; radiation alone: the radiation force
   Vector6cd excitation = Vector6cd::Zero();
@@ -103,5 +122,14 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
 
 // The free surface RunWaveResponse builds for these settings.
 FreeSurfaceSpec WaveResponseFreeSurface(const WaveResponseSettings& s);
+
+// The encounter frequency omega - k U cos(direction) of a deep-water wave (direction: travel towards, ccw from +x).
+double EncounterFrequency(double omega_radps, double direction_rad, double forward_speed_mps, double g_mps2);
+
+// The shortest wave of the linear free surface at speed U for an oscillation at omega_e: the downstream root k_4 =
+// (g / 2U^2) (1 + 2 tau + sqrt(1 + 4 tau)), tau = U omega_e / g, of (omega_e - k U)^2 = g k (the moving frame's
+// dispersion relation for a wave running aft, behind the ship; docs/forward_speed.md derives it), as 2 pi / k_4; at U = 0 the wave of omega_e itself. At the S-175's Fn 0.15 in head seas of
+// lambda / L = 0.7 it is 11.8 m.
+double ShortestWavelengthAtSpeed(double omega_e_radps, double forward_speed_mps, double g_mps2);
 
 }  // namespace shipsim::panel
