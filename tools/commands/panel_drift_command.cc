@@ -92,6 +92,7 @@ struct Setup {
   Eigen::Vector3d gyration = Eigen::Vector3d::Zero();
   double mass_kg = 0, roll_zeta = 0, a44_inf = 0, b44 = 0;
   double waterline_length_m = 0;  // x extent of the mesh's waterline
+  double speed_mps = 0;           // forward speed (--froude-number)
   std::string roll_zeta_source;
   int radiation_mode = -1;  // --radiation: the mode oscillated (0..5), -1 waves
   nlohmann::json facts = nlohmann::json::object();
@@ -200,7 +201,22 @@ nlohmann::json CaseJson(const Setup& s0, const PanelDriftOptions& o, const Case&
   j["omega_radps"] = r.omega_radps;
   j["k_1pm"] = r.k_1pm;
   j["wavelength_m"] = r.wavelength_m;
-  j["period_s"] = r.period_s;
+  j["period_s"] = 2 * kPi / r.omega_radps;  // the wave's
+  if (o.froude_number != 0) {
+    j["froude_number"] = o.froude_number;
+    j["forward_speed_mps"] = s.speed_mps;
+    j["encounter_omega_radps"] = r.encounter_omega_radps;
+    j["encounter_period_s"] = r.period_s;
+    j["tau"] = r.tau;
+    j["near_critical_tau"] = r.near_critical_tau;
+    j["short_wavelength_m"] = r.short_wavelength_m;
+    j["speed_in_free_surface"] = !o.zero_speed_free_surface;
+    j["courant_number_max"] = r.stability.courant_smallest_panel;
+    j["courant_number_min"] = r.stability.courant_largest_panel;
+    j["panel_froude_number_max"] = r.stability.panel_froude_smallest_panel;
+    j["panel_froude_number_min"] = r.stability.panel_froude_largest_panel;
+    j["periodicity_error"] = r.periodicity_error;
+  }
   if (s.ship) {
     j["ka"] = r.k_1pm * s.beam_m / 2;  // k B/2, for orientation
     j["lpp_m"] = s.lc;
@@ -298,6 +314,12 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     for (const auto& v : body.body.vertices)
       if (std::abs(v.z()) < 1e-9) xmin = std::min(xmin, v.x()), xmax = std::max(xmax, v.x());
     s.waterline_length_m = xmax > xmin ? xmax - xmin : 0.0;
+  }
+
+  if (opt.froude_number != 0) {
+    const double l = FroudeLength(body);
+    if (!(l > 0)) return Fail(2, "--froude-number: the body has no waterline to take the Froude number's length from");
+    s.speed_mps = opt.froude_number * std::sqrt(g * l);
   }
 
   // ship file facts: Lpp, B, radii of gyration, viscous roll damping
@@ -430,6 +452,9 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     w.far_field_wavelengths = opt.far_field_wavelengths;
     w.system.mode = opt.solve_mode == "lu" ? panel::SolveMode::kLu : panel::SolveMode::kOperator;
     w.system.deterministic = opt.deterministic;
+    w.forward_speed_mps = s.speed_mps;
+    w.speed_in_free_surface = !opt.zero_speed_free_surface;
+    w.panels_per_short_wavelength = opt.panels_per_short_wavelength;
 
     const std::string head = fmt::format("{} {} ({}/{})", s.ship ? "lambda/L" : "ka", c.param, i + 1, params.size());
     int last_pct = -1;
@@ -448,7 +473,14 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     c.r = std::move(*r);
     const nlohmann::json row = CaseJson(s, opt, c);
     std::string line;  // the row's values (a missing far field is NaN in it)
+    if (s.speed_mps != 0)
+      line = fmt::format("encounter {:.4g} rad/s, tau {:.3g}{}: ", c.r.encounter_omega_radps, c.r.tau,
+                         c.r.near_critical_tau ? " (near 1/4: no periodic solution, the result is not one)" : "");
     for (const std::string& k : DriftKeys(s)) {
+      if (s.speed_mps != 0) {  // no far field at speed
+        line.append(fmt::format("{} {:.4g}  ", k, row[k].get<double>()));
+        continue;
+      }
       line.append(fmt::format("{} {:.4g} (far field {:.4g}", k, row[k].get<double>(),
                               row["far_field"][k].get<double>()));
       if (row.contains("far_field_maruo") && row.at("far_field_maruo").contains(k))
@@ -457,14 +489,20 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     }
     Progress(fmt::format("{}: {}({} + {} panels, dt {:.4g} s; setup {:.1f} s, stepping {:.1f} s)", head, line,
                          c.r.n_body, c.r.n_fs, c.r.dt_s, c.r.setup_s, c.r.stepping_s));
+    if (s.speed_mps != 0 && c.r.stability.courant_smallest_panel > 0.6)
+      Progress(fmt::format("{}: warning: Courant number {:.3g} on the smallest free-surface panels, above the 0.6 up "
+                           "to which the march's stability was measured (docs/forward_speed.md; check it with "
+                           "`shipsim panel spectrum`)", head, c.r.stability.courant_smallest_panel));
     rows.push_back(row);
     cases.push_back(std::move(c));
   }
 
   // ---- files ----
   if (opt.out_dir) {
-    const std::string stem = opt.radiation ? fmt::format("{}/{}_radiation_{}", *opt.out_dir, body.name, *opt.radiation)
-                                           : fmt::format("{}/{}_h{}", *opt.out_dir, body.name, opt.heading_deg);
+    const std::string stem =
+        (opt.radiation ? fmt::format("{}/{}_radiation_{}", *opt.out_dir, body.name, *opt.radiation)
+                       : fmt::format("{}/{}_h{}", *opt.out_dir, body.name, opt.heading_deg)) +
+        (s.speed_mps != 0 ? fmt::format("_fn{}", opt.froude_number) : std::string());
     const std::string pname = s.ship ? "lambda_over_l" : "ka";
     const std::vector<std::string> keys = DriftKeys(s);
     {
@@ -562,7 +600,8 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
 CommandHandler AddPanelDriftCommand(CLI::App* panel) {
   auto [c, opt] = NewCommand<PanelDriftOptions>(panel,
       "drift",
-      "Mean wave drift force and yaw moment at zero speed in the time-domain Rankine panel solver: direct pressure "
+      "Mean wave drift force and yaw moment at zero or forward speed (--froude-number) in the time-domain Rankine "
+      "panel solver: direct pressure "
       "integration (the source paper's eq. 9, its terms apart) and the far-field momentum flux, with the RAOs of a "
       "free body. Analytic bodies: --ka, F/(rho g A^2 a), Mz/(rho g A^2 a^2), fixed unless --free. Ship files: "
       "--lambda-over-l, sigma_x = -Fx/(rho g A^2 B^2/L) (added resistance > 0), sigma_y = Fy/(rho g A^2 B^2/L), "
@@ -632,6 +671,16 @@ CommandHandler AddPanelDriftCommand(CLI::App* panel) {
                 "the far-field control contour's distance from the waterline, in wavelengths (kept out of the beach)")
       ->capture_default_str()->group(g);
   c->add_option("--solve-mode", opt->solve_mode, "operator (A^-1 R formed once) | lu (substitution per step)")
+      ->capture_default_str()->group(g);
+  c->add_option("--froude-number", opt->froude_number,
+                "forward speed U / sqrt(g L) (L: the ship's Lpp, the waterline length of the other bodies; negative: "
+                "astern); the waves are met at the encounter frequency, the far-field checks are left out")
+      ->capture_default_str();
+  c->add_flag("--zero-speed-free-surface", opt->zero_speed_free_surface,
+              "with --froude-number: keep the zero-speed free-surface conditions (speed in the body condition's "
+              "m-terms, the pressure and the forces only, as strip theory)");
+  c->add_option("--panels-per-short-wavelength", opt->panels_per_short_wavelength,
+                "at speed: free-surface panels per wavelength of the shortest wave the ship makes (0: not sized to it)")
       ->capture_default_str()->group(g);
   c->add_flag("--deterministic", opt->deterministic,
               "the same bits on every CPU: the factorisation and products in fixed-order kernels instead of OpenBLAS "

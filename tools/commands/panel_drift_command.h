@@ -1,4 +1,4 @@
-// `shipsim panel drift BODY|SHIP`: a body in regular waves at zero speed in the time-domain Rankine panel solver
+// `shipsim panel drift BODY|SHIP`: a body in regular waves, at zero or forward speed, in the time-domain Rankine panel solver
 // (rt_core/panel/wave_response.h), held fixed or floating freely, with its first-order response (RAOs, or the
 // exciting force of a fixed body) and the mean (second-order) wave drift force and yaw moment by direct pressure
 // integration, the source paper's eq. (9) (rt_core/panel/drift.h) with its terms apart, and the far-field
@@ -34,6 +34,16 @@
 // waves to starboard (config/hydro_db_file.cc ImportVeres): our heading H in 0..180 is VERES h = 180 - H on the
 // other side, where by symmetry sigma_x = sigma_X, sigma_y = sigma_Y and sigma_n = -sigma_N. Motions: translations
 // per A, rotations per k A (as VERES and the Capytaine data give them), phases in degrees of Q in Re(Q e^{-i w t}).
+//
+// Forward speed: --froude-number F gives U = F sqrt(g L) (L: Lpp for ships, the waterline length of the other
+// bodies, as `panel radiation`), the Neumann-Kelvin solver of docs/forward_speed.md. The body then meets the waves at
+// the encounter frequency omega_e = omega - k U cos(beta): time steps and analysis are per encounter period, the
+// free surface's panels are also sized to the shortest wave at speed (--panels-per-short-wavelength per wavelength
+// of the downstream root, rt_core/panel/wave_response.h; 0: not), the drift is eq. (9) with the pressure
+// (d/dt - U d/dx) Phi (rt_core/panel/drift.h), and the zero-speed far-field checks are left out (null). The rows add
+// froude_number, forward_speed_mps, encounter_omega_radps, encounter_period_s, tau, near_critical_tau (no periodic
+// solution near tau = 1/4: the row says so and the run still ends), short_wavelength_m, speed_in_free_surface, the
+// Courant and panel Froude numbers and periodicity_error. Following seas the ship outruns (omega_e <= 0): refused.
 //
 // --json: stdout is one JSON array (one object per ka or lambda/L), progress on stderr. --out DIR: the drift summary
 // (<name>_drift.csv), the running-mean drift time histories (<name>_drift_history.csv) and their plot
@@ -72,6 +82,9 @@ struct PanelDriftOptions {
   double far_field_wavelengths = 1.5;
   std::string solve_mode = "operator";         // operator | lu
   bool deterministic = false;                  // CPU-independent factorisation and products (det_linalg.h)
+  double froude_number = 0;                    // forward speed U / sqrt(g L)
+  bool zero_speed_free_surface = false;        // at speed: the free surface keeps its zero-speed conditions
+  double panels_per_short_wavelength = 10;     // at speed: per wavelength of the shortest wave (0: not sized to it)
 };
 
 int PanelDriftMain(const PanelDriftOptions& opt);

@@ -35,6 +35,13 @@ std::optional<std::string> CheckRunOptions(const PanelDriftOptions& o) {
     return "--min-domain: expected a length >= 0 [m]";
   if (o.max_fs_panel_m && !(std::isfinite(*o.max_fs_panel_m) && *o.max_fs_panel_m > 0))
     return "--max-fs-panel: expected a positive length [m]";
+  if (!(std::isfinite(o.froude_number) && std::abs(o.froude_number) <= 1.0))
+    return fmt::format("--froude-number {}: expected -1 <= Fn <= 1 (negative: astern)", o.froude_number);
+  if (o.zero_speed_free_surface && o.froude_number == 0)
+    return "--zero-speed-free-surface: only with a --froude-number other than 0";
+  if (!(std::isfinite(o.panels_per_short_wavelength) && o.panels_per_short_wavelength >= 0))
+    return fmt::format("--panels-per-short-wavelength {}: expected >= 0 (0: the free surface not sized to the short "
+                       "waves at speed)", o.panels_per_short_wavelength);
   if (o.solve_mode != "operator" && o.solve_mode != "lu")
     return fmt::format("--solve-mode {}: expected operator or lu", o.solve_mode);
   return std::nullopt;
