@@ -175,4 +175,56 @@ fx_per_rad2 = r["drift_force"]["fx_n_per_m2"]
 assert abs(-fx_per_rad2 * k**2 / (1025 * 9.81 * B**2 / L) / near - 1) < 1e-9, (fx_per_rad2, near)
 print(f"S-175 radiating in pitch (20 x 4): sigma_x {near:.4f}, momentum flux {far:.4f}, contours {flux}")
 PY
+
+# --froude-number: the S-175 at Fn 0.15 in head seas of lambda/L 0.7 (the validation case's speed and wave) on a
+# coarse mesh (seconds): the contract's keys, the speed's facts beside them (U = Fn sqrt(g Lpp), omega_e = omega + k U
+# in head seas, the shortest wave 11.8 m), added resistance (sigma_x > 0), no sway force or yaw moment by symmetry,
+# and no far field (the zero-speed forms): null
+expect2 "--froude-number 2: expected" "$root/config/ships/s175.yaml" --lambda-over-l 1 --froude-number 2
+expect2 "--zero-speed-free-surface: only with" "$root/config/ships/s175.yaml" --lambda-over-l 1 --zero-speed-free-surface
+expect2 "--panels-per-short-wavelength -1" "$root/config/ships/s175.yaml" --lambda-over-l 1 --froude-number 0.1 \
+  --panels-per-short-wavelength -1
+spd=(--n-length 20 --n-girth 4 --panels-per-short-wavelength 1 --domain-wavelengths 1.5 --beach-wavelengths 0.75
+     --steps-per-period 24 --periods 10 --ramp-periods 3 --analysis-periods 3)
+"$bin" panel drift "$root/config/ships/s175.yaml" --froude-number 0.15 --heading 180 --lambda-over-l 0.7 "${spd[@]}" \
+  --json > "$tmp/spd.json" 2> "$tmp/spd.err" || { cat "$tmp/spd.err"; fail "S-175 --froude-number 0.15"; }
+grep -q "encounter 1.02" "$tmp/spd.err" || { cat "$tmp/spd.err"; fail "--froude-number: the encounter frequency on stderr"; }
+python3 - "$tmp/spd.json" <<'PY'
+import json, math, sys
+rows = json.load(open(sys.argv[1]))
+assert isinstance(rows, list) and len(rows) == 1
+r = rows[0]
+for k in ("lambda_over_l", "sigma_x", "sigma_y", "sigma_n", "motions", "froude_number", "forward_speed_mps",
+          "encounter_omega_radps", "encounter_period_s", "tau", "near_critical_tau", "short_wavelength_m",
+          "speed_in_free_surface", "courant_number_max", "courant_number_min", "panel_froude_number_max",
+          "panel_froude_number_min", "periodicity_error"):
+    assert k in r, k
+g, L = 9.81, 175.0
+u = 0.15 * math.sqrt(g * L)
+assert abs(r["forward_speed_mps"] - u) < 1e-9 and r["froude_number"] == 0.15, r["forward_speed_mps"]
+w, k = r["omega_radps"], r["k_1pm"]
+assert abs(r["encounter_omega_radps"] - (w + k * u)) < 1e-9, r["encounter_omega_radps"]
+assert abs(r["encounter_period_s"] - 2 * math.pi / r["encounter_omega_radps"]) < 1e-9
+assert abs(r["period_s"] - 2 * math.pi / w) < 1e-9
+assert abs(r["short_wavelength_m"] - 11.8) < 0.1, r["short_wavelength_m"]
+assert abs(r["tau"] - u * r["encounter_omega_radps"] / g) < 1e-9 and not r["near_critical_tau"]
+assert r["speed_in_free_surface"] is True
+assert r["courant_number_max"] > r["courant_number_min"] > 0
+assert r["periodicity_error"] < 0.05, r["periodicity_error"]
+assert r["sigma_x"] > 0, r["sigma_x"]
+assert abs(r["sigma_y"]) < 1e-6 * r["sigma_x"] and abs(r["sigma_n"]) < 1e-6 * r["sigma_x"], r
+assert r["far_field"]["sigma_x"] is None and r["far_field"]["ring"] == -1
+m = r["motions"]
+assert m["heave"]["amplitude"] > 0 and m["pitch"]["amplitude"] > 0 and m["roll"]["amplitude"] < 1e-6
+print(f"S-175 Fn 0.15 head seas lambda/L 0.7 (20 x 4, coarse): sigma_x {r['sigma_x']:.3f}, heave "
+      f"{m['heave']['amplitude']:.3f}, pitch {m['pitch']['amplitude']:.3f}, N_fs {r['run']['n_fs']}")
+PY
+# following waves the ship outruns: refused, with the reason (a run that cannot be done: exit 1)
+set +e
+"$bin" panel drift "$root/config/ships/s175.yaml" --froude-number 0.3 --heading 0 --lambda-over-l 0.3 "${spd[@]}" \
+  > "$tmp/o" 2> "$tmp/e"
+rc=$?
+set -e
+[[ $rc -eq 1 ]] && grep -q "outruns these following waves" "$tmp/e" || { cat "$tmp/e"; fail "following seas: exit $rc"; }
+
 echo "panel drift CLI: ok"

@@ -18,6 +18,7 @@
 #include "config/config.h"
 #include "rt_core/panel/free_decay.h"
 #include "rt_core/panel/wave_response.h"
+#include "tools/commands/panel_drift_setup.h"
 #include "tools/output/plot.h"
 
 namespace shipsim::tools {
@@ -37,42 +38,6 @@ bool IsAnalytic(const std::string& body) {
   return body == "hemisphere" || body == "cylinder" || body == "box" || body == "wigley";
 }
 
-// C about the mesh origin -> about the point r (a rigid displacement: xi_O = T xi_r, T = [I S(r); 0 I]).
-panel::Matrix6d MoveRestoring(const panel::Matrix6d& c_origin, const Eigen::Vector3d& r) {
-  panel::Matrix6d t = panel::Matrix6d::Identity();
-  Eigen::Matrix3d s;
-  s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  t.topRightCorner<3, 3>() = s;
-  return t.transpose() * c_origin * t;
-}
-
-// The infinite-frequency added mass about `ref` on a coarse free surface (psi = 0 on z = 0 out to lc): for the
-// viscous roll damping's critical value, before the runs (RunWaveResponse builds its own solver per frequency).
-std::expected<panel::Matrix6d, std::string> InfiniteFrequencyAddedMass(const panel::Mesh& body, double lc,
-                                                                      const Eigen::Vector3d& ref, double rho,
-                                                                      double g) {
-  panel::FreeSurfaceSpec spec;
-  spec.outer_distance_m = lc;
-  spec.beach_width_m = lc / 3;
-  spec.max_panel_m = lc / 12;
-  panel::Mesh fs;
-  try {
-    fs = panel::MakeFreeSurface(body, spec);
-  } catch (const std::exception& e) {
-    return std::unexpected(fmt::format("the free surface for A_inf: {}", e.what()));
-  }
-  auto sys = panel::BoundarySystem::Build(body, fs);
-  if (!sys) return std::unexpected(sys.error());
-  panel::TimeDomainOptions o;
-  o.dt_s = 1e-4;  // no time stepping: only Create's A_inf (and its stability check, which a tiny step passes)
-  o.rho_kgpm3 = rho;
-  o.g_mps2 = g;
-  o.reference_point = ref;
-  auto td = panel::RankineTimeDomain::Create(body, fs, std::move(*sys), o);
-  if (!td) return std::unexpected(td.error());
-  return td->infinite_frequency_added_mass();
-}
-
 struct Case {
   double param = 0;        // ka or lambda/L
   double omega_radps = 0;
@@ -80,28 +45,11 @@ struct Case {
   double wall_s = 0;
 };
 
-struct Setup {
-  bool ship = false, free = false;
-  std::array<bool, 6> modes{};
-  double lc = 1;                  // a (analytic) or Lpp (ship)
-  double beam_m = 0;              // ship: B for the sigma normalisation
-  double force_scale = 1, moment_scale = 1;  // per A^2
-  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
-  panel::Matrix6d mass = panel::Matrix6d::Zero(), restoring = panel::Matrix6d::Zero(),
-                  damping = panel::Matrix6d::Zero();
-  Eigen::Vector3d gyration = Eigen::Vector3d::Zero();
-  double mass_kg = 0, roll_zeta = 0, a44_inf = 0, b44 = 0;
-  double waterline_length_m = 0;  // x extent of the mesh's waterline
-  double speed_mps = 0;           // forward speed (--froude-number)
-  std::string roll_zeta_source;
-  int radiation_mode = -1;  // --radiation: the mode oscillated (0..5), -1 waves
-  nlohmann::json facts = nlohmann::json::object();
-};
 
 // The scales of one case: radiation alone in a rotation is per (xi / k)^2, as the motions are per k A, so the
 // forces per rad^2 that RunWaveResponse gives are multiplied by k^2.
-Setup ForCase(const Setup& s, double k_1pm) {
-  Setup c = s;
+DriftSetup ForCase(const DriftSetup& s, double k_1pm) {
+  DriftSetup c = s;
   if (s.radiation_mode >= 3) {
     c.force_scale /= k_1pm * k_1pm;
     c.moment_scale /= k_1pm * k_1pm;
@@ -111,20 +59,20 @@ Setup ForCase(const Setup& s, double k_1pm) {
 
 // The nondimensional drift triple of a 6-vector of forces per A^2: (fx_nd, fy_nd, mz_nd) or (sigma_x, sigma_y,
 // sigma_n).
-nlohmann::json DriftNd(const Setup& s, double fx, double fy, double mz) {
+nlohmann::json DriftNd(const DriftSetup& s, double fx, double fy, double mz) {
   if (s.ship)
     return {{"sigma_x", -fx / s.force_scale}, {"sigma_y", fy / s.force_scale}, {"sigma_n", mz / s.moment_scale}};
   return {{"fx_nd", fx / s.force_scale}, {"fy_nd", fy / s.force_scale}, {"mz_nd", mz / s.moment_scale}};
 }
 
 // Their names, in that order.
-std::vector<std::string> DriftKeys(const Setup& s) {
+std::vector<std::string> DriftKeys(const DriftSetup& s) {
   return s.ship ? std::vector<std::string>{"sigma_x", "sigma_y", "sigma_n"}
                 : std::vector<std::string>{"fx_nd", "fy_nd", "mz_nd"};
 }
 
 // Maruo's far field (force only: the yaw moment's cross term has no energy form): the first two of the triple.
-nlohmann::json MaruoNd(const Setup& s, double fx, double fy) {
+nlohmann::json MaruoNd(const DriftSetup& s, double fx, double fy) {
   nlohmann::json j = DriftNd(s, fx, fy, 0.0);
   j.erase(DriftKeys(s)[2]);
   return j;
@@ -137,9 +85,9 @@ double MaruoOf(const nlohmann::json& row, const std::string& k) {
   return row.contains("far_field_maruo") ? row.at("far_field_maruo").at(k).get<double>() : std::nan("");
 }
 
-nlohmann::json CaseJson(const Setup& s0, const PanelDriftOptions& o, const Case& c) {
+nlohmann::json CaseJson(const DriftSetup& s0, const PanelDriftOptions& o, const Case& c) {
   const panel::WaveResponseResult& r = c.r;
-  const Setup s = ForCase(s0, r.k_1pm);
+  const DriftSetup s = ForCase(s0, r.k_1pm);
   const bool radiation = s.radiation_mode >= 0;
   const panel::DriftTerms& d = r.drift;
   nlohmann::json j;
@@ -294,121 +242,11 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
   auto built = BuildPanelBody(mo, Progress);
   if (!built) return built.error();
   const PanelMeshResult& body = *built;
-  const panel::Hydrostatics& h = body.hydrostatics;
-  const double rho = body.rho_kgpm3, g = body.g_mps2;
+  const double g = body.g_mps2;
 
-  Setup s;
-  s.ship = body.kind == "ship";
-  s.radiation_mode = opt.radiation ? static_cast<int>(std::find(kModeNames.begin(), kModeNames.end(), *opt.radiation) -
-                                                       kModeNames.begin())
-                                   : -1;
-  s.free = s.radiation_mode < 0 && (s.ship ? !opt.fixed : opt.free);
-  std::vector<std::string> dof = opt.dof;
-  if (dof.empty()) dof = s.ship ? kModeNames : std::vector<std::string>{"surge", "sway", "heave"};
-  for (const auto& d : dof)
-    s.modes[static_cast<std::size_t>(std::find(kModeNames.begin(), kModeNames.end(), d) - kModeNames.begin())] = true;
-  s.ref = Eigen::Vector3d(h.centre_of_buoyancy_m.x(), 0.0, body.z_g_m);  // G
-  s.mass_kg = rho * h.volume_m3;
-  {
-    double xmin = 1e300, xmax = -1e300;
-    for (const auto& v : body.body.vertices)
-      if (std::abs(v.z()) < 1e-9) xmin = std::min(xmin, v.x()), xmax = std::max(xmax, v.x());
-    s.waterline_length_m = xmax > xmin ? xmax - xmin : 0.0;
-  }
-
-  if (opt.froude_number != 0) {
-    const double l = FroudeLength(body);
-    if (!(l > 0)) return Fail(2, "--froude-number: the body has no waterline to take the Froude number's length from");
-    s.speed_mps = opt.froude_number * std::sqrt(g * l);
-  }
-
-  // ship file facts: Lpp, B, radii of gyration, viscous roll damping
-  std::optional<ShipParams> ship;
-  if (s.ship) {
-    auto p = config::LoadShipFile(opt.body.body);
-    if (!p) return Fail(2, opt.body.body + ": cannot read the ship file");  // BuildPanelMesh read it already
-    ship = std::move(*p);
-    s.lc = ship->particulars.lpp_m;
-    s.beam_m = ship->particulars.breadth_m;
-    s.force_scale = rho * g * s.beam_m * s.beam_m / s.lc;
-    s.moment_scale = rho * g * s.beam_m * s.beam_m;
-  } else {
-    s.lc = CharacteristicLength(body);
-    s.force_scale = rho * g * s.lc;
-    s.moment_scale = rho * g * s.lc * s.lc;
-  }
-
-  const bool rotations = s.free && (s.modes[3] || s.modes[4] || s.modes[5]);
-  if (s.free) {
-    if (opt.gyration_m) {
-      s.gyration = Eigen::Vector3d((*opt.gyration_m)[0], (*opt.gyration_m)[1], (*opt.gyration_m)[2]);
-    } else if (s.ship) {
-      const double kzz = ship->particulars.k_zz_m, kxx = ship->particulars.k_xx_m;
-      if (rotations && !(kxx > 0 && kzz > 0))
-        return Fail(2, fmt::format("{}: particulars kxx and kzz are needed for the free rotations (or give "
-                                   "--gyration kxx,kyy,kzz)", opt.body.body));
-      s.gyration = Eigen::Vector3d(kxx, kzz, kzz);  // no kyy in the ship file: kyy = kzz (the ShipX run's 42 m)
-    } else if (rotations) {
-      return Fail(2, "--dof with roll, pitch or yaw on an analytic body needs --gyration kxx,kyy,kzz [m] (and --kg "
-                     "for a positive GM)");
-    }
-    const Eigen::Matrix3d inertia =
-        s.mass_kg * Eigen::Vector3d(s.gyration.cwiseProduct(s.gyration)).asDiagonal().toDenseMatrix();
-    s.mass = panel::RigidBodyMassMatrix(s.mass_kg, Eigen::Vector3d::Zero(), inertia);
-    s.restoring = MoveRestoring(panel::RestoringMatrix(h), s.ref);
-    if ((s.modes[3] && !(s.restoring(3, 3) > 0)) || (s.modes[4] && !(s.restoring(4, 4) > 0)))
-      return Fail(2, fmt::format("free roll or pitch needs a positive GM: GM_T {:.4g} m, GM_L {:.4g} m (set --kg or "
-                                 "--dof)", h.gm_t_m, h.gm_l_m));
-    // viscous roll damping
-    if (s.modes[3]) {
-      if (opt.roll_damping_ratio) {
-        s.roll_zeta = *opt.roll_damping_ratio;
-        s.roll_zeta_source = "--roll-damping-ratio";
-      } else if (ship) {
-        if (const auto* mmg = std::get_if<MmgHull>(&ship->hull)) {
-          s.roll_zeta = mmg->roll_viscous_damping_ratio;
-          s.roll_zeta_source = opt.body.body + ": mmg.roll.viscous_damping_ratio";
-        } else {
-          s.roll_zeta_source = "none (the ship file's hull model has no viscous_damping_ratio)";
-        }
-      } else {
-        s.roll_zeta_source = "none (give --roll-damping-ratio)";
-      }
-      if (s.roll_zeta > 0) {
-        Progress("the infinite-frequency roll inertia for the viscous roll damping (a coarse free surface out to " +
-                 fmt::format("{:.4g} m)", s.lc));
-        auto a_inf = InfiniteFrequencyAddedMass(body.body, s.ship ? s.lc : 6 * s.lc, s.ref, rho, g);
-        if (!a_inf) return Fail(1, "A_inf: " + a_inf.error());
-        s.a44_inf = (*a_inf)(3, 3);
-        s.b44 = 2 * s.roll_zeta * std::sqrt(s.restoring(3, 3) * (s.mass(3, 3) + s.a44_inf));
-        s.damping(3, 3) = s.b44;
-        Progress(fmt::format("roll: zeta {} ({}), C44 {:.4g} N m/rad, I44 {:.4g} + A44_inf {:.4g} kg m^2 -> B44 "
-                             "{:.4g} N m s/rad",
-                             s.roll_zeta, s.roll_zeta_source, s.restoring(3, 3), s.mass(3, 3), s.a44_inf, s.b44));
-      }
-    }
-  }
-  s.facts = {{"body", body.name},
-             {"kind", body.kind},
-             {"title", body.title},
-             {"free", s.free},
-             {"radiation", opt.radiation ? nlohmann::json(*opt.radiation) : nlohmann::json(nullptr)},
-             {"heading_deg", opt.heading_deg},
-             {"direction_rad", opt.heading_deg * kPi / 180},
-             {"reference_point_m", {s.ref.x(), s.ref.y(), s.ref.z()}},
-             {"volume_m3", h.volume_m3},
-             {"mass_kg", s.mass_kg},
-             {"gm_t_m", h.gm_t_m},
-             {"gm_l_m", h.gm_l_m},
-             {"restoring_about_g", {{"c33_n_per_m", s.restoring(2, 2)}, {"c35_n", s.restoring(2, 4)},
-                                    {"c44_nm_per_rad", s.restoring(3, 3)}, {"c55_nm_per_rad", s.restoring(4, 4)}}},
-             {"gyration_m", {s.gyration.x(), s.gyration.y(), s.gyration.z()}},
-             {"free_modes", [&] {
-                nlohmann::json a = nlohmann::json::array();
-                for (int i = 0; i < 6; ++i)
-                  if (s.free && s.modes[static_cast<std::size_t>(i)]) a.push_back(kModeNames[static_cast<std::size_t>(i)]);
-                return a;
-              }()}};
+  auto built_setup = BuildDriftSetup(opt, body, Progress);
+  if (!built_setup) return Fail(built_setup.error().first, built_setup.error().second);
+  const DriftSetup& s = *built_setup;
 
   if (opt.out_dir) {
     std::error_code ec;
@@ -425,36 +263,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     c.param = params[i];
     // ka = omega^2 a / g; lambda = 2 pi g / omega^2
     c.omega_radps = s.ship ? std::sqrt(2 * kPi * g / (c.param * s.lc)) : std::sqrt(c.param * g / s.lc);
-    panel::WaveResponseSettings w;
-    w.omega_radps = c.omega_radps;
-    w.direction_rad = opt.heading_deg * kPi / 180;
-    w.rho_kgpm3 = rho;
-    w.g_mps2 = g;
-    w.reference_point = s.ref;
-    w.free = s.free;
-    w.radiation_mode = s.radiation_mode;  // (amplitude 1 m or rad: the results are per its square)
-    if (s.free) {
-      w.motion.mass = s.mass;
-      w.motion.restoring = s.restoring;
-      w.motion.extra_damping = s.damping;
-      w.motion.free = s.modes;
-    }
-    w.panels_per_wavelength = opt.panels_per_wavelength;
-    w.domain_wavelengths = opt.domain_wavelengths;
-    w.min_domain_m = opt.min_domain_m.value_or(s.ship ? 1.2 * s.lc : 6.0 * s.lc);
-    w.beach_wavelengths = opt.beach_wavelengths;
-    w.beach_strength = opt.beach_strength;
-    if (opt.max_fs_panel_m) w.max_fs_panel_m = *opt.max_fs_panel_m;
-    w.steps_per_period = opt.steps_per_period;
-    w.periods = opt.periods;
-    w.ramp_periods = opt.ramp_periods;
-    w.analysis_periods = opt.analysis_periods;
-    w.far_field_wavelengths = opt.far_field_wavelengths;
-    w.system.mode = opt.solve_mode == "lu" ? panel::SolveMode::kLu : panel::SolveMode::kOperator;
-    w.system.deterministic = opt.deterministic;
-    w.forward_speed_mps = s.speed_mps;
-    w.speed_in_free_surface = !opt.zero_speed_free_surface;
-    w.panels_per_short_wavelength = opt.panels_per_short_wavelength;
+    panel::WaveResponseSettings w = DriftCaseSettings(s, opt, c.omega_radps, opt.heading_deg, s.speed_mps);
 
     const std::string head = fmt::format("{} {} ({}/{})", s.ship ? "lambda/L" : "ka", c.param, i + 1, params.size());
     int last_pct = -1;
@@ -535,7 +344,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
           << "..\n";
       csv << pname << ",time_s,t_over_period," << keys[0] << "," << keys[1] << "," << keys[2] << "\n";
       for (const auto& c : cases) {
-        const Setup sc = ForCase(s, c.r.k_1pm);
+        const DriftSetup sc = ForCase(s, c.r.k_1pm);
         for (std::size_t k = 0; k < c.r.time_s.size(); ++k) {
           const nlohmann::json v = DriftNd(sc, c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
           csv << fmt::format("{},{},{},{},{},{}\n", c.param, c.r.time_s[k], c.r.time_s[k] / c.r.period_s,
@@ -555,7 +364,7 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
       for (std::size_t i = 0; i < cases.size(); ++i) {
         const Case& c = cases[i];
         PlotSeries ser{{}, {}, fmt::format("{} {}", pname, c.param), colours[i % colours.size()]};
-        const Setup sc = ForCase(s, c.r.k_1pm);
+        const DriftSetup sc = ForCase(s, c.r.k_1pm);
         for (std::size_t k = 0; k < c.r.time_s.size(); ++k) {
           const nlohmann::json v = DriftNd(sc, c.r.drift_fx[k], c.r.drift_fy[k], c.r.drift_mz[k]);
           ser.x.push_back(c.r.time_s[k] / c.r.period_s);
@@ -656,13 +465,13 @@ CommandHandler AddPanelDriftCommand(CLI::App* panel) {
                                  "last periods analysed (RAOs, mean drift) [ships 6]")
                        ->capture_default_str()->group(g);
   auto* domain = c->add_option("--domain-wavelengths", opt->domain_wavelengths,
-                               "free surface from the waterline out, in wavelengths [ships 3]")
+                               "free surface from the waterline out, in wavelengths [ships 3, at speed 2]")
                      ->capture_default_str()->group(g);
   c->add_option("--min-domain", opt->min_domain_m,
                 "... and at least this [m] (default: 6 a for analytic bodies, 1.2 Lpp for ships)")
       ->group(g);
   auto* beach = c->add_option("--beach-wavelengths", opt->beach_wavelengths,
-                              "numerical beach width, in wavelengths [ships 1.5]")
+                              "numerical beach width, in wavelengths [ships 1.5, at speed 1]")
                     ->capture_default_str()->group(g);
   c->add_option("--beach-strength", opt->beach_strength, "beach damping at its outer edge / omega")
       ->capture_default_str()->group(g);
@@ -679,9 +488,10 @@ CommandHandler AddPanelDriftCommand(CLI::App* panel) {
   c->add_flag("--zero-speed-free-surface", opt->zero_speed_free_surface,
               "with --froude-number: keep the zero-speed free-surface conditions (speed in the body condition's "
               "m-terms, the pressure and the forces only, as strip theory)");
-  c->add_option("--panels-per-short-wavelength", opt->panels_per_short_wavelength,
-                "at speed: free-surface panels per wavelength of the shortest wave the ship makes (0: not sized to it)")
-      ->capture_default_str()->group(g);
+  auto* ppsw = c->add_option("--panels-per-short-wavelength", opt->panels_per_short_wavelength,
+                             "at speed: free-surface panels per wavelength of the shortest wave the ship makes (0: "
+                             "not sized to it) [ships 2]")
+                   ->capture_default_str()->group(g);
   c->add_flag("--deterministic", opt->deterministic,
               "the same bits on every CPU: the factorisation and products in fixed-order kernels instead of OpenBLAS "
               "(slower set-up: docs/seakeeping.md, \"Determinism across CPUs\")")
@@ -689,7 +499,10 @@ CommandHandler AddPanelDriftCommand(CLI::App* panel) {
   // A ship at the analytic bodies' settings would take ~13,000 panels (6 GB, 10 min) per wavelength: lighter
   // defaults for ship files, each overridden by its flag (the hull at --panels 40: 820 panels; `panel mesh`'s 60
   // gives the 1,830 of the Capytaine data at about three times the cost).
-  return {c, [opt, ppw, periods, ramp, analysis, domain, beach] {
+  // At speed a ship's defaults are the S-175 study's base settings (docs/forward_speed.md: its result moved by < 1 %
+  // from them over the free surface's panel size and extent): 2 panels per shortest wavelength, 2 wavelengths out
+  // with a 1-wavelength beach.
+  return {c, [opt, ppw, periods, ramp, analysis, domain, beach, ppsw] {
             PanelDriftOptions o = *opt;
             if (!IsAnalytic(o.body.body)) {
               if (!o.body.panels && !o.body.n_length && !o.body.n_girth) o.body.panels = 40;
@@ -699,6 +512,11 @@ CommandHandler AddPanelDriftCommand(CLI::App* panel) {
               if (analysis->count() == 0) o.analysis_periods = 6;
               if (domain->count() == 0) o.domain_wavelengths = 3;
               if (beach->count() == 0) o.beach_wavelengths = 1.5;
+              if (o.froude_number != 0) {
+                if (ppsw->count() == 0) o.panels_per_short_wavelength = 2;
+                if (domain->count() == 0) o.domain_wavelengths = 2;
+                if (beach->count() == 0) o.beach_wavelengths = 1;
+              }
             }
             return PanelDriftMain(o);
           }};

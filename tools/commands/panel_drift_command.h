@@ -39,11 +39,15 @@
 // bodies, as `panel radiation`), the Neumann-Kelvin solver of docs/forward_speed.md. The body then meets the waves at
 // the encounter frequency omega_e = omega - k U cos(beta): time steps and analysis are per encounter period, the
 // free surface's panels are also sized to the shortest wave at speed (--panels-per-short-wavelength per wavelength
-// of the downstream root, rt_core/panel/wave_response.h; 0: not), the drift is eq. (9) with the pressure
+// of the downstream root, rt_core/panel/wave_response.h; 0: not; ships 2, with the free surface 2 wavelengths out
+// and a 1-wavelength beach, the S-175 study's base settings: docs/forward_speed.md), the drift is eq. (9) with the pressure
 // (d/dt - U d/dx) Phi (rt_core/panel/drift.h), and the zero-speed far-field checks are left out (null). The rows add
 // froude_number, forward_speed_mps, encounter_omega_radps, encounter_period_s, tau, near_critical_tau (no periodic
 // solution near tau = 1/4: the row says so and the run still ends), short_wavelength_m, speed_in_free_surface, the
 // Courant and panel Froude numbers and periodicity_error. Following seas the ship outruns (omega_e <= 0): refused.
+// A ship at speed is held in yaw unless --dof says otherwise: in potential flow the hull has no yaw stiffness, only
+// the stream's destabilising moment (the rudder and the hull's lift, the maneuvering model's, give it one), and a
+// free yaw grows (the S-175 at Fn 0.15 in beam seas of lambda/L 1.6: yaw 0.52 kA and sigma_x -27, held: 0.03).
 //
 // --json: stdout is one JSON array (one object per ka or lambda/L), progress on stderr. --out DIR: the drift summary
 // (<name>_drift.csv), the running-mean drift time histories (<name>_drift_history.csv) and their plot
