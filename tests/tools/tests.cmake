@@ -34,6 +34,7 @@ add_test(NAME tools_dds_link_loss COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_
 set_tests_properties(tools_dds_link_loss PROPERTIES LABELS "dds;netns" SKIP_RETURN_CODE 77 TIMEOUT 120)
 # `shipsim panel mesh`, its VTK and PNG output
 shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS shipsim_tools_lib)
+shipsim_test(tools_panel_hydro_db_test tools/panel_hydro_db_test.cc LIBS shipsim_tools_lib)
 # plots (tools/output/plot): the same panels as SVG and PNG
 shipsim_test(tools_plot_output_test tools/plot_output_test.cc LIBS shipsim_tools_lib)
 add_test(NAME tools_panel_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tools/commands/panel_drift_command.h"
+#include "tools/commands/panel_hydro_db_command.h"
 #include "tools/commands/panel_radiation_command.h"
 #include "tools/commands/panel_spectrum_command.h"
 #include "tools/commands/panel_mesh_command.h"
@@ -12,10 +13,10 @@ namespace shipsim::tools {
 CommandHandler AddPanelCommand(CLI::App* parent) {
   CLI::App* panel = parent->add_subcommand(
       "panel", "Panel method: meshes and hydrostatics, radiation added mass and damping, convergence, wave drift, the "
-      "time step's eigenvalues");
+      "time step's eigenvalues, a hydrodynamic database");
   panel->require_subcommand(1);
   return AddCommandTable(panel, {AddPanelMeshCommand, AddPanelRadiationCommand, AddPanelConvergenceCommand,
-                                 AddPanelDriftCommand, AddPanelSpectrumCommand});
+                                 AddPanelDriftCommand, AddPanelSpectrumCommand, AddPanelHydroDbCommand});
 }
 
 }  // namespace shipsim::tools
