@@ -33,6 +33,11 @@ target_link_libraries(bench_panel PRIVATE shipsim_panel)
 add_executable(bench_drift bench_drift.cc)
 target_link_libraries(bench_drift PRIVATE shipsim_panel shipsim_config)
 target_compile_definitions(bench_drift PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The panel solver at forward speed: wall time per simulated second for the S-175 at Fn 0.15 against the step
+# floor measured in the same run (docs/forward_speed.md, "Benchmark"). Not a test.
+add_executable(bench_speed bench_speed.cc)
+target_link_libraries(bench_speed PRIVATE shipsim_panel shipsim_config)
+target_compile_definitions(bench_speed PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The drift's convergence table on the exact cylinder (docs/seakeeping.md, "Convergence of the drift"). Not a test.
 add_executable(drift_convergence drift_convergence.cc)
 target_link_libraries(drift_convergence PRIVATE shipsim_panel)
