@@ -38,11 +38,12 @@ PanelHydroDbOptions Coarse(const std::string& out) {
   o.run.panels_per_short_wavelength = 1;
   o.run.domain_wavelengths = 1.5;
   o.run.beach_wavelengths = 0.75;
-  o.run.steps_per_period = 24;
-  o.run.periods = 8;
-  o.run.ramp_periods = 3;
-  o.run.analysis_periods = 3;
+  o.run.steps_per_period = 16;  // (coarse: the test checks what the command does with the results, not them)
+  o.run.periods = 6;
+  o.run.ramp_periods = 2;
+  o.run.analysis_periods = 2;
   o.run.lambda_over_l = {1.0, 0.7};
+  o.run.roll_damping_ratio = 0.0;  // no viscous roll damping: no A_inf run per set-up (its periods are far off)
   o.speeds_mps = {6.0, 0.0};
   o.headings_deg = {90, 180};
   o.jobs = 2;
@@ -164,11 +165,19 @@ TEST_F(PanelHydroDbTest, TheDatabaseHoldsEachCaseAndItsMirrorAndAResumedRunReuse
   EXPECT_EQ(Values(out), first);
   EXPECT_EQ(Cases(out + ".cases.jsonl").size(), 8u);  // the broken line skipped: 7 + the case run again
 
-  // other settings: nothing reused, and the numbers change
+  // other settings (one case of the grid, to keep the test short): nothing reused, and the number changes
   PanelHydroDbOptions other = o;
-  other.run.steps_per_period = 28;
+  other.run.steps_per_period = 20;
+  other.speeds_mps = {0.0};
+  other.headings_deg = {180};
+  other.run.lambda_over_l = {0.7};
   ASSERT_EQ(PanelHydroDbMain(other), 0);
-  EXPECT_NE(Values(out), first);
+  EXPECT_EQ(Cases(out + ".cases.jsonl").size(), 9u);
+  auto changed = config::LoadHydroDatabase(out);
+  ASSERT_TRUE(changed);
+  ASSERT_EQ(changed->drift.size(), 6u);
+  EXPECT_NE(changed->drift[0], db->drift[db->Index(0, 1, 1, 0)]);
+  EXPECT_NEAR(changed->drift[0], db->drift[db->Index(0, 1, 1, 0)], 0.2 * std::abs(db->drift[db->Index(0, 1, 1, 0)]));
 }
 
 TEST_F(PanelHydroDbTest, BadInputIsRefusedWithTheFlagNamed) {
