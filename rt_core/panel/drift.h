@@ -78,7 +78,7 @@ class DriftIntegrator {
   static std::expected<DriftIntegrator, std::string> Create(const Mesh& body, const RankineTimeDomain& solver,
                                                             const DriftOptions& o = {});
   // out = the instantaneous terms (N, N m). No allocation. A solver with another number of body panels than the
-  // one given to Create() gives zeros.
+  // one given to Create(), or at forward speed when the one given to Create() was not, gives zeros.
   void Evaluate(const RankineTimeDomain& solver, DriftTerms& out);
 
   const WaterlineOperator& waterline() const { return waterline_; }
