@@ -200,6 +200,13 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
       progress("time stepping", static_cast<double>(k + 1) / static_cast<double>(total));
   }
   res.stepping_s = Seconds(t_step);
+  res.end_time_s = td->time_s();
+  res.fs_elevation = td->fs_elevation();
+  res.fs_incident_elevation.setZero(nf);
+  if (!radiation)
+    for (int i = 0; i < nf; ++i)
+      res.fs_incident_elevation(i) = td->IncidentElevation(fs.panels[static_cast<std::size_t>(i)].centroid, res.end_time_s);
+  res.free_surface = fs;
   res.analysis_start_s = first * res.dt_s;
   // q(t) = Re(Q e^{-i w t}) = Re Q cos + Im Q sin
   const double nsamp = static_cast<double>(total - first);

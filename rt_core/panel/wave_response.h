@@ -111,6 +111,11 @@ struct WaveResponseResult {
   std::vector<double> time_s, drift_fx, drift_fy, drift_mz;
   std::vector<Vector6d> position;            // xi(t) (m, rad), for plots
   double drift_window_s = 0, ramp_s = 0, analysis_start_s = 0;
+  // The state at the end of the run, for the wave pattern (field output): the free surface used, the disturbance's
+  // elevation on it and the incident wave's at the same time (m; the incident one 0 with radiation alone)
+  Mesh free_surface;
+  Eigen::VectorXd fs_elevation, fs_incident_elevation;
+  double end_time_s = 0;
   int n_body = 0, n_fs = 0;
   FreeSurfaceSpec fs_spec;
   BoundarySystem::Timings timings;

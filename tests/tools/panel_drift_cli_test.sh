@@ -187,7 +187,14 @@ expect2 "--panels-per-short-wavelength -1" "$root/config/ships/s175.yaml" --lamb
 spd=(--n-length 20 --n-girth 4 --panels-per-short-wavelength 1 --domain-wavelengths 1.5 --beach-wavelengths 0.75
      --steps-per-period 24 --periods 10 --ramp-periods 3 --analysis-periods 3)
 "$bin" panel drift "$root/config/ships/s175.yaml" --froude-number 0.15 --heading 180 --lambda-over-l 0.7 "${spd[@]}" \
-  --json > "$tmp/spd.json" 2> "$tmp/spd.err" || { cat "$tmp/spd.err"; fail "S-175 --froude-number 0.15"; }
+  --json --out "$tmp/spd" > "$tmp/spd.json" 2> "$tmp/spd.err" || { cat "$tmp/spd.err"; fail "S-175 --froude-number 0.15"; }
+# the wave pattern: VTK with the three elevations, two PNG top views
+for f in waves.vtp waves.png waves_total.png; do
+  [[ -s "$tmp/spd/s175_h180_fn0.15_lol0.7_$f" ]] || fail "--froude-number --out: missing s175_h180_fn0.15_lol0.7_$f"
+done
+for k in elevation_m incident_elevation_m total_elevation_m; do
+  grep -q "Name=\"$k\"" "$tmp/spd/s175_h180_fn0.15_lol0.7_waves.vtp" || fail "wave pattern VTK: no $k"
+done
 grep -q "encounter 1.02" "$tmp/spd.err" || { cat "$tmp/spd.err"; fail "--froude-number: the encounter frequency on stderr"; }
 python3 - "$tmp/spd.json" <<'PY'
 import json, math, sys

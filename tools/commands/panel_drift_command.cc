@@ -19,6 +19,7 @@
 #include "rt_core/panel/free_decay.h"
 #include "rt_core/panel/wave_response.h"
 #include "tools/commands/panel_drift_setup.h"
+#include "tools/commands/panel_wave_pattern.h"
 #include "tools/output/plot.h"
 
 namespace shipsim::tools {
@@ -313,6 +314,11 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
                        : fmt::format("{}/{}_h{}", *opt.out_dir, body.name, opt.heading_deg)) +
         (s.speed_mps != 0 ? fmt::format("_fn{}", opt.froude_number) : std::string());
     const std::string pname = s.ship ? "lambda_over_l" : "ka";
+    for (const Case& c : cases)  // the wave pattern of each case (the source paper's Fig. 3)
+      WriteWavePattern(fmt::format("{}_{}{}", stem, s.ship ? "lol" : "ka", c.param), body, c.r,
+                       fmt::format("{} {}{}", s.ship ? "lambda/L" : "ka", c.param,
+                                   s.speed_mps != 0 ? fmt::format(", Fn {}", opt.froude_number) : std::string()),
+                       Progress);
     const std::vector<std::string> keys = DriftKeys(s);
     {
       std::ofstream csv(stem + "_drift.csv");

@@ -51,7 +51,8 @@
 //
 // --json: stdout is one JSON array (one object per ka or lambda/L), progress on stderr. --out DIR: the drift summary
 // (<name>_drift.csv), the running-mean drift time histories (<name>_drift_history.csv) and their plot
-// (<name>_drift_history.svg). Exit 0 ok, 2 bad input (the message names the flag), 1 a run that failed.
+// (<name>_drift_history.svg), and per case the wave pattern at the end of the run (panel_wave_pattern.h:
+// <name>_lol<L>_waves.vtp, _waves.png, _waves_total.png; _ka<K> for the analytic bodies). Exit 0 ok, 2 bad input (the message names the flag), 1 a run that failed.
 #pragma once
 
 #include <optional>
