@@ -1,9 +1,9 @@
-// A body in regular waves at zero speed in the time domain: the incident wave and the disturbance (diffraction, and
-// for a free body radiation) solved together, the body held fixed or floating freely in 6 DOF, started with a
-// smooth ramp of the incident wave; once the response is periodic its first-order amplitudes (motions, exciting
-// force) are Fourier-analysed over whole periods and the mean drift force of eq. (9) (drift.h) is averaged over
-// the same window. The far-field drift from the momentum flux through a control surface (far_field.h) comes from the
-// same solution, as a check.
+// A body in regular waves in the time domain, at zero or forward speed (WaveResponseSettings::forward_speed_mps):
+// the incident wave and the disturbance (diffraction, and for a free body radiation) solved together, the body
+// held fixed or floating freely in 6 DOF, started with a smooth ramp of the incident wave; once the response is
+// periodic its first-order amplitudes (motions, exciting force) are Fourier-analysed over whole periods and the mean
+// drift force of eq. (9) (drift.h) is averaged over the same window. The far-field drift from the momentum flux
+// through a control surface (far_field.h) comes from the same solution, as a check (at zero speed).
 //
 // Frame and conventions: the seakeeping frame (mesh_types.h), rotations and moments about the reference point;
 // the wave travels towards direction_rad (counter-clockwise from +x, pi = head seas), elevation
@@ -71,8 +71,8 @@ struct WaveResponseSettings {
   // Forward speed U (m/s, along +x; time_domain.h, Neumann-Kelvin). The body then meets the wave at the encounter
   // frequency omega_e = omega - k U cos(direction): the time step, the analysis and the drift's window are in
   // encounter periods, and the amplitudes are those at omega_e. The free surface's panels are sized to the shortest
-  // wave the body makes at speed as well (ShortestWavelengthAtSpeed; panels_per_short_wavelength per wavelength; 0: not),
-  // its domain and beach to the incident wavelength. The far-field checks are the zero-speed ones' and are not
+  // wave the body makes at speed as well (ShortestWavelengthAtSpeed; panels_per_short_wavelength per wavelength; 0:
+  // not), its domain and beach to the incident wavelength. The far-field checks are the zero-speed ones' and are not
   // computed at speed (ring -1). Following seas with omega_e <= 0 are refused (the ship outruns the waves: the
   // response would be at |omega_e| with its phase reversed, which this driver does not analyse).
   double forward_speed_mps = 0;
@@ -133,8 +133,8 @@ double EncounterFrequency(double omega_radps, double direction_rad, double forwa
 
 // The shortest wave of the linear free surface at speed U for an oscillation at omega_e: the downstream root k_4 =
 // (g / 2U^2) (1 + 2 tau + sqrt(1 + 4 tau)), tau = U omega_e / g, of (omega_e - k U)^2 = g k (the moving frame's
-// dispersion relation for a wave running aft, behind the ship; docs/forward_speed.md derives it), as 2 pi / k_4; at U = 0 the wave of omega_e itself. At the S-175's Fn 0.15 in head seas of
-// lambda / L = 0.7 it is 11.8 m.
+// dispersion relation for a wave running aft, behind the ship; docs/forward_speed.md derives it), as 2 pi / k_4;
+// at U = 0 the wave of omega_e itself. At the S-175's Fn 0.15 in head seas of lambda / L = 0.7 it is 11.8 m.
 double ShortestWavelengthAtSpeed(double omega_e_radps, double forward_speed_mps, double g_mps2);
 
 }  // namespace shipsim::panel
