@@ -44,7 +44,9 @@ int Fail(int code, const std::string& msg) {
 
 struct Key {
   double speed_mps = 0, heading_deg = 0, lambda_over_l = 0;
-  std::string Text() const { return fmt::format("U {:g} m/s, heading {:g}, lambda/L {:g}", speed_mps, heading_deg, lambda_over_l); }
+  std::string Text() const {
+    return fmt::format("U {:g} m/s, heading {:g}, lambda/L {:g}", speed_mps, heading_deg, lambda_over_l);
+  }
   std::string Id() const { return fmt::format("{:.9g}|{:.9g}|{:.9g}", speed_mps, heading_deg, lambda_over_l); }
 };
 
@@ -62,7 +64,8 @@ std::string Fingerprint(const PanelHydroDbOptions& o, const DriftSetup& s, int n
   std::string modes;
   for (bool m : s.modes) modes += m ? '1' : '0';
   return fmt::format(
-      "body {} n_body {} mass {:.9g} ref {:.9g},{:.9g},{:.9g} b44 {:.9g} modes {} | ppw {:.9g} ppsw {:.9g} domain {:.9g} "
+      "body {} n_body {} mass {:.9g} ref {:.9g},{:.9g},{:.9g} b44 {:.9g} modes {} | ppw {:.9g} ppsw {:.9g} "
+      "domain {:.9g} "
       "min_domain {:.9g} beach {:.9g}/{:.9g} max_fs {:.9g} spp {} periods {}/{}/{} zero_speed_fs {} solve {} det {}",
       r.body.body, n_body, s.mass_kg, s.ref.x(), s.ref.y(), s.ref.z(), s.b44, modes, r.panels_per_wavelength,
       r.panels_per_short_wavelength, r.domain_wavelengths, r.min_domain_m.value_or(-1), r.beach_wavelengths,
@@ -328,7 +331,8 @@ int PanelHydroDbMain(const PanelHydroDbOptions& opt) {
   if (auto wr = config::WriteHydroDatabase(db, opt.out); !wr) return Fail(1, wr.error());
   Progress(fmt::format("wrote {} ({} speeds x {} directions x {} frequencies; {} cases run now, {} reused)", opt.out,
                        db.ns(), db.nb(), db.nw(), finished, reused));
-  if (!near.empty()) Progress("near tau = 1/4, no periodic solution (in the file all the same): " + fmt::format("{}", fmt::join(near, "; ")));
+  if (!near.empty())
+    Progress(fmt::format("near tau = 1/4, no periodic solution (in the file all the same): {}", fmt::join(near, "; ")));
   return 0;
 }
 
@@ -371,8 +375,9 @@ CommandHandler AddPanelHydroDbCommand(CLI::App* panel) {
   return {c, [opt, ppsw, domain, beach] {
             PanelHydroDbOptions o = *opt;
             if (!o.run.body.panels && !o.run.body.n_length && !o.run.body.n_girth) o.run.body.panels = 40;
-            const bool moving = std::any_of(o.speeds_mps.begin(), o.speeds_mps.end(), [](double u) { return u > 0; }) ||
-                                std::any_of(o.froude_numbers.begin(), o.froude_numbers.end(), [](double f) { return f > 0; });
+            auto positive = [](double v) { return v > 0; };
+            const bool moving = std::any_of(o.speeds_mps.begin(), o.speeds_mps.end(), positive) ||
+                                std::any_of(o.froude_numbers.begin(), o.froude_numbers.end(), positive);
             if (domain->count() == 0) o.run.domain_wavelengths = moving ? 2 : 3;
             if (beach->count() == 0) o.run.beach_wavelengths = moving ? 1 : 1.5;
             if (ppsw->count() == 0) o.run.panels_per_short_wavelength = 2;

@@ -96,6 +96,19 @@ def veres_drift(path):
     return out
 
 
+def veres_rows(mot, drf, speed_index, h):
+    """One VERES speed and heading h (VERES's, 0 = head seas) of veres_motions and veres_drift: per frequency
+    lambda/L, heave/A, roll/(kA), pitch/(kA), sigma_x, sigma_y, sigma_n in the JSON's conventions (sigma_N
+    negated: the other side)."""
+    rows = []
+    for (om, v), (om2, sx, sy, sn) in zip(mot[(speed_index, h)], drf[(speed_index, h)]):
+        assert abs(om - om2) < 1e-3, (om, om2)
+        k = om * om / G
+        rows.append({"lambda_over_l": 2 * math.pi / k / L_PP, "heave": abs(v[2]), "roll": abs(v[3]) / k,
+                     "pitch": abs(v[4]) / k, "sigma_x": sx, "sigma_y": sy, "sigma_n": -sn})
+    return rows
+
+
 def veres_for_heading(heading):
     """VERES at zero speed for our heading: lambda/L, heave/A, roll/(kA), pitch/(kA), sigma_x, sigma_y, sigma_n in the
     JSON's conventions (see the module docstring), interpolated between the neighbouring 10-degree headings."""
@@ -108,16 +121,7 @@ def veres_for_heading(heading):
     hi = lo if abs(h - lo) < 1e-9 else min(lo + 10, 180)
     w = 0.0 if hi == lo else (h - lo) / 10.0
 
-    def one(hd):
-        rows = []
-        for (om, v), (om2, sx, sy, sn) in zip(mot[(0, hd)], drf[(0, hd)]):
-            assert abs(om - om2) < 1e-3, (om, om2)
-            k = om * om / G
-            rows.append({"lambda_over_l": 2 * math.pi / k / L_PP, "heave": abs(v[2]), "roll": abs(v[3]) / k,
-                         "pitch": abs(v[4]) / k, "sigma_x": sx, "sigma_y": sy, "sigma_n": -sn})
-        return rows
-
-    a, b = one(lo), one(hi)
+    a, b = veres_rows(mot, drf, 0, lo), veres_rows(mot, drf, 0, hi)
     return [{key: (1 - w) * ra[key] + w * rb[key] for key in ra} for ra, rb in zip(a, b)], (lo, hi)
 
 

@@ -23,7 +23,6 @@ Standard-library Python only. About ten seconds to a minute per wavelength on tw
 """
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
@@ -32,7 +31,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import s175_panel_drift as zs  # noqa: E402  (the zero-speed script: VERES readers, SVG)
 
-ROOT, SHARED, OUT, SHIP, G, L_PP = zs.ROOT, zs.SHARED, zs.OUT, zs.SHIP, zs.G, zs.L_PP
+ROOT, SHARED, OUT, SHIP = zs.ROOT, zs.SHARED, zs.OUT, zs.SHIP
 LAMBDAS = [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6]
 VERES_SPEEDS_KN = [0.0, 5.0, 10.0, 15.0, 20.0]  # input.veres VELO(1..5)
 KNOT = 1852.0 / 3600.0
@@ -57,25 +56,20 @@ def veres_at_speed(heading, speed_mps):
     lo = max(hi - 1, 0)
     w = 0.0 if hi == lo else (kn - VERES_SPEEDS_KN[lo]) / (VERES_SPEEDS_KN[hi] - VERES_SPEEDS_KN[lo])
 
-    def one(s):
-        rows = []
-        for (om, v), (om2, sx, sy, sn) in zip(mot[(s, h)], drf[(s, h)]):
-            assert abs(om - om2) < 1e-3, (om, om2)
-            k = om * om / G
-            rows.append({"lambda_over_l": 2 * math.pi / k / L_PP, "heave": abs(v[2]), "roll": abs(v[3]) / k,
-                         "pitch": abs(v[4]) / k, "sigma_x": sx, "sigma_y": sy, "sigma_n": -sn})
-        return rows
-
-    a, b = one(lo), one(hi)
+    a, b = zs.veres_rows(mot, drf, lo, h), zs.veres_rows(mot, drf, hi, h)
     label = (f"VERES {VERES_SPEEDS_KN[lo]:g} kn" if w == 0 else
              f"VERES {VERES_SPEEDS_KN[lo]:g}-{VERES_SPEEDS_KN[hi]:g} kn interp. ({kn:.2f} kn)")
     return [{key: (1 - w) * ra[key] + w * rb[key] for key in ra} for ra, rb in zip(a, b)], label
 
 
+def command(shipsim, fn, heading, lambdas, settings, extra):
+    return ([shipsim, "panel", "drift", SHIP, "--froude-number", f"{fn:g}", "--heading", f"{heading:g}",
+             "--lambda-over-l", ",".join(f"{x:g}" for x in lambdas), "--json"] +
+            [a for kv in settings.items() for a in kv] + extra)
+
+
 def run(shipsim, fn, heading, lambdas, settings, extra):
-    args = [a for kv in settings.items() for a in kv]
-    cmd = [shipsim, "panel", "drift", SHIP, "--froude-number", f"{fn:g}", "--heading", f"{heading:g}",
-           "--lambda-over-l", ",".join(f"{x:g}" for x in lambdas), "--json"] + args + extra
+    cmd = command(shipsim, fn, heading, lambdas, settings, extra)
     print(f"s175_panel_speed: {' '.join(cmd)}", file=sys.stderr, flush=True)
     t0 = time.time()
     r = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, text=True)
@@ -86,9 +80,7 @@ def run(shipsim, fn, heading, lambdas, settings, extra):
 
 
 def cached(path, shipsim, fn, heading, lambdas, settings, extra, rerun, plot_only):
-    want = " ".join(["shipsim", "panel", "drift", SHIP, "--froude-number", f"{fn:g}", "--heading", f"{heading:g}",
-                     "--lambda-over-l", ",".join(f"{x:g}" for x in lambdas), "--json"] +
-                    [a for kv in settings.items() for a in kv] + extra)
+    want = " ".join(command("shipsim", fn, heading, lambdas, settings, extra))
     if os.path.isfile(path) and not rerun:
         with open(path) as f:
             c = json.load(f)
