@@ -1,5 +1,7 @@
 #include "rt_core/panel/convection.h"
 
+#include <algorithm>
+
 #include "rt_core/det_math.h"
 
 #include <Eigen/LU>
@@ -46,10 +48,10 @@ PathFoot FindFoot(const SplineGradient& spline, const Eigen::Vector2d& target, d
 }  // namespace
 
 std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Build(const Mesh& fs, double speed_mps,
-                                                                                   double dt_s) {
+                                                                                   double dt_s, SplineSolver solver) {
   if (!std::isfinite(speed_mps) || !(dt_s > 0))
     return std::unexpected(std::string("convection: the speed must be finite and the time step positive"));
-  auto spline = SplineGradient::Build(fs);
+  auto spline = SplineGradient::Build(fs, solver);
   if (!spline) return std::unexpected("convection: the free surface's spline: " + spline.error());
   if (spline->size() != fs.size())
     return std::unexpected("convection: the free surface has " + std::to_string(fs.size()) +
@@ -90,6 +92,10 @@ std::expected<UniformStreamConvection, std::string> UniformStreamConvection::Bui
   c.coefficients_.assign(static_cast<std::size_t>(c.spline_->coefficient_count()), 0.0);
   c.dfdy_.setZero(c.n_);
   c.work_.setZero(c.n_);
+  for (int f = 0; f < 2; ++f) {
+    c.s0_[f] = c.s_[f], c.t0_[f] = c.t_[f], c.weight0_[f] = c.weight_[f];
+    c.inflow0_[f] = c.inflow_count_[f], c.clamped0_[f] = c.clamped_count_[f];
+  }
   return c;
 }
 
@@ -121,6 +127,15 @@ bool UniformStreamConvection::PlaceFoot(int f, int k, const Eigen::Vector2d& tar
   s_[f][u] = s;
   t_[f][u] = t;
   return true;
+}
+
+void UniformStreamConvection::ResetFeet() noexcept {
+  for (int f = 0; f < 2; ++f) {
+    std::copy(s0_[f].begin(), s0_[f].end(), s_[f].begin());
+    std::copy(t0_[f].begin(), t0_[f].end(), t_[f].begin());
+    std::copy(weight0_[f].begin(), weight0_[f].end(), weight_[f].begin());
+    inflow_count_[f] = inflow0_[f], clamped_count_[f] = clamped0_[f];
+  }
 }
 
 int UniformStreamConvection::SetFrameMotion(double u0, double v0, double r0, double dt) noexcept {

@@ -49,8 +49,10 @@ class UniformStreamConvection {
  public:
   // From the structured free-surface mesh, the forward speed (either sign; the stream is -U) and the time step.
   // Errors: a mesh the spline cannot take (named), a path whose foot the inverse mapping cannot find (named).
+  // `solver`: the spline's (spline_gradient.h; kSeparable for CPU-independent bits, the deterministic mode's).
   static std::expected<UniformStreamConvection, std::string> Build(const Mesh& free_surface, double speed_mps,
-                                                                   double dt_s);
+                                                                   double dt_s,
+                                                                   SplineSolver solver = SplineSolver::kUmfpack);
 
   enum Foot { kFull = 0, kHalf = 1 };  // x + U dt, x + U dt / 2
   // out_i = f at the foot of the path through centroid i (f given at the centroids). False only for a moved-from
@@ -67,6 +69,9 @@ class UniformStreamConvection {
   // mapping did not find inside the grid (they take the value at their own centroid for this step; Build() refuses
   // those, a moving frame cannot stop to refuse). No allocation.
   int SetFrameMotion(double u0_mps, double v0_mps, double r0_radps, double dt_s) noexcept;
+  // Back to the feet Build() placed (the uniform stream's), which SetFrameMotion's searches then start from again:
+  // a restarted solver is a fresh one to the bit (RankineTimeDomain::Restart). No allocation.
+  void ResetFeet() noexcept;
 
   // f -= eps/16 (delta_s^4 + delta_t^4) f: the fourth differences in the grid's index directions (t periodic;
   // along s the rows with two neighbours on each side), a damping of the grid-scale waves that leaves
@@ -90,6 +95,9 @@ class UniformStreamConvection {
   std::vector<double> s_[2], t_[2];
   std::vector<double> weight_[2];  // 1 inside, 0 from outside the outer edge, between them next to it
   int inflow_count_[2] = {0, 0}, clamped_count_[2] = {0, 0};
+  // the feet as Build() left them (ResetFeet)
+  std::vector<double> s0_[2], t0_[2], weight0_[2];
+  int inflow0_[2] = {0, 0}, clamped0_[2] = {0, 0};
   std::vector<double> coefficients_;
   Eigen::VectorXd dfdy_, work_;
   int rows_ = 0, cols_ = 0;

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 namespace shipsim::panel {
@@ -66,6 +67,33 @@ inline void Weights(double u, double* w, double* dw) {
   dw[2] = u;
 }
 
+// The inverse of the dense m x m row-major matrix a (destroyed), by Gauss-Jordan with partial pivoting in a fixed
+// order of operations (no BLAS: the same bits on every CPU). False if singular.
+bool InvertDense(int m, std::vector<double>* a, std::vector<double>* inv) {
+  const size_t n = static_cast<size_t>(m);
+  std::vector<double>& A = *a;
+  inv->assign(n * n, 0.0);
+  std::vector<double>& B = *inv;
+  for (size_t i = 0; i < n; ++i) B[i * n + i] = 1;
+  for (size_t c = 0; c < n; ++c) {
+    size_t p = c;
+    for (size_t r = c + 1; r < n; ++r)
+      if (std::abs(A[r * n + c]) > std::abs(A[p * n + c])) p = r;
+    if (!(std::abs(A[p * n + c]) > 0)) return false;
+    if (p != c)
+      for (size_t k = 0; k < n; ++k) std::swap(A[p * n + k], A[c * n + k]), std::swap(B[p * n + k], B[c * n + k]);
+    const double d = A[c * n + c];
+    for (size_t k = 0; k < n; ++k) A[c * n + k] /= d, B[c * n + k] /= d;
+    for (size_t r = 0; r < n; ++r) {
+      if (r == c) continue;
+      const double f = A[r * n + c];
+      if (f == 0) continue;
+      for (size_t k = 0; k < n; ++k) A[r * n + k] -= f * A[c * n + k], B[r * n + k] -= f * B[c * n + k];
+    }
+  }
+  return true;
+}
+
 std::string PanelName(int i, int j) { return "panel (" + std::to_string(i) + ", " + std::to_string(j) + ")"; }
 
 }  // namespace
@@ -104,9 +132,13 @@ void SplineGradient::Swap(SplineGradient& o) noexcept {
   swap(coefficients_, o.coefficients_);
   swap(w_, o.w_);
   swap(wi_, o.wi_);
+  swap(separable_, o.separable_);
+  swap(inv_s_, o.inv_s_);
+  swap(inv_t_, o.inv_t_);
+  swap(tmp_, o.tmp_);
 }
 
-std::expected<SplineGradient, std::string> SplineGradient::Build(const Mesh& mesh) {
+std::expected<SplineGradient, std::string> SplineGradient::Build(const Mesh& mesh, SplineSolver solver) {
   const std::string what = "SplineGradient: mesh '" + mesh.name + "': ";
   if (mesh.rows <= 0 || mesh.cols <= 0) {
     return std::unexpected(what + "not a structured grid (rows = " + std::to_string(mesh.rows) +
@@ -167,9 +199,24 @@ std::expected<SplineGradient, std::string> SplineGradient::Build(const Mesh& mes
   g.ai_.resize(g.ap_[n]);
   g.ax_.resize(g.ap_[n]);
 
+  std::array<double, UMFPACK_INFO> info{};
+  g.rhs_.assign(n, 0.0);
+  g.coefficients_.assign(n, 0.0);
+  if (solver == SplineSolver::kSeparable) {
+    g.separable_ = true;
+    for (auto [op, m, inv] : {std::tuple{&op_s, g.n_s_, &g.inv_s_}, std::tuple{&op_t, g.n_t_, &g.inv_t_}}) {
+      std::vector<double> dense(static_cast<size_t>(m) * m, 0.0);
+      for (int r = 0; r < m; ++r)
+        for (int k = 0; k < (*op)[static_cast<size_t>(r)].n; ++k) {
+          const auto& e = (*op)[static_cast<size_t>(r)].e[static_cast<size_t>(k)];
+          dense[static_cast<size_t>(r) * m + e.col] += e.value;
+        }
+      if (!InvertDense(m, &dense, inv)) return std::unexpected(what + "singular 1-D collocation operator");
+    }
+    g.tmp_.assign(n, 0.0);
+  } else {
   umfpack_di_defaults(g.control_.data());
   g.control_[UMFPACK_IRSTEP] = 0;  // well conditioned: no iterative refinement (W then needs n, we keep 5 n)
-  std::array<double, UMFPACK_INFO> info{};
   void* symbolic = nullptr;
   status =
       umfpack_di_symbolic(n, n, g.ap_.data(), g.ai_.data(), g.ax_.data(), &symbolic, g.control_.data(), info.data());
@@ -189,11 +236,9 @@ std::expected<SplineGradient, std::string> SplineGradient::Build(const Mesh& mes
   if (umfpack_di_get_lunz(&lnz, &unz, &n_row, &n_col, &nz_udiag, g.numeric_.get()) == UMFPACK_OK) {
     g.factor_nonzeros_ = static_cast<long>(lnz) + unz;
   }
-
-  g.rhs_.assign(n, 0.0);
-  g.coefficients_.assign(n, 0.0);
   g.w_.assign(5 * static_cast<size_t>(n), 0.0);
   g.wi_.assign(n, 0);
+  }
 
   // the geometry: splines of the centroid x and y
   const int np = g.size();
@@ -266,6 +311,34 @@ void SplineGradient::FillRhs(const double* f) noexcept {
 }
 
 bool SplineGradient::Solve(const double* f, double* coefficients) noexcept {
+  if (separable_) {
+    if (rhs_.empty()) return false;
+    FillRhs(f);
+    // C = Op_s^-1 R Op_t^-T: first T = R Op_t^-T (row by row), then C = Op_s^-1 T, each sum in index order
+    const size_t ns = static_cast<size_t>(n_s_), nt = static_cast<size_t>(n_t_);
+    for (size_t r = 0; r < ns; ++r) {
+      const double* rr = &rhs_[r * nt];
+      double* tr = &tmp_[r * nt];
+      for (size_t j = 0; j < nt; ++j) {
+        const double* inv = &inv_t_[j * nt];
+        double sum = 0;
+        for (size_t k = 0; k < nt; ++k) sum += inv[k] * rr[k];
+        tr[j] = sum;
+      }
+    }
+    for (size_t i = 0; i < ns; ++i) {
+      double* ci = coefficients + i * nt;
+      for (size_t j = 0; j < nt; ++j) ci[j] = 0;
+      const double* inv = &inv_s_[i * ns];
+      for (size_t r = 0; r < ns; ++r) {
+        const double a = inv[r];
+        if (a == 0) continue;
+        const double* tr = &tmp_[r * nt];
+        for (size_t j = 0; j < nt; ++j) ci[j] += a * tr[j];
+      }
+    }
+    return true;
+  }
   if (!numeric_) return false;
   FillRhs(f);
   const int status = umfpack_di_wsolve(UMFPACK_A, ap_.data(), ai_.data(), ax_.data(), coefficients, rhs_.data(),

@@ -13,6 +13,12 @@
 // one in the x-y plane, meant for the z = 0 free surface. Details and measured accuracy:
 // docs/seakeeping.md ("Spatial derivatives").
 //
+// Two solvers of the same system (SplineSolver): UMFPACK on the sparse operator (the default), or - the operator
+// being the Kronecker product Op_s (x) Op_t of its two 1-D operators - C = Op_s^-1 R Op_t^-T with the two small dense
+// inverses formed once (Gauss-Jordan, partial pivoting) and applied by plain loops in a fixed order: the same bits on
+// every x86-64, where UMFPACK's factors and solves go through OpenBLAS, whose kernels the CPU picks (the panel
+// solver's deterministic mode, bvp.h, uses it; n_s n_t (n_s + n_t) operations a solve).
+//
 // Build() allocates and factorises (off the real-time path). Apply(), ApplyParametric() and Fit() allocate nothing,
 // take no locks, throw nothing: every workspace, including UMFPACK's (umfpack_di_wsolve), is allocated at build.
 // They write that workspace, so one instance serves one thread at a time; the const members are thread-safe.
@@ -37,11 +43,15 @@ struct SplineSample {
   double d_dt = 0;
 };
 
+enum class SplineSolver { kUmfpack, kSeparable };
+
 class SplineGradient {
  public:
   // From a structured mesh (rows x cols > 0; at least 4 panels along a non-periodic direction, 3 around a periodic
   // one; panel centroids filled; a non-degenerate, non-folding mapping). The error names what is wrong.
-  static std::expected<SplineGradient, std::string> Build(const Mesh& mesh);
+  static std::expected<SplineGradient, std::string> Build(const Mesh& mesh,
+                                                          SplineSolver solver = SplineSolver::kUmfpack);
+  SplineSolver solver() const noexcept { return separable_ ? SplineSolver::kSeparable : SplineSolver::kUmfpack; }
 
   // A moved-from instance is empty: size() 0, Apply() and Fit() false, Evaluate() and Position() NaN.
   SplineGradient(SplineGradient&& other) noexcept;
@@ -98,6 +108,8 @@ class SplineGradient {
   std::unique_ptr<void, NumericDeleter> numeric_;
   std::array<double, 20> control_{};  // UMFPACK_CONTROL
   long factor_nonzeros_ = 0;
+  bool separable_ = false;
+  std::vector<double> inv_s_, inv_t_, tmp_;  // kSeparable: Op_s^-1 (n_s x n_s), Op_t^-1 (n_t x n_t), row-major
   std::vector<double> geometry_x_, geometry_y_;  // spline coefficients of the centroid x, y
   std::vector<double> inverse_jacobian_;         // per panel: ds/dx, ds/dy, dt/dx, dt/dy
   // real-time workspace

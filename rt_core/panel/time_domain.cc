@@ -114,7 +114,10 @@ std::expected<RankineTimeDomain, std::string> RankineTimeDomain::Create(const Me
       return std::unexpected(std::string("forward speed needs a structured free surface (the O-grid of "
                                          "free_surface_mesh.h): the U d/dx terms are taken on its spline"));
     if (o.speed_in_free_surface) {
-      auto conv = UniformStreamConvection::Build(fs, o.forward_speed_mps, o.dt_s);
+      // deterministic: the spline's separable solve, whose bits do not depend on the CPU (UMFPACK's go through BLAS)
+      auto conv = UniformStreamConvection::Build(
+          fs, o.forward_speed_mps, o.dt_s,
+          s.system_.deterministic() ? SplineSolver::kSeparable : SplineSolver::kUmfpack);
       if (!conv) return std::unexpected("forward speed: " + conv.error());
       s.convection_.emplace(std::move(*conv));
     }
@@ -322,6 +325,48 @@ bool RankineTimeDomain::SetBasisFlow(const BasisFlow& b) noexcept {
   feet_stale_ = true;
   UpdateFilter();
   return true;
+}
+
+bool RankineTimeDomain::SetFramePose(const FramePose& pose) noexcept {
+  if (!o_.maneuvering || !std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) || !std::isfinite(pose.heading_rad))
+    return false;
+  pose_ = segment_pose_ = pose;
+  segment_t_ = t_;
+  return true;
+}
+
+void RankineTimeDomain::Restart() noexcept {
+  t_ = 0;
+  steps_ = 0;
+  for (Eigen::VectorXd* v : {&zeta_, &zeta_prev_, &zeta_now_, &phi_fs_, &phiz_fs_, &phi_body_, &phit_body_})
+    v->setZero();
+  known_.setZero();
+  unknown_.setZero();
+  if (convection_) {
+    convection_->ResetFeet();
+    zeta_foot_.setZero();
+    phi_foot_.setZero();
+    phiz_foot_.setZero();
+  }
+  pose_ = segment_pose_ = FramePose{};
+  segment_t_ = 0;
+  if (o_.maneuvering) {
+    basis_ = BasisFlow{o_.forward_speed_mps, 0, 0};
+    feet_stale_ = false;  // the feet are Build()'s again, which are this basis flow's (as after Create)
+    UpdateFilter();
+  }
+  xi_.setZero();
+  xi_dot_.setZero();
+  xi_ddot_.setZero();
+  xi_dot_half_.setZero();
+  half_step_started_ = false;
+  if (kind_ == MotionKind::kFree) {
+    xi_ = free_mask_ * free_.initial_position;
+    xi_dot_ = free_mask_ * free_.initial_velocity;
+  } else {
+    Motion(t_, xi_, xi_dot_, xi_ddot_);
+  }
+  SolveAndForces();
 }
 
 // The filter scales with the Courant number of the fastest free-surface point (the filter's comment in Create).

@@ -171,6 +171,14 @@ class RankineTimeDomain {
   bool SetBasisFlow(const BasisFlow& b) noexcept;
   const BasisFlow& basis_flow() const { return basis_; }
   const FramePose& frame_pose() const { return pose_; }  // at time_s()
+  // Maneuvering only: places the frame at `pose` (earth frame) now, without changing the basis flow: the live
+  // coupling (live_worker.h) keeps the frame on the maneuvering model's track, which the basis flow's own
+  // integration follows only between two snapshots. Only the incident wave sees the pose. Non-finite: refused.
+  bool SetFramePose(const FramePose& pose) noexcept;
+  // Back to the state Create() left: calm free surface, body at rest (free motion: its initial state), t = 0, the
+  // frame at the origin with the straight course's basis flow. The incident wave and the motion kind stay as set.
+  // For a restart of the live coupling after a gap (its new ramp starts at t = 0). No allocation.
+  void Restart() noexcept;
   // Semi-Lagrangian paths whose foot could not be found after the frame's motion changed (each took its own value
   // for that step); 0 on a well-sized free surface.
   long convection_misses() const { return convection_misses_; }

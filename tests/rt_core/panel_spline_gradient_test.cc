@@ -416,9 +416,55 @@ GTEST_TEST(SplineGradientTest, CountersSeeAllocations) {
   EXPECT_TRUE(g_hooks_installed);
 }
 
+// The separable solve (the deterministic mode's) is the same system's solution: its coefficients equal UMFPACK's to
+// rounding on a periodic O-grid and a stretched non-periodic grid, its gradients of a bi-quadratic are exact, and it
+// never calls SuiteSparse.
+GTEST_TEST(SplineGradientTest, TheSeparableSolveIsUmfpacksToRounding) {
+  for (const Mesh& mesh : {AnnulusPpw(10), StretchedGrid(6), Annulus(40, 96)}) {
+    auto u = SplineGradient::Build(mesh);
+    const long ss0 = g_suitesparse_allocations.load();
+    auto k = SplineGradient::Build(mesh, SplineSolver::kSeparable);
+    ASSERT_TRUE(u && k) << mesh.name;
+    EXPECT_EQ(g_suitesparse_allocations.load() - ss0, 0) << "the separable build needs no UMFPACK";
+    EXPECT_EQ(k->solver(), SplineSolver::kSeparable);
+    const int n = mesh.size();
+    std::vector<double> f(n), cu(u->coefficient_count()), ck(k->coefficient_count());
+    for (int p = 0; p < n; ++p)
+      f[p] = std::sin(0.7 * mesh.panels[p].centroid.x()) * std::cos(0.3 * mesh.panels[p].centroid.y()) + 0.1 * p;
+    ASSERT_TRUE(u->Fit(f.data(), cu.data()));
+    ASSERT_TRUE(k->Fit(f.data(), ck.data()));
+    double worst = 0, scale = 0;
+    for (size_t i = 0; i < cu.size(); ++i) {
+      worst = std::max(worst, std::abs(cu[i] - ck[i]));
+      scale = std::max(scale, std::abs(cu[i]));
+    }
+    std::printf("%s: %d coefficients, separable vs UMFPACK %.2g of %.2g\n", mesh.name.c_str(),
+                k->coefficient_count(), worst, scale);
+    EXPECT_LT(worst, 1e-11 * scale) << mesh.name;
+  }
+  // exactness, as the default solver's
+  const Mesh mesh = MakeGrid(7, 9, false, [](double s, double t) { return Vector2d(0.2 + 3.5 * s, -1 + 2.7 * t); });
+  auto g = SplineGradient::Build(mesh, SplineSolver::kSeparable);
+  ASSERT_TRUE(g.has_value()) << g.error();
+  const int n = mesh.size();
+  std::vector<double> f(n), gx(n), gy(n);
+  for (int p = 0; p < n; ++p) {
+    const double x = mesh.panels[p].centroid.x(), y = mesh.panels[p].centroid.y();
+    f[p] = 1 + 2 * x - 3 * y + 0.5 * x * x - x * y + 0.7 * y * y + x * x * y * y;
+  }
+  ASSERT_TRUE(g->Apply(f.data(), gx.data(), gy.data()));
+  for (int p = 0; p < n; ++p) {
+    const double x = mesh.panels[p].centroid.x(), y = mesh.panels[p].centroid.y();
+    EXPECT_NEAR(gx[p], 2 + x - y + 2 * x * y * y, 1e-11 * (1 + std::abs(gx[p]))) << p;
+    EXPECT_NEAR(gy[p], -3 - x + 1.4 * y + 2 * x * x * y, 1e-11 * (1 + std::abs(gy[p]))) << p;
+  }
+}
+
 GTEST_TEST(SplineGradientTest, ApplyAllocatesNothing) {
-  for (const Mesh& mesh : {UniformGrid(10), AnnulusPpw(10)}) {
-    auto g = SplineGradient::Build(mesh);
+  for (const auto& [mesh, solver] : {std::pair{UniformGrid(10), SplineSolver::kUmfpack},
+                                     std::pair{AnnulusPpw(10), SplineSolver::kUmfpack},
+                                     std::pair{AnnulusPpw(10), SplineSolver::kSeparable}}) {
+    auto g = SplineGradient::Build(mesh, solver);
     ASSERT_TRUE(g.has_value()) << g.error();
     const int n = mesh.size();
     std::vector<double> f(n), gx(n), gy(n), c(g->coefficient_count());
