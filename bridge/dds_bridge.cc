@@ -332,6 +332,8 @@ void DdsBridge::Impl::PublishStatus() {
   s.worker_rejected_nonfinite = tel.worker_rejected_nonfinite;
   s.worker_rejected_implausible = tel.worker_rejected_implausible;
   s.worker_exceptions = tel.worker_exceptions, s.worker_stalls = tel.worker_stalls;
+  s.worker_degradations = tel.worker_degradations, s.worker_degraded_ticks = tel.worker_degraded_ticks;
+  s.worker_weight = tel.worker_weight;
   shipsim_msgs_msg_dds__RejectedCommand_ rej[kMaxRejections];
   for (size_t i = 0; i < rejections.size(); ++i)
     rej[i] = {rejections[i].sim_time_s, const_cast<char*>("dds"), C(rejections[i].reason)};

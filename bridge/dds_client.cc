@@ -140,6 +140,9 @@ json ToJson(const shipsim_msgs_msg_dds__SimStatus_& s) {
               {"worker_rejected_implausible", s.worker_rejected_implausible},
               {"worker_exceptions", s.worker_exceptions},
               {"worker_stalls", s.worker_stalls},
+              {"worker_degradations", s.worker_degradations},
+              {"worker_degraded_ticks", s.worker_degraded_ticks},
+              {"worker_weight", s.worker_weight},
               {"ship_id_clashes", s.ship_id_clashes},
               {"recent_rejections", rej}};
 }

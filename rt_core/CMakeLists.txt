@@ -59,6 +59,7 @@ add_library(shipsim_panel
   panel/time_domain.cc
   panel/time_domain_maneuvering.cc
   panel/turning_response.cc
+  panel/live_worker.cc
   panel/wave_response.cc
 )
 add_library(shipsim::panel ALIAS shipsim_panel)

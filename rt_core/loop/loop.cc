@@ -26,6 +26,9 @@ Loop::Loop(const ShipModel& model, const LoopConfig& config, const ShipState& in
   inboxes_[n_inboxes_++] = &inbox_;
   config_.worker_period_ticks = std::max(1, config_.worker_period_ticks);
   config_.worker_latency_ticks = std::clamp(config_.worker_latency_ticks, 1, config_.worker_period_ticks);
+  // the loader refuses these; a fade shorter than a tick is a switch
+  if (!(config_.worker_blend_s >= dt_s_)) config_.worker_blend_s = dt_s_;
+  if (!(config_.worker_max_age_s >= 0)) config_.worker_max_age_s = 0;
 }
 
 WorkerBounds WorkerBounds::For(const ShipModel& model) noexcept {
@@ -181,7 +184,10 @@ void Loop::SetSea(const WaveEnvironment& w, bool ramp) noexcept {
 
 // The reduced-order seakeeping at the current state: the drift for the next step, the motions for the record.
 void Loop::EvaluateSeakeeping() noexcept {
-  if (!rom_) return;
+  if (!rom_) {
+    if (config_.worker_coupling == WorkerCoupling::kBlend) BlendMotions();
+    return;
+  }
   ramp_ = RampFactor(state_.t_s, ramp_t0_s_, ramp_duration_s_);
   const seakeeping::SeakeepingOutput in = rom_->Evaluate(*sea_[1], prepared_[1], state_, ramp_);
   Vector4d drift = in.drift;
@@ -194,8 +200,13 @@ void Loop::EvaluateSeakeeping() noexcept {
     motions += o.motions;
   }
   rom_drift_ = drift;
-  for (int i = 0; i < 6; ++i) wave_motions_[static_cast<size_t>(i)] = motions(i);
-  input_.wave_forces = worker_forces_ + rom_drift_;
+  for (int i = 0; i < 6; ++i) rom_motions_[static_cast<size_t>(i)] = motions(i);
+  if (config_.worker_coupling == WorkerCoupling::kBlend) {
+    BlendMotions();
+  } else {
+    wave_motions_ = rom_motions_;
+    input_.wave_forces = worker_forces_ + rom_drift_;
+  }
   // the maneuver program's wave-trough execute (as RunManeuver): regular sea, the phase at the body origin crossed
   // pi; irregular, a local minimum of the elevation there below the calm surface (seen one tick late)
   wave_trough_ = false;
@@ -215,6 +226,36 @@ void Loop::EvaluateSeakeeping() noexcept {
   ++trough_evaluations_;
 }
 
+// The record's motions with blended coupling: the same blend as the forces, at the new state's tick.
+void Loop::BlendMotions() noexcept {
+  const double f = BlendFraction();
+  for (size_t i = 0; i < 6; ++i) {
+    const double worker = motions_from_[i] + f * (motions_to_[i] - motions_from_[i]);
+    wave_motions_[i] = (1 - weight_) * rom_motions_[i] + weight_ * worker;
+  }
+}
+
+double Loop::BlendFraction() const noexcept {
+  const double m = static_cast<double>(config_.worker_period_ticks);
+  return std::min(1.0, static_cast<double>(sim_ticks_ - blend_t0_ticks_) / m);
+}
+
+// Blended coupling, before the step: the weight moves one tick towards 1 while the worker's last answer is usable
+// and fresh, towards 0 otherwise; the step gets (1 - w) table + w worker, the worker's part interpolated between
+// its answers, so that neither an arrival nor a fault makes a step in the applied force.
+void Loop::UpdateBlend() noexcept {
+  const double age_s = static_cast<double>(sim_ticks_ - held_snapshot_tick_) * dt_s_;
+  const bool target = worker_ != nullptr && worker_usable_ && !stalled_ && age_s <= config_.worker_max_age_s + 1e-9;
+  if (blend_target_ && !target) ++degradations_;
+  blend_target_ = target;
+  if (!target) ++degraded_ticks_;
+  const double rate = dt_s_ / config_.worker_blend_s;
+  weight_ = target ? std::min(1.0, weight_ + rate) : std::max(0.0, weight_ - rate);
+  const double f = BlendFraction();
+  const Vector4d worker = blend_from_ + f * (blend_to_ - blend_from_);
+  input_.wave_forces = (1 - weight_) * rom_drift_ + weight_ * worker;
+}
+
 void Loop::Reset() noexcept {
   state_ = initial_state_;
   state_.counters = {};
@@ -231,6 +272,15 @@ void Loop::Reset() noexcept {
   watchdog_tripped_ = false;
   last_result_late_ = false;
   last_result_rejected_ = false;
+  blend_from_ = blend_to_ = Vector4d::Zero();
+  motions_from_ = motions_to_ = {};
+  blend_t0_ticks_ = held_snapshot_tick_ = 0;
+  worker_usable_ = blend_target_ = false;
+  weight_ = 0;
+  if (config_.worker_coupling == WorkerCoupling::kBlend) {
+    wave_motions_ = rom_motions_;
+    input_.wave_forces = rom_drift_;
+  }
   ++resets_;
 }
 
@@ -277,6 +327,23 @@ void Loop::ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept {
     case WorkerVerdict::kImplausible: ++worker_implausible_; break;
   }
   last_result_rejected_ = verdict != WorkerVerdict::kAccepted;
+  if (config_.worker_coupling == WorkerCoupling::kBlend) {
+    // a rejected or not-ready answer is not applied; the weight fades the last usable one out (UpdateBlend)
+    worker_usable_ = !last_result_rejected_ && (r.status & kWorkerNotReady) == 0;
+    if (!worker_usable_) return;
+    // interpolate from where the worker's part is now (or, while it has no weight, from the new answer itself)
+    const double f = BlendFraction();
+    const bool fresh_start = weight_ == 0;
+    for (int i = 0; i < 4; ++i)
+      blend_from_(i) = fresh_start ? r.wave_forces(i) : blend_from_(i) + f * (blend_to_(i) - blend_from_(i));
+    for (size_t i = 0; i < 6; ++i)
+      motions_from_[i] = fresh_start ? r.motions[i] : motions_from_[i] + f * (motions_to_[i] - motions_from_[i]);
+    blend_to_ = r.wave_forces;
+    motions_to_ = r.motions;
+    blend_t0_ticks_ = sim_ticks_;
+    held_snapshot_tick_ = r.request_tick;
+    return;
+  }
   if (last_result_rejected_) {
     if (rom_) {
       worker_forces_ = Vector4d::Zero();
@@ -307,6 +374,10 @@ TickRecord Loop::Record() const noexcept {
   t.flags = (last_result_late_ ? kFlagWorkerLate : 0u) | (watchdog_tripped_ ? kFlagRudderWatchdog : 0u) |
             (paused_ ? kFlagPaused : 0u) | (program_ ? kFlagRudderProgram : 0u) |
             (last_result_rejected_ ? kFlagWorkerRejected : 0u) | (stalled_ ? kFlagWorkerStalled : 0u);
+  if (config_.worker_coupling == WorkerCoupling::kBlend) {
+    t.worker_weight = weight_;
+    if (!blend_target_) t.flags |= kFlagWorkerDegraded;
+  }
   timespec ts;
   clock_gettime(CLOCK_REALTIME, &ts);
   t.wall_utc_s = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
@@ -351,6 +422,8 @@ void Loop::Tick(int64_t now_ns) noexcept {
         stall_counted_ = stalled_ = true;
       }
     }
+
+    if (config_.worker_coupling == WorkerCoupling::kBlend) UpdateBlend();
 
     // 3. step; simulated time follows the step count (no accumulated round-off)
     status = Step(model_, input_, dt_s_, &state_);
@@ -484,6 +557,7 @@ LoopTelemetry Loop::Telemetry() const noexcept {
   t.worker_lateness_ticks_max = lateness_max_;
   t.worker_rejected_nonfinite = worker_nonfinite_, t.worker_rejected_implausible = worker_implausible_;
   t.worker_exceptions = worker_exceptions_, t.worker_stalls = worker_stalls_;
+  t.worker_degradations = degradations_, t.worker_degraded_ticks = degraded_ticks_, t.worker_weight = weight_;
   t.seakeeping_speed_clamps = speed_clamps_;
   t.seakeeping_frequency_clamps = frequency_clamps_;
   t.step = state_.counters;

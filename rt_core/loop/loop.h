@@ -101,6 +101,8 @@ class Loop {
   int64_t period_ns() const { return period_ns_; }
   LoopTelemetry Telemetry() const noexcept;  // the current figures
   const LoopConfig& config() const { return config_; }
+  // The maneuver program (SetManeuverProgram), for its executes after a run; null without one.
+  const RudderProgram* program() const { return program_ ? &*program_ : nullptr; }
 
  private:
   void TakeCommands() noexcept;
@@ -112,6 +114,9 @@ class Loop {
   TickRecord Record() const noexcept;
   void SetSea(const WaveEnvironment& w, bool ramp) noexcept;
   void EvaluateSeakeeping() noexcept;
+  void UpdateBlend() noexcept;  // kBlend, before the step: the weight and the wave forces fed to it
+  double BlendFraction() const noexcept;
+  void BlendMotions() noexcept;  // of the interpolation from blend_from_ to blend_to_ at sim_ticks_
 
   const ShipModel& model_;
   LoopConfig config_;
@@ -173,6 +178,17 @@ class Loop {
   Vector4d rom_drift_ = Vector4d::Zero();
   Vector4d worker_forces_ = Vector4d::Zero();  // the worker's last result (zero-order hold)
   std::array<double, 6> wave_motions_{};
+  std::array<double, 6> rom_motions_{};  // the reduced-order model's alone
+  // blended coupling (LoopConfig::worker_coupling kBlend): the worker's forces and motions interpolated linearly
+  // from their value when the last usable result arrived (blend_from_) to that result (blend_to_) over M ticks
+  Vector4d blend_from_ = Vector4d::Zero(), blend_to_ = Vector4d::Zero();
+  std::array<double, 6> motions_from_{}, motions_to_{};
+  uint64_t blend_t0_ticks_ = 0;          // sim tick when the interpolation to blend_to_ began
+  uint64_t held_snapshot_tick_ = 0;      // the request tick of blend_to_
+  bool worker_usable_ = false;           // the last result was accepted and ready
+  bool blend_target_ = false;            // ... and fresh: the weight moves towards 1
+  double weight_ = 0;
+  uint64_t degradations_ = 0, degraded_ticks_ = 0;
   double trough_phase_prev_ = 0;       // the maneuver program's wave-trough execute: the last midship phase
   double eta_prev_ = 0, eta_prev2_ = 0; // ... irregular: the last two elevations at the body origin
   uint64_t trough_evaluations_ = 0;

@@ -23,19 +23,25 @@ enum TickFlags : uint32_t {
   kFlagWorkerRejected = 1u << 5,    // the last worker result was rejected (threw, non-finite, implausible): the
                                     // worker's share of the wave forces is zero; cleared by the next accepted one
   kFlagWorkerStalled = 1u << 6,     // real-time mode: the request in flight is overdue by kWorkerStallS or more
+  kFlagWorkerDegraded = 1u << 7,    // blended coupling: the worker's answers are not usable or not fresh, the loop
+                                    // fades to (or runs on) the table model (TickRecord::worker_weight < 1)
 };
 
 // One tick's state as published (outbox, trace): the ship's kinematics and the tick's inputs.
 struct TickRecord : Kinematics {
   uint64_t tick = 0;                // ticks completed; t_s = tick * dt
   double rudder_order_rad = 0, rps_order = 0;
-  Vector4d wave_forces = Vector4d::Zero();  // fed to Step: the reduced-order drift (if attached) + the worker's
+  // X_W, Y_W, K_W, N_W fed to Step: additive coupling, the reduced-order drift (if attached) + the worker's, as
+  // computed after this tick's step for the next one; blended coupling (LoopConfig::worker_coupling), the blend fed
+  // to this tick's own step (the next one's depends on the answers the next tick takes)
+  Vector4d wave_forces = Vector4d::Zero();
   // first-order wave motions of the reduced-order seakeeping at the body origin, maneuvering body axes (reported,
   // not fed back): surge, sway (+ stbd), heave (+ down) [m], roll (+ stbd down), pitch (+ bow up), yaw (+ bow to
   // stbd) [rad]; zero without a database attached
   std::array<double, 6> wave_motions{};
   WaveEnvironment waves;            // the sea state last set (during a ramp: the new one)
   double wave_ramp = 1;             // the amplitude factor of `waves` (ramping in: 0 -> 1)
+  double worker_weight = 0;         // blended coupling: w of (1 - w) table + w worker in wave_forces and motions
   uint32_t flags = 0;
   double wall_utc_s = 0;            // CLOCK_REALTIME when the tick ended: not part of the simulation (end-to-end
                                     // latency measurements); the trace does not contain it
@@ -63,6 +69,10 @@ struct LoopTelemetry {
   // their due tick (real-time mode; counted once per request)
   uint64_t worker_rejected_nonfinite = 0, worker_rejected_implausible = 0, worker_exceptions = 0;
   uint64_t worker_stalls = 0;
+  // blended coupling (LoopConfig::worker_coupling): times the loop began to fade from the worker to the table,
+  // and ticks spent with the worker's answers unusable or stale (fading out or on the table alone)
+  uint64_t worker_degradations = 0, worker_degraded_ticks = 0;
+  double worker_weight = 0;           // its current weight
   // reduced-order seakeeping: ticks whose forward speed was outside the database's (clamped), sea-state
   // frequencies outside its frequency range (clamped; counted once per sea state set)
   uint64_t seakeeping_speed_clamps = 0, seakeeping_frequency_clamps = 0;

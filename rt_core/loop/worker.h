@@ -33,6 +33,10 @@ struct WorkerResult {
 // the worker thread, the result's forces and motions are zeroed, and the loop rejects it
 // (LoopTelemetry::worker_exceptions). The loop never sees the exception.
 inline constexpr uint32_t kWorkerThrew = 1u << 31;
+// Set by a worker whose answer is not usable yet or here (warming up after a start or a restart, calm water, a sea
+// it was not built for). With LoopConfig::worker_coupling kBlend the loop then runs on the table model (the
+// reduced-order seakeeping) and fades the worker out; the answer is still checked like any other. Ignored by kAdd.
+inline constexpr uint32_t kWorkerNotReady = 1u << 30;
 
 // Implemented by the seakeeping computation. Runs on the worker thread only; may allocate, take its time and throw
 // (WorkerThread catches: kWorkerThrew). The loop checks every result before it applies it (Loop, docs/loop.md

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "rt_core/det_math.h"
 #include "rt_core/ship_model.h"
@@ -58,6 +59,22 @@ inline waves::PlaneWave SeakeepingWave(const waves::PlaneWave& earth, const Pose
 
 // The direction waves come FROM, clockwise from north, that gives the seakeeping frame's direction of travel
 // `to_rad` (counter-clockwise from the bow) for a ship heading `psi_rad`: the inverse of SeakeepingWave's.
+// The seakeeping earth frame: the loop's earth frame (x north, y east, z down) turned to z up: x north, y west, z up,
+// headings counter-clockwise from north seen from above. The panel solver's maneuvering frame (panel/basis_flow.h)
+// moves in it; its pose there is the ship's (x, -y, -psi), and its basis flow the maneuvering velocities (u, -v, -r).
+inline Pose SeakeepingEarthPose(double x_north_m, double y_east_m, double psi_rad) noexcept {
+  return {x_north_m, -y_east_m, -psi_rad};
+}
+// An earth-frame wave of the loop (travel direction from north towards east, phase at the origin at t = 0) in the
+// seakeeping earth frame, with the time origin moved to t0_s: its phase at the origin at t = t0_s is the returned
+// phase_rad at time 0 (the elevation at a point and time is the same number: -to in a frame with y = -y).
+inline waves::PlaneWave SeakeepingEarthWave(const waves::PlaneWave& earth, double t0_s) noexcept {
+  waves::PlaneWave w = earth;
+  w.to_rad = -earth.to_rad;
+  w.phase_rad = std::remainder(earth.phase_rad - earth.omega_radps * t0_s, waves::kTwoPi);
+  return w;
+}
+
 inline double EarthFromDirection(double seakeeping_to_rad, double psi_rad) noexcept {
   return psi_rad - seakeeping_to_rad - std::numbers::pi;
 }

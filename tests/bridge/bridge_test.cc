@@ -275,6 +275,7 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   t.worker_results = 1234, t.worker_late = 3, t.worker_latency_ns_p99 = 9'500'000;
   t.watchdog_trips = 2, t.rudder_orders_overridden = 11;
   t.worker_rejected_nonfinite = 5, t.worker_rejected_implausible = 6, t.worker_exceptions = 8, t.worker_stalls = 9;
+  t.worker_degradations = 2, t.worker_degraded_ticks = 345, t.worker_weight = 0.25;
   rig.telemetry.Write(t);
   rig.state.Write(Record(12345, 0.005));
   CanSummary can;
@@ -313,6 +314,9 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   EXPECT_EQ(j["worker_rejected_implausible"], 6u);
   EXPECT_EQ(j["worker_exceptions"], 8u);
   EXPECT_EQ(j["worker_stalls"], 9u);
+  EXPECT_EQ(j["worker_degradations"], 2u);
+  EXPECT_EQ(j["worker_degraded_ticks"], 345u);
+  EXPECT_EQ(j["worker_weight"], 0.25);
   EXPECT_EQ(j["can_rx_frames"], 100u);
   EXPECT_EQ(j["can_tx_frames"], 200u);
   EXPECT_EQ(j["can_commands_accepted"], 30u);

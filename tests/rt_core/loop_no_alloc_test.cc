@@ -37,7 +37,8 @@ GTEST_TEST(LoopNoAllocationTest, CounterCountsOnlyWhileArmed) {
 // `faulty`: the worker misbehaves (tests/rt_core/test_worker.h FaultWorker) from its third answer on, so the
 // ticks run the rejection path (or, kStall in real time, the stall count) instead of applying results.
 LoopTelemetry ExpectTicksAllocateNothing(LoopMode mode, bool seakeeping = false,
-                                         std::optional<testing::WorkerFault> faulty = std::nullopt) {
+                                         std::optional<testing::WorkerFault> faulty = std::nullopt,
+                                         WorkerCoupling coupling = WorkerCoupling::kAdd) {
   ShipParams params = testing::Kvlcc2Params();
   const ShipModel model = testing::Build(params);
   ShipState init;
@@ -49,6 +50,8 @@ LoopTelemetry ExpectTicksAllocateNothing(LoopMode mode, bool seakeeping = false,
   c.mode = mode;
   c.worker_period_ticks = 5;
   c.worker_latency_ticks = 2;
+  c.worker_coupling = coupling;
+  c.worker_blend_s = 0.5;  // several fades in and out within the counted ticks (the faults, the reset)
   // the reduced-order seakeeping in a short-crested sea, a live `waves` command (rebuilt in the tick) and a reset
   auto drift = [](double u, double b, double w, int d) { return 1e4 * (d + 1) * (1 + u) * std::cos(b) * w; };
   auto rao = [](double, double b, double w, int d) { return std::polar(0.01 * (d + 1), b - w); };
@@ -137,6 +140,21 @@ GTEST_TEST(LoopNoAllocationTest, DeterministicTicksWithWorkerAllocateNothing) {
 
 GTEST_TEST(LoopNoAllocationTest, TicksWithSeakeepingAndALiveWavesCommandAllocateNothing) {
   ExpectTicksAllocateNothing(LoopMode::kDeterministic, true);
+}
+
+// The blended coupling of the panel solver (docs/live_coupling.md): the weight, the interpolation between answers,
+// the fade to the table on faults and a reset, with the seakeeping attached.
+GTEST_TEST(LoopNoAllocationTest, BlendedCouplingAllocatesNothing) {
+  for (const auto mode : {LoopMode::kRealTime, LoopMode::kDeterministic}) {
+    const LoopTelemetry good = ExpectTicksAllocateNothing(mode, true, std::nullopt, WorkerCoupling::kBlend);
+    // deterministic: every answer on time, so the worker is fully in by the end (real time: whatever the timing)
+    if (mode == LoopMode::kDeterministic) {
+      EXPECT_EQ(good.worker_weight, 1.0);
+    }
+    const LoopTelemetry nan = ExpectTicksAllocateNothing(mode, true, testing::WorkerFault::kNanForce,
+                                                         WorkerCoupling::kBlend);
+    EXPECT_GT(nan.worker_degradations, 0u);
+  }
 }
 
 // Loop::Run in real time on the monotonic clock with the pre-wake (its warm-up step) and the spin: the sleeps,

@@ -37,11 +37,11 @@ for k in "${kernels[@]}"; do
 done
 
 fail=0
-printf '  %-70s %-16s %-16s %-16s\n' run det.forces blas.forces glibc
+printf '  %-50s %-16s %-16s %-16s %-16s %-16s\n' run det.forces blas.forces det.live blas.live glibc
 for i in "${!runs[@]}"; do
   f=$work/${runs[$i]}.out
-  printf '  %-70s %-16s %-16s %-16s\n' "${labels[$i]}" "$(value "$f" det.forces)" "$(value "$f" blas.forces)" \
-    "$(value "$f" glibc)"
+  printf '  %-50s %-16s %-16s %-16s %-16s %-16s\n' "${labels[$i]}" "$(value "$f" det.forces)" \
+    "$(value "$f" blas.forces)" "$(value "$f" det.live)" "$(value "$f" blas.live)" "$(value "$f" glibc)"
   if ! diff <(det_lines "$work/default.out") <(det_lines "$f") >"$work/diff"; then
     echo "  ${labels[$i]}: the deterministic path DIFFERS from the default run:" >&2
     sed 's/^/    /' "$work/diff" >&2

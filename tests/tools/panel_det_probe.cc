@@ -9,7 +9,9 @@
 //   det.operator    A^-1 R from detla
 //   det.solution    every step's body_potential() and body_phi_t() (what the BoundarySystem returns)
 //   det.forces      every step's disturbance_force() and froude_krylov_force(), as RankineTimeDomain gives them
-//   blas.operator, blas.solution, blas.forces: the same with Eigen on OpenBLAS/LAPACKE
+//   det.live        the live coupling's answers at forward speed in a turning frame (live_worker.h: the free
+//                   surface's semi-Lagrangian march on its spline, separable in deterministic mode)
+//   blas.operator, blas.solution, blas.forces, blas.live: the same with Eigen on OpenBLAS/LAPACKE (and UMFPACK)
 // and "<name>.step<k> <hex>" lines for the forces' hash after steps 1, 10, 100 (to see where a difference starts),
 // and "glibc <hex>": glibc's own log, atan2, sin, cos over the same kind of arguments (what the set-up used before
 // dmath), to show that the hwcaps switch changes glibc's results on this machine.
@@ -21,11 +23,15 @@
 
 #include "rt_core/panel/bvp.h"
 #include "rt_core/panel/drift.h"
+#include "rt_core/panel/live_worker.h"
 #include "rt_core/panel/mesh.h"
 #include "rt_core/panel/time_domain.h"
 
 namespace {
 using namespace shipsim::panel;
+using shipsim::WaveEnvironment;
+using shipsim::WorkerResult;
+using shipsim::WorkerSnapshot;
 
 struct Fnv {
   uint64_t h = 0xcbf29ce484222325ull;
@@ -97,6 +103,57 @@ int Run(const Mesh& body, const Mesh& fs, bool deterministic) {
   return 0;
 }
 
+// The live coupling's path at forward speed in the maneuvering frame (live_worker.h: the semi-Lagrangian free
+// surface and its spline, the m-terms, the drift at speed): a hemisphere free in heave at Fn 0.3 turning in oblique
+// waves, 60 snapshots; the answers hashed.
+int RunLive(bool deterministic) {
+  const char* p = deterministic ? "det" : "blas";
+  const double g = 9.81, pi = std::numbers::pi;
+  const Mesh body = MakeHemisphere(1.0, 12, 4);
+  LiveWorkerSettings ls;
+  WaveResponseSettings& w = ls.wave;
+  w.omega_radps = std::sqrt(g);
+  w.direction_rad = 0.8 * pi;
+  w.amplitude_m = 0.05;
+  w.panels_per_wavelength = 6;
+  w.panels_per_short_wavelength = 0;
+  w.domain_wavelengths = 1.5;
+  w.beach_wavelengths = 0.6;
+  w.forward_speed_mps = 0.3 * std::sqrt(g);
+  w.free = true;
+  w.motion.mass.diagonal() << 2146, 2146, 2146, 500, 500, 500;
+  w.motion.restoring(2, 2) = 1025.0 * g * pi;
+  w.motion.free = {false, false, true, false, false, false};
+  w.system.deterministic = deterministic;
+  const double we = EncounterFrequency(w.omega_radps, w.direction_rad, w.forward_speed_mps, g);
+  ls.dt_s = 2 * pi / we / 20;
+  ls.ramp_periods = 1;
+  auto lw = LiveWorker::Create(body, ls);
+  if (!lw) {
+    std::fprintf(stderr, "panel_det_probe: %s\n", lw.error().c_str());
+    return 1;
+  }
+  WaveEnvironment sea;
+  sea.height_m = 0.1, sea.period_s = 2 * pi / w.omega_radps, sea.direction_rad = 0.2 * pi;
+  Fnv h;
+  WorkerResult r;
+  for (int n = 0; n <= 60; ++n) {
+    WorkerSnapshot s;
+    s.t_s = n * ls.dt_s;
+    s.u_mps = w.forward_speed_mps, s.v_mps = 0.02, s.r_radps = 0.05;
+    s.psi_rad = s.r_radps * s.t_s;
+    s.x_m = s.u_mps * s.t_s;  // (the track's exactness does not matter here: the same snapshots in every run)
+    s.waves = sea;
+    (*lw)->Compute(s, &r);
+    h.AddAll(r.wave_forces);
+    for (double m : r.motions) h.Add(m);
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "%s.live", p);
+  Print(name, h);
+  return 0;
+}
+
 }  // namespace
 
 // glibc's functions (deliberately <cmath>'s here), over arguments like the influence integrals' and the meshes'
@@ -139,5 +196,7 @@ int main() {
   asm_hash.AddAll(r);
   Print("assembly", asm_hash);
   if (int rc = Run(body, fs, true)) return rc;
-  return Run(body, fs, false);
+  if (int rc = Run(body, fs, false)) return rc;
+  if (int rc = RunLive(true)) return rc;
+  return RunLive(false);
 }

@@ -1,0 +1,191 @@
+#include "rt_core/panel/live_worker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "rt_core/det_math.h"
+#include "rt_core/seakeeping/frames.h"
+#include "rt_core/waves.h"
+
+namespace shipsim::panel {
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+BasisFlow FromSnapshot(const WorkerSnapshot& s) { return {s.u_mps, -s.v_mps, -s.r_radps}; }
+
+// a to b at fraction f, the heading along the shorter way
+FramePose Between(const seakeeping::Pose& a, const seakeeping::Pose& b, double f) {
+  const double dpsi = std::remainder(b.psi_rad - a.psi_rad, 2 * kPi);
+  return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m), a.psi_rad + f * dpsi};
+}
+
+seakeeping::Pose PoseOf(const WorkerSnapshot& s) { return seakeeping::SeakeepingEarthPose(s.x_m, s.y_m, s.psi_rad); }
+
+bool SameSea(const WaveEnvironment& a, const WaveEnvironment& b) {
+  return a.height_m == b.height_m && a.period_s == b.period_s && a.direction_rad == b.direction_rad &&
+         a.spectrum == b.spectrum;
+}
+
+// A force and moment about `ref` (frame axes) as about the frame's origin.
+Vector6d AboutOrigin(const Vector6d& f, const Eigen::Vector3d& ref) {
+  Vector6d out = f;
+  out.tail<3>() += ref.cross(f.head<3>());
+  return out;
+}
+// First-order motions of the reference point as those of the origin (small rotations).
+Vector6d MotionAtOrigin(const Vector6d& xi, const Eigen::Vector3d& ref) {
+  Vector6d out = xi;
+  out.head<3>() += Eigen::Vector3d(xi.tail<3>()).cross(-ref);
+  return out;
+}
+}  // namespace
+
+std::expected<std::unique_ptr<LiveWorker>, std::string> LiveWorker::Create(const Mesh& body,
+                                                                            const LiveWorkerSettings& s,
+                                                                            const ProgressFn& progress) {
+  const auto t_setup = std::chrono::steady_clock::now();
+  const WaveResponseSettings& w = s.wave;
+  if (!(s.dt_s > 0) || !std::isfinite(s.dt_s)) return std::unexpected("live worker: the time step must be positive");
+  if (s.ramp_periods < 1) return std::unexpected("live worker: the ramp must last at least one encounter period");
+  if (!(s.restart_gap_s > 0)) return std::unexpected("live worker: the restart gap must be positive");
+  if (!(s.frequency_tolerance >= 0)) return std::unexpected("live worker: the frequency tolerance must be >= 0");
+  if (s.window_capacity_periods < 2) return std::unexpected("live worker: the mean's buffer needs >= 2 periods");
+  if (!(w.omega_radps > 0) || !std::isfinite(w.omega_radps) || !std::isfinite(w.forward_speed_mps))
+    return std::unexpected("live worker: the design wave needs a positive frequency and a finite speed");
+  if (w.radiation_mode >= 0) return std::unexpected("live worker: waves, not radiation");
+  auto worker = std::unique_ptr<LiveWorker>(new LiveWorker());
+  LiveWorker& lw = *worker;
+  lw.s_ = s;
+  lw.ref_ = w.reference_point;
+  lw.k_design_ = waves::DeepWaterWavenumber(w.omega_radps, w.g_mps2);
+  lw.we_design_ = EncounterFrequency(w.omega_radps, w.direction_rad, w.forward_speed_mps, w.g_mps2);
+  if (!(lw.we_design_ > 1e-3 * w.omega_radps))
+    return std::unexpected("live worker: the design encounter frequency is not positive (following seas the ship "
+                           "outruns)");
+  if (s.dt_s > 2 * kPi / lw.we_design_ / 8)
+    return std::unexpected("live worker: time step " + std::to_string(s.dt_s) +
+                           " s is more than an eighth of the design encounter period " +
+                           std::to_string(2 * kPi / lw.we_design_) + " s");
+  auto fs = MakeWaveResponseFreeSurface(body, w);
+  if (!fs) return std::unexpected("live worker: " + fs.error());
+  lw.fs_ = std::move(*fs);
+  TimeDomainOptions o = WaveResponseTimeDomain(w, s.dt_s, lw.we_design_);
+  o.maneuvering = true;
+  auto system = BoundarySystem::Build(body, lw.fs_, w.system, progress);
+  if (!system) return std::unexpected("live worker: " + system.error());
+  auto td = RankineTimeDomain::Create(body, lw.fs_, std::move(*system), o);
+  if (!td) return std::unexpected("live worker: " + td.error());
+  lw.td_ = std::make_unique<RankineTimeDomain>(std::move(*td));
+  if (w.free) {
+    if (auto st = lw.td_->SetFreeMotion(w.motion); !st) return std::unexpected("live worker: " + st.error());
+  }
+  auto drift = DriftIntegrator::Create(body, *lw.td_, w.drift);
+  if (!drift) return std::unexpected("live worker: " + drift.error());
+  lw.drift_ = std::make_unique<DriftIntegrator>(std::move(*drift));
+  const long capacity = std::lround(std::ceil(s.window_capacity_periods * 2 * kPi / lw.we_design_ / s.dt_s));
+  lw.ring_.assign(static_cast<std::size_t>(capacity), Vector6d::Zero());
+  lw.setup_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
+  return worker;
+}
+
+double LiveWorker::LocalEncounter() const {
+  const BasisFlow& b = td_->basis_flow();
+  const waves::PlaneWave w = td_->IncidentPlaneWave();
+  double sn = 0, cs = 1;
+  dmath::SinCos(w.to_rad - td_->frame_pose().heading_rad, &sn, &cs);
+  return w.omega_radps - w.k_1pm * (b.u0_mps * cs + b.v0_mps * sn);
+}
+
+void LiveWorker::Restart(const WorkerSnapshot& s, const waves::PlaneWave& earth) {
+  const waves::PlaneWave p = seakeeping::SeakeepingEarthWave(earth, s.t_s);
+  AiryWave wave;
+  wave.amplitude_m = p.amplitude_m;
+  wave.omega_radps = p.omega_radps;
+  wave.direction_rad = p.to_rad;
+  wave.phase_rad = p.phase_rad;
+  wave.ramp_s = s_.ramp_periods * 2 * kPi / we_design_;
+  td_->SetIncidentWave(wave);
+  td_->Restart();
+  td_->SetBasisFlow(FromSnapshot(s));
+  const seakeeping::Pose pose = PoseOf(s);
+  td_->SetFramePose({pose.x_m, pose.y_m, pose.psi_rad});
+  t0_ = s.t_s;
+  sea_ = s.waves;
+  earth_ = earth;
+  last_ = s;
+  pushed_ = 0;
+  started_ = true;
+  ++restarts_;
+}
+
+void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
+  r->status = 0;
+  r->wave_forces.setZero();
+  r->motions = {};
+  const double g = s_.wave.g_mps2;
+  const waves::PlaneWave earth = waves::EarthWave(s.waves, g);
+  const bool supported = s.waves.regular() && earth.active() &&
+                         std::abs(earth.omega_radps - s_.wave.omega_radps) <=
+                             s_.frequency_tolerance * s_.wave.omega_radps;
+  if (!supported) {
+    started_ = false;  // the next supported sea starts a new ramp
+    r->status = kWorkerNotReady | kLiveUnsupportedSea;
+    return;
+  }
+  if (!std::isfinite(s.u_mps) || !std::isfinite(s.v_mps) || !std::isfinite(s.r_radps) || !std::isfinite(s.t_s) ||
+      !std::isfinite(s.x_m) || !std::isfinite(s.y_m) || !std::isfinite(s.psi_rad)) {
+    r->status = kWorkerNotReady | kLiveBadSnapshot;
+    return;
+  }
+  if (!started_ || !SameSea(s.waves, sea_) || s.t_s < last_.t_s || s.t_s - last_.t_s > s_.restart_gap_s) {
+    Restart(s, earth);
+    r->status |= kLiveRestarted;
+  }
+  // step from the last snapshot's time to this one's, on the line between the two
+  const double dt = s_.dt_s;
+  const double ta = last_.t_s, tb = s.t_s, span = tb - ta;
+  const BasisFlow ba = FromSnapshot(last_), bb = FromSnapshot(s);
+  const seakeeping::Pose pa = PoseOf(last_), pb = PoseOf(s);
+  auto fraction = [&](double t) { return span > 0 ? std::clamp((t - ta) / span, 0.0, 1.0) : 1.0; };
+  const long capacity = static_cast<long>(ring_.size());
+  bool clamped = false;
+  while (t0_ + td_->time_s() + dt <= tb + 1e-9 * dt) {
+    const double t_start = t0_ + td_->time_s();
+    const double fm = fraction(t_start + 0.5 * dt);
+    td_->SetBasisFlow({ba.u0_mps + fm * (bb.u0_mps - ba.u0_mps), ba.v0_mps + fm * (bb.v0_mps - ba.v0_mps),
+                       ba.r0_radps + fm * (bb.r0_radps - ba.r0_radps)});
+    td_->SetFramePose(Between(pa, pb, fraction(t_start)));
+    td_->Step();
+    ++panel_steps_;
+    drift_->Evaluate(*td_, terms_);
+    ring_[static_cast<std::size_t>(pushed_ % capacity)] = terms_.total;
+    ++pushed_;
+  }
+  last_ = s;
+  // the running mean over the local encounter period ending at the last step
+  const double we = LocalEncounter();
+  long n = std::lround(2 * kPi / std::max(std::abs(we), 1e-3 * s_.wave.omega_radps) / dt);
+  if (n > capacity) {
+    n = capacity;
+    clamped = true;
+  }
+  n = std::max(1L, n);
+  // ready once the ramp is over and a whole window after it is in the mean
+  const bool ready = td_->time_s() >= td_->incident_wave().ramp_s + static_cast<double>(n) * dt - 1e-9 * dt;
+  if (!ready || pushed_ < n) {
+    r->status |= kWorkerNotReady | kLiveWarmingUp;
+  }
+  Vector6d mean = Vector6d::Zero();
+  const long have = std::min(n, pushed_);
+  for (long i = pushed_ - have; i < pushed_; ++i) mean += ring_[static_cast<std::size_t>(i % capacity)];
+  if (have > 0) mean /= static_cast<double>(have);
+  if (clamped) r->status |= kLiveWindowClamped;
+  // to maneuvering axes about the body origin (the seam: seakeeping/frames.h)
+  r->wave_forces = seakeeping::ManeuveringForces(AboutOrigin(mean, ref_));
+  const Vector6d xi = seakeeping::ManeuveringFromSeakeeping(MotionAtOrigin(td_->position(), ref_));
+  for (int i = 0; i < 6; ++i) r->motions[static_cast<std::size_t>(i)] = xi(i);
+}
+
+}  // namespace shipsim::panel

@@ -1,0 +1,120 @@
+// The panel solver as the fixed-rate loop's seakeeping worker (the source paper's section 2.3 coupling, live): every
+// M ticks the loop sends a snapshot of the maneuvering state (loop/worker.h); the worker advances its
+// RankineTimeDomain in the maneuvering frame (time_domain.h, basis_flow.h) at its own fixed step from the last
+// snapshot's time to this one's, and answers with the running mean of the source paper's eq. (9) (X_W, Y_W, K_W, N_W)
+// and the first-order motions for the snapshot they belong to.
+//
+// Between two snapshots a and b the basis flow of each panel step is the linear interpolation of theirs at the
+// step's middle (u0 = u, v0 = -v, r0 = -r: the panel frame has y to port, z up), and the frame is placed before
+// each step on the straight line between their positions and headings (the loop's RK4 track, which the basis
+// flow's own integration would leave by millimetres a step). The frame's origin is the body origin of the
+// maneuvering model (midship on the waterline: the hull mesh's); the panel solver's earth frame is the loop's
+// turned to z up (x north, y west): x_panel = x, y_panel = -y, heading_panel = -psi, and the wave's direction of
+// travel -to. This is the one seam: what comes back is in maneuvering axes (seakeeping/frames.h), about the body
+// origin.
+//
+// What comes back, and what does not (docs/live_coupling.md has the whole table): only what the MMG model does not
+// already contain. The mean second-order force and moment of the waves (eq. 9, running mean over the local
+// encounter period) for the MMG's wave port, and the first-order motions (reported, not fed back, as the table
+// model's). The first-order wave forces are not returned: they are balanced by the first-order motions inside the
+// seakeeping solution; the maneuvering model keeps its own added mass, damping and restoring.
+//
+// Starts and restarts. The time-domain solution carries state (the free surface's waves, the body's motion); it is
+// started from calm water with the incident wave ramped in over ramp_periods encounter periods, and its answers are
+// marked kWorkerNotReady until the ramp is over and the running mean's window is full (the loop then runs on the
+// table model). It restarts - a new ramp - when the snapshots stop making a continuous history:
+//  - the first snapshot, and the first after a sea the worker does not take (calm, irregular, another frequency);
+//  - a snapshot earlier than the last (the loop was reset);
+//  - a snapshot more than restart_gap_s after the last (the loop skipped requests while the worker was busy, or a
+//    restart is cheaper than catching up);
+//  - a change of the sea state (height, period or direction).
+// Each restart is counted (restarts()) and flagged in the answer's status (kLiveRestarted).
+//
+// Seas: a regular wave whose frequency is within frequency_tolerance of the design wave the free surface was
+// sized for (LiveWorkerSettings::wave); any height and direction. Anything else is answered kLiveUnsupportedSea |
+// kWorkerNotReady with zeros.
+//
+// Determinism: the answers are a function of the sequence of snapshots alone (no clock, no thread count in the
+// arithmetic: BoundarySystemOptions::deterministic and OPENBLAS_NUM_THREADS=1 for bits independent of the CPU).
+// In the loop's deterministic mode every snapshot is sent, so the run is bit-identical whatever the worker's
+// timing.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <expected>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rt_core/loop/worker.h"
+#include "rt_core/panel/drift.h"
+#include "rt_core/panel/time_domain.h"
+#include "rt_core/panel/wave_response.h"
+
+namespace shipsim::panel {
+
+// Status bits of a WorkerResult from the live worker (beside kWorkerNotReady; the loop ignores them).
+inline constexpr uint32_t kLiveRestarted = 1u << 0;        // this answer's snapshot started a new ramp
+inline constexpr uint32_t kLiveWarmingUp = 1u << 1;        // ramp or first window not over yet
+inline constexpr uint32_t kLiveUnsupportedSea = 1u << 2;   // calm, irregular or another frequency
+inline constexpr uint32_t kLiveWindowClamped = 1u << 3;    // the local encounter period exceeds the mean's buffer
+inline constexpr uint32_t kLiveBadSnapshot = 1u << 4;      // a non-finite velocity (refused, nothing stepped)
+
+struct LiveWorkerSettings {
+  // The body (free or held), the free surface (sized for `wave.omega_radps` at `wave.forward_speed_mps`), the
+  // system and drift options; its omega_radps, direction_rad and forward_speed_mps are the design case the free
+  // surface is built for (the direction only through the downstream stretch, which follows the ship's x).
+  WaveResponseSettings wave;
+  double dt_s = 0.1;               // the panel solver's own step (a multiple of the loop's snapshot interval is best)
+  int ramp_periods = 4;            // the incident wave's ramp after a (re)start, in design encounter periods
+  double restart_gap_s = 5.0;      // a snapshot this much after the last restarts instead of catching up
+  double frequency_tolerance = 0.05;  // the live sea's frequency within this fraction of the design's
+  int window_capacity_periods = 4;    // the running mean's buffer, in design encounter periods
+};
+
+class LiveWorker final : public SeakeepingWorker {
+ public:
+  // Builds the meshes' system (the slow part: assembly and factorisation, with `progress`) and the solver. Errors:
+  // the settings' and the solver's (named).
+  static std::expected<std::unique_ptr<LiveWorker>, std::string> Create(const Mesh& body,
+                                                                        const LiveWorkerSettings& s,
+                                                                        const ProgressFn& progress = {});
+
+  void Compute(const WorkerSnapshot& snapshot, WorkerResult* result) override;
+
+  const RankineTimeDomain& solver() const { return *td_; }
+  const Mesh& free_surface() const { return fs_; }
+  long restarts() const { return restarts_; }
+  long panel_steps() const { return panel_steps_; }   // since Create
+  double design_encounter_omega_radps() const { return we_design_; }
+  double setup_s() const { return setup_s_; }
+  // The time (loop time, s) the last answer's panel state belongs to, and the loop time of the current ramp's start.
+  double solver_time_s() const { return t0_ + td_->time_s(); }
+  double ramp_start_s() const { return t0_; }
+
+ private:
+  LiveWorker() = default;
+  void Restart(const WorkerSnapshot& s, const waves::PlaneWave& earth);
+  double LocalEncounter() const;  // omega - k . (u0, v0) at the frame's origin, in the frame's axes
+
+  LiveWorkerSettings s_;
+  Mesh fs_;
+  std::unique_ptr<RankineTimeDomain> td_;
+  std::unique_ptr<DriftIntegrator> drift_;
+  DriftTerms terms_;
+  double we_design_ = 0, k_design_ = 0, setup_s_ = 0;
+  Eigen::Vector3d ref_ = Eigen::Vector3d::Zero();
+
+  bool started_ = false;
+  WaveEnvironment sea_;       // the sea the current ramp started in
+  waves::PlaneWave earth_;    // ... as an earth-frame wave (the loop's frame)
+  double t0_ = 0;             // loop time of the ramp's start (panel time 0)
+  WorkerSnapshot last_;       // the last snapshot stepped to
+  long restarts_ = 0, panel_steps_ = 0;
+  // the running mean: a ring of the instantaneous totals (frame axes, about the reference point)
+  std::vector<Vector6d> ring_;
+  long pushed_ = 0;
+};
+
+}  // namespace shipsim::panel
