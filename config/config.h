@@ -34,6 +34,24 @@ std::string Format(const Diagnostic& d);
 
 using Diagnostics = std::vector<Diagnostic>;
 
+// `seakeeping.panel:` of a scenario: the live panel coupling's settings, in the units of its keys (SI). The mesh and
+// free-surface keys are those of `shipsim panel drift` (docs/forward_speed.md), the rest rt_core/panel/live_worker.h's
+// and the loop's blend (rt_core/loop/loop_config.h). Optional fields: the tool's defaults.
+struct PanelCouplingSpec {
+  double time_step_s = 0.1;                 // `time_step`: the panel solver's own step
+  std::optional<int> panels, n_length, n_girth;  // the hull mesh's density (`panels`) or counts
+  double panels_per_wavelength = 20;        // free surface: per incident wavelength ...
+  double panels_per_short_wavelength = 2;   // ... and per shortest wave at the design speed
+  double domain_wavelengths = 2, beach_wavelengths = 1;
+  std::optional<double> max_fs_panel_m, min_domain_m;
+  double downstream_wavelengths = 0;
+  int downstream_column_density = 1;
+  int ramp_periods = 4;                     // the incident wave's ramp after each (re)start, encounter periods
+  double restart_gap_s = 5;                 // a longer gap between snapshots restarts the solver
+  double blend_time_s = 10;                 // the loop's fade between the table model and the panel solver
+  double max_result_age_s = 1;              // an answer older than this is stale: the loop fades to the table
+};
+
 // A scenario: which ship, how to start, what to do.
 struct Scenario {
   std::string name;
@@ -56,6 +74,10 @@ struct Scenario {
   // seakeeping (rt_core/seakeeping/reduced_order.h) is built from; absolute, normalised. Empty: none (`database:
   // none`, or no `seakeeping:` section): the waves then exert no force and the ship has no first-order motions.
   std::string hydro_database;
+  // `seakeeping.panel` (optional): the panel solver on the loop's worker, live (docs/live_coupling.md); nullopt:
+  // none. Needs a ship file with `hull_geometry:` and a regular initial sea (the design wave its free surface is
+  // sized for).
+  std::optional<PanelCouplingSpec> panel;
   // `script:` (optional): timed commands, sorted by time
   std::vector<TimedCommand> script;
   // `can:` (optional): the NMEA 2000 node; nullopt when the section is absent. `interface` stays empty (it comes

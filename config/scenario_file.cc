@@ -169,10 +169,66 @@ bool ReadWaves(Reporter& rep, const Entry& entry, const ShipParams* ship, WaveEn
   return rep.count() == before;
 }
 
-// `seakeeping:` (optional): `database: <file relative to the scenario>` or `database: none`.
-void ReadSeakeeping(Reporter& rep, const Entry& entry, const std::string& scenario_file, std::string* database) {
+// `seakeeping.panel:` (optional): the live panel coupling (PanelCouplingSpec).
+void ReadPanelCoupling(Reporter& rep, const Entry& entry, std::optional<PanelCouplingSpec>* out) {
   Section s(rep, entry);
   if (!s.valid()) return;
+  PanelCouplingSpec p;
+  constexpr Bound kCount{1, kInf, false, false, "must be >= 1"};
+  constexpr Bound kRamp{1, 100, false, false, "must be 1 .. 100 encounter periods"};
+  constexpr Bound kStep{0, 10, true, false, "must be > 0 s and <= 10 s"};
+  s.OptionalQuantity("time_step", Dim::kTime, &p.time_step_s, kStep);
+  for (auto [key, field] : {std::pair{"panels", &p.panels}, std::pair{"n_length", &p.n_length},
+                            std::pair{"n_girth", &p.n_girth}}) {
+    int v = 0;
+    if (s.Has(key) && s.OptionalInteger(key, &v, kCount)) *field = v;
+  }
+  s.OptionalNumber("panels_per_wavelength", &p.panels_per_wavelength, kPositive);
+  s.OptionalNumber("panels_per_short_wavelength", &p.panels_per_short_wavelength, kNonNegative);
+  s.OptionalNumber("domain_wavelengths", &p.domain_wavelengths, kPositive);
+  s.OptionalNumber("beach_wavelengths", &p.beach_wavelengths, kPositive);
+  for (auto [key, field] : {std::pair{"max_fs_panel", &p.max_fs_panel_m}, std::pair{"min_domain", &p.min_domain_m}}) {
+    double v = 0;
+    if (s.Has(key) && s.OptionalQuantity(key, Dim::kLength, &v, kPositive)) *field = v;
+  }
+  s.OptionalNumber("downstream_wavelengths", &p.downstream_wavelengths, kNonNegative);
+  s.OptionalInteger("downstream_column_density", &p.downstream_column_density, kCount);
+  s.OptionalInteger("ramp_periods", &p.ramp_periods, kRamp);
+  s.OptionalQuantity("restart_gap", Dim::kTime, &p.restart_gap_s, kPositive);
+  s.OptionalQuantity("blend_time", Dim::kTime, &p.blend_time_s, kPositive);
+  s.OptionalQuantity("max_result_age", Dim::kTime, &p.max_result_age_s, kPositive);
+  const size_t before = rep.count();
+  s.Finish();
+  if (rep.count() == before) *out = p;
+}
+
+// What the panel coupling needs beyond its own section: a hull to mesh and the design wave.
+void CheckPanelCoupling(Reporter& rep, const Entry& seakeeping, const Scenario& sc, bool ship_ok) {
+  Section s(rep, seakeeping);
+  const auto e = s.Find("panel");
+  if (!e || !ship_ok) return;
+  const auto hull = LoadHullGeometry(sc.ship_file);
+  if (hull && !*hull) {
+    rep.Error(e->line, e->path,
+              fmt::format("the panel solver meshes the hull from the ship file's `hull_geometry:` section, and {} has "
+                          "none",
+                          sc.ship_file));
+  }
+  const WaveEnvironment& w = sc.initial_waves;
+  if (!w.regular() || !(w.height_m > 0)) {
+    rep.Error(e->line, e->path,
+              "the panel solver's free surface is sized for the initial sea, which must be a regular wave "
+              "(`initial.waves: {height, period or wavelength_ratio, direction}`); irregular seas and calm water run "
+              "on the table model alone");
+  }
+}
+
+// `seakeeping:` (optional): `database: <file relative to the scenario>` or `database: none`; `panel:` (optional).
+void ReadSeakeeping(Reporter& rep, const Entry& entry, const std::string& scenario_file, std::string* database,
+                    std::optional<PanelCouplingSpec>* panel) {
+  Section s(rep, entry);
+  if (!s.valid()) return;
+  if (const auto p = s.Find("panel")) ReadPanelCoupling(rep, *p, panel);
   std::string db;
   if (s.String("database", &db)) {
     if (db != "none") {
@@ -428,7 +484,10 @@ void ReadScenarioDocument(Reporter& rep, const YAML::Node& root, const std::stri
   if (duration_ok && sc->loop.rate_hz > 0)
     sc->loop.max_ticks = static_cast<uint64_t>(std::llround(sc->duration_s * sc->loop.rate_hz));
   if (const auto e = top.Find("dds")) ReadDds(rep, *e, sc->file, &sc->dds);
-  if (const auto e = top.Find("seakeeping")) ReadSeakeeping(rep, *e, sc->file, &sc->hydro_database);
+  if (const auto e = top.Find("seakeeping")) {
+    ReadSeakeeping(rep, *e, sc->file, &sc->hydro_database, &sc->panel);
+    if (sc->panel) CheckPanelCoupling(rep, *e, *sc, ship_ok);
+  }
   if (const auto e = top.Find("maneuver")) {
     Section s(rep, *e);
     if (s.valid()) {

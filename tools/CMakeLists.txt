@@ -14,6 +14,7 @@ add_library(shipsim_tools_lib STATIC
   commands/hydro_command.cc
   commands/instructor_command.cc
   commands/maneuver_command.cc
+  commands/maneuver_live.cc
   commands/panel_command.cc
   commands/panel_drift_command.cc
   commands/panel_drift_options.cc
@@ -42,6 +43,7 @@ add_library(shipsim_tools_lib STATIC
   session/can_attachment.cc
   session/command_feeder.cc
   session/dds_attachment.cc
+  session/panel_worker.cc
   session/run_session.cc
   session/status_line.cc
   session/telemetry_file.cc

@@ -2,9 +2,9 @@
 # Trajectories do not depend on which CPU runs them (rt_core/det_math.h). glibc picks FMA/AVX2 variants of sin,
 # cos, exp, pow and atan2 on CPUs that have them and SSE2 variants elsewhere (older CPUs, the qemu TCG guest of
 # tests/vcan), and the variants differ in the last bit now and then: a HIL session recorded in the VM did not replay
-# bit-identical on the host (CI, 2026-12-12). This reruns every shipped scenario, the 600 s scripted run and a
-# recorded CAN session with glibc's FMA/AVX2/SSE4 variants switched off (GLIBC_TUNABLES) and compares the traces
-# byte for byte with the default run. It first shows that the switch changes glibc's own results here; on a CPU
+# bit-identical on the host (CI, 2026-12-12). This reruns every shipped scenario, the 600 s scripted run, a
+# recorded CAN session and the live panel coupling (also under other OpenBLAS kernels) with glibc's FMA/AVX2/SSE4
+# variants switched off (GLIBC_TUNABLES) and compares the traces byte for byte with the default run. It first shows that the switch changes glibc's own results here; on a CPU
 # without FMA there is nothing to switch and the test is skipped (77).
 # Usage: tests/tools/det_math_dispatch_test.sh SHIPSIM REPO_DIR
 set -euo pipefail
@@ -49,10 +49,30 @@ compare() {  # NAME ARGS...: runs shipsim twice, compares the traces
 # the scenarios in waves (a `seakeeping:` database: the reduced-order seakeeping in every tick) for 700 s each, which
 # covers their approach and the wave-trough execute, to keep the test's time in bounds
 for s in "$repo"/config/scenarios/*.yaml "$repo"/tests/testdata/scenarios/s175_script_600s.yaml; do
-  if grep -q '^seakeeping:' "$s"; then
+  if grep -q '^  panel:' "$s"; then
+    # the live panel coupling's full-size scenarios on their table model here (the set-up alone is half a minute
+    # each); the coupling itself below, on the CI-size mesh
+    compare "$(basename "$s") (--no-panel, first 700 s)" "$s" --duration 700 --no-panel
+  elif grep -q '^seakeeping:' "$s"; then
     compare "$(basename "$s") (first 700 s)" "$s" --duration 700
   else
     compare "$(basename "$s")" "$s"
+  fi
+done
+# the live panel coupling (the panel solver's deterministic mode: detla and the spline's separable solve), also
+# under other OpenBLAS kernels (the panel solver's other dispatch; tests/tools/panel_det_dispatch_test.sh has the
+# solver alone)
+panel_sc="$repo/tests/testdata/scenarios/s175_panel_small.yaml"
+compare "s175_panel_small.yaml (live panel coupling)" "$panel_sc"
+for k in Prescott Sandybridge SkylakeX; do
+  "$shipsim" run "$panel_sc" --deterministic --speed max --no-dds --no-status --trace "$work/a.csv" >/dev/null
+  OPENBLAS_CORETYPE=$k "$shipsim" run "$panel_sc" --deterministic --speed max --no-dds --no-status \
+    --trace "$work/b.csv" >/dev/null 2>&1
+  if cmp -s "$work/a.csv" "$work/b.csv"; then
+    echo "  s175_panel_small.yaml with OPENBLAS_CORETYPE=$k: identical"
+  else
+    echo "  s175_panel_small.yaml with OPENBLAS_CORETYPE=$k: DIFFERS" >&2
+    fail=1
   fi
 done
 compare "s175_helm_session.log (CAN replay)" "$repo/tests/testdata/scenarios/s175_can.yaml" --duration 28 \

@@ -11,9 +11,13 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 grep -q -- "--deterministic" <<<"$("$bin" run --help)" || fail "run --help"
 
-# every shipped scenario, deterministic, 20 s
+# every shipped scenario, deterministic, 20 s (those with the live panel solver on their table model: the panel
+# set-up of the full-size meshes is half a minute each; tests/tools/run_panel_test.sh runs the coupling)
 for f in "$root"/config/scenarios/*.yaml; do
-  "$bin" run "$f" --no-dds --deterministic --speed max --duration 20 --no-status > "$tmp/out.json" || fail "run $f"
+  panel=()
+  if grep -q '^  panel:' "$f"; then panel=(--no-panel); fi
+  "$bin" run "$f" --no-dds --deterministic --speed max --duration 20 --no-status "${panel[@]}" > "$tmp/out.json" \
+    || fail "run $f"
   python3 -c "import json,sys; j=json.load(open('$tmp/out.json')); assert j['ticks'] > 0" || fail "output of $f"
 done
 

@@ -10,6 +10,9 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tools_run_golden_test_labels.cmake
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/tools_run_golden_test_labels.cmake)
 add_test(NAME tools_run_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_run_cli PROPERTIES LABELS threads)  # the loop thread, the feeder/trace/status thread
+# the live panel coupling of `shipsim run` (docs/live_coupling.md): the worker thread beside the loop's
+add_test(NAME tools_run_panel COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_panel_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_run_panel PROPERTIES LABELS threads)
 # DDS end to end in its own network namespace (unshare -n; lo only): run, dds-echo, instructor, console, tshark
 add_test(NAME tools_dds_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_dds_cli PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 180)

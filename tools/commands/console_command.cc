@@ -205,6 +205,12 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
     out.push_back(fmt::format("worker     rejected: non-finite {}  implausible {}  threw {}   stalls {}",
                               Count(st, "worker_rejected_nonfinite"), Count(st, "worker_rejected_implausible"),
                               Count(st, "worker_exceptions"), Count(st, "worker_stalls")));
+    // the blended coupling with the panel solver (a run without it has neither weight nor degraded ticks)
+    if (Count(st, "worker_degraded_ticks") > 0 || Num(st, "worker_weight") > 0)
+      out.push_back(fmt::format("panel      weight {:.2f} (1: the panel solver's drift, 0: the table's)   "
+                                "fallbacks to the table {}   ticks on or fading to the table {}",
+                                Num(st, "worker_weight"), Count(st, "worker_degradations"),
+                                Count(st, "worker_degraded_ticks")));
     out.push_back(fmt::format("commands   DDS accepted {} rejected {} ignored {} (for other ships)   "
                               "CAN rx {} tx {} accepted {} rejected {}",
                               Count(st, "dds_commands_accepted"), Count(st, "dds_commands_rejected"),

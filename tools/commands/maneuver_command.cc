@@ -104,7 +104,7 @@ std::string SeaLabel(const ManeuverReport& r) {
   return s;
 }
 
-std::expected<ManeuverReport, std::string> RunManeuverScenario(const config::Scenario& sc, const ShipModel& model,
+std::expected<ManeuverReport, std::string> BeginManeuverReport(const config::Scenario& sc, const ShipModel& model,
                                                                const LoadedSeakeeping* seakeeping) {
   if (!sc.maneuver) return std::unexpected(sc.file + ": the scenario has no `maneuver:` section");
   ManeuverReport r;
@@ -128,15 +128,14 @@ std::expected<ManeuverReport, std::string> RunManeuverScenario(const config::Sce
     r.rps_from_self_propulsion = true;
   }
   r.waves = sc.initial_waves;
-  ManeuverSea sea;
   if (seakeeping && seakeeping->rom) {
-    sea.rom = seakeeping->rom.get();
-    sea.waves = sc.initial_waves;
-    sea.g_mps2 = model.params.env.g_mps2;
     r.database = seakeeping->database;
     r.database_provenance = seakeeping->provenance;
   }
-  r.samples = RunManeuver(model, r.spec, &r.execute_times_s, &r.counters, sea, sea.rom ? &r.wave_samples : nullptr);
+  return r;
+}
+
+std::expected<void, std::string> FinishManeuverReport(const config::Scenario& sc, ManeuverReport& r) {
   r.execute_time_s = r.execute_times_s.empty() ? r.spec.execute_time_s : r.execute_times_s.front();
   while (r.execute_index < r.samples.size() && r.samples[r.execute_index].t_s < r.execute_time_s - 1e-9)
     ++r.execute_index;
@@ -152,7 +151,23 @@ std::expected<ManeuverReport, std::string> RunManeuverScenario(const config::Sce
     r.criteria = ImoZigzagCriteria(*r.zigzag, r.spec.rudder_angle_rad / kDeg, r.spec.heading_change_rad / kDeg,
                                    r.lpp_m, r.spec.approach_speed_mps);
   }
-  return r;
+  return {};
+}
+
+std::expected<ManeuverReport, std::string> RunManeuverScenario(const config::Scenario& sc, const ShipModel& model,
+                                                               const LoadedSeakeeping* seakeeping) {
+  auto begun = BeginManeuverReport(sc, model, seakeeping);
+  if (!begun) return std::unexpected(begun.error());
+  ManeuverReport& r = *begun;
+  ManeuverSea sea;
+  if (seakeeping && seakeeping->rom) {
+    sea.rom = seakeeping->rom.get();
+    sea.waves = sc.initial_waves;
+    sea.g_mps2 = model.params.env.g_mps2;
+  }
+  r.samples = RunManeuver(model, r.spec, &r.execute_times_s, &r.counters, sea, sea.rom ? &r.wave_samples : nullptr);
+  if (auto done = FinishManeuverReport(sc, r); !done) return std::unexpected(done.error());
+  return std::move(r);
 }
 
 nlohmann::json ReportJson(const ManeuverReport& r) {
@@ -173,6 +188,8 @@ nlohmann::json ReportJson(const ManeuverReport& r) {
   j["dt_s"] = r.spec.dt_s;
   j["duration_s"] = r.spec.duration_s;
   j["waves"] = WavesJson(r.waves, r.lpp_m, r.g_mps2);
+  j["seakeeping_mode"] = r.seakeeping_mode;
+  if (!r.panel.is_null()) j["panel"] = r.panel;
   j["seakeeping_database"] = r.database.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.database);
   if (!r.database.empty()) j["seakeeping_provenance"] = r.database_provenance;
   j["execute"] = r.spec.execute == ManeuverSpec::Execute::kWaveTroughMidship ? "wave_trough_midship" : "time";
@@ -436,7 +453,12 @@ int ManeuverMain(const ManeuverOptions& opt) {
                    "shipsim maneuver: warning: %s has waves but no seakeeping.database: the waves exert no force\n",
                    file.c_str());
     }
-    auto report = RunManeuverScenario(*sc, loaded->model, sk);
+    const bool live = sc->panel && !opt.no_panel;
+    auto report = live ? RunLiveManeuverScenario(*sc, loaded->model, sk,
+                                                 [](const std::string& s) {
+                                                   std::fprintf(stderr, "shipsim maneuver: %s\n", s.c_str());
+                                                 })
+                       : RunManeuverScenario(*sc, loaded->model, sk);
     if (!report) {
       std::fprintf(stderr, "shipsim maneuver: %s\n", report.error().c_str());
       return 1;
@@ -494,6 +516,9 @@ CommandHandler AddManeuverCommand(CLI::App* parent) {
                  "run the scenario(s) on this ship file instead of the one they name (e.g. config/ships/"
                  "s175_sr108_derived.yaml beside s175.yaml: the spread between two data sets)")
       ->check(CLI::ExistingFile);
+  c->add_flag("--no-panel", opt->no_panel,
+              "scenarios with a seakeeping.panel section on their table model alone (the database), without the "
+              "live panel solver");
   c->add_option("--compare-plot", opt->compare_plot,
                 "also write the turning trajectories of all the scenarios on one figure (SVG, or PNG by extension), "
                 "each from its execute");

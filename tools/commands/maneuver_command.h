@@ -5,6 +5,7 @@
 #pragma once
 
 #include <expected>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ namespace shipsim::tools {
 
 struct ManeuverReport {
   std::string scenario_name, scenario_file, ship_name, model_name;
+  // "table" (RunManeuver with the reduced-order seakeeping, or calm water) or "live_panel" (the fixed-rate loop in
+  // deterministic mode with the panel solver on its worker, blended with the table: docs/live_coupling.md)
+  std::string seakeeping_mode = "table";
+  nlohmann::json panel;  // live_panel: what was built and run (panel_worker.h facts, restarts, panel steps)
   ManeuverSpec spec;
   double lpp_m = 0, breadth_m = 0;
   double g_mps2 = 0;  // the ship file's gravity (the Froude number)
@@ -44,6 +49,18 @@ struct ManeuverReport {
 std::expected<ManeuverReport, std::string> RunManeuverScenario(const config::Scenario& scenario,
                                                                const ShipModel& model,
                                                                const LoadedSeakeeping* seakeeping = nullptr);
+// The two paths' shared parts: the report's set-up (spec, rps, sea, database) and, once the samples are in, the
+// execute and the analysis (turning or zig-zag indices, IMO criteria).
+std::expected<ManeuverReport, std::string> BeginManeuverReport(const config::Scenario& scenario,
+                                                               const ShipModel& model,
+                                                               const LoadedSeakeeping* seakeeping);
+std::expected<void, std::string> FinishManeuverReport(const config::Scenario& scenario, ManeuverReport& r);
+// The same maneuver with the live panel coupling (the scenario's `seakeeping.panel`): the fixed-rate loop in
+// deterministic mode, the panel solver on its worker (built first, progress through `say`), one sample per tick,
+// the same analysis. maneuver_live.cc.
+std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
+    const config::Scenario& scenario, const ShipModel& model, const LoadedSeakeeping* seakeeping,
+    const std::function<void(const std::string&)>& say);
 
 nlohmann::json ReportJson(const ManeuverReport& r);
 std::string ReportText(const ManeuverReport& r);
@@ -63,6 +80,7 @@ struct ManeuverOptions {
   bool json = false;
   std::string compare_plot;  // --compare-plot FILE: every scenario's trajectory on one figure
   std::string ship_file;     // --ship FILE: the scenarios on this ship file instead of their own
+  bool no_panel = false;     // --no-panel: scenarios with seakeeping.panel on their table model alone
 };
 // The subcommand: exit code 0 ok, 2 bad input (config), 1 the run failed.
 int ManeuverMain(const ManeuverOptions& opt);

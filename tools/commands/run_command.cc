@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -12,8 +13,16 @@
 #include "tools/common/dds_common.h"
 #include "tools/common/load_scenario.h"
 #include "tools/common/stop_signal.h"
+#include "tools/session/panel_worker.h"
 
 namespace shipsim::tools {
+
+namespace {
+int RunFail(int code, const std::string& msg) {
+  std::fprintf(stderr, "shipsim run: %s\n", msg.c_str());
+  return code;
+}
+}  // namespace
 
 int RunMain(const RunOptions& opt) {
   auto loaded = LoadScenarioAndShip(opt.scenario_file);
@@ -26,11 +35,24 @@ int RunMain(const RunOptions& opt) {
     }
     loaded->scenario.initial_waves = *w;
   }
+  if (opt.no_panel) loaded->scenario.panel.reset();  // the table model alone
+  // the live panel coupling (seakeeping.panel): built before the loop starts, with its progress on stderr
+  std::optional<PanelWorkerSetup> panel;
+  if (loaded->scenario.panel) {
+    if (!opt.waves.empty())
+      return RunFail(2, "--waves: the panel solver's free surface is sized for the scenario's initial sea; give "
+                        "--no-panel to run another sea on the table model, or change the scenario");
+    auto built = BuildPanelWorker(loaded->scenario, opt.deterministic,
+                                  [](const std::string& s) { std::fprintf(stderr, "shipsim run: %s\n", s.c_str()); });
+    if (!built) return RunFail(1, built.error());
+    panel = std::move(*built);
+    ApplyPanelCoupling(*loaded->scenario.panel, &loaded->scenario.loop);
+  }
   const config::Scenario* sc = &loaded->scenario;
   const ShipModel* model = &loaded->model;
-  if (opt.worker_jitter_ms > 0) {
-    RunWarning("this scenario needs no seakeeping worker (calm water, no seakeeping model yet): --worker-jitter-ms has "
-         "no effect");
+  if (opt.worker_jitter_ms > 0 && !panel) {
+    RunWarning("this scenario runs no seakeeping worker (no seakeeping.panel section, or --no-panel): "
+               "--worker-jitter-ms has no effect");
   }
   if (!sc->rps_order && SelfPropulsionRps(*model, sc->approach_speed_mps) <= 0) {
     std::fprintf(stderr, "%s: no self-propulsion point at %.3f m/s\n", sc->file.c_str(), sc->approach_speed_mps);
@@ -46,7 +68,7 @@ int RunMain(const RunOptions& opt) {
     if (opt.dds_given.ship_id) o.dds.ship_id = opt.dds.ship_id;
     if (opt.dds_given.state_rate_hz) o.dds.state_rate_hz = opt.dds.state_rate_hz;
   }
-  const auto run = RunSession(*sc, *model, o, nullptr, StopFlag());
+  const auto run = RunSession(*sc, *model, o, panel ? panel->worker.get() : nullptr, StopFlag());
   if (!run) {
     std::fprintf(stderr, "shipsim run: %s\n", run.error().c_str());
     return 1;
@@ -58,6 +80,13 @@ int RunMain(const RunOptions& opt) {
                         {"stopped_by_signal", r.stopped_by_signal}};
   if (r.can) out["can"] = CanCountersJson(*r.can);
   if (r.dds) out["dds"] = DdsCountersJson(*r.dds);
+  if (panel) {
+    out["panel"] = panel->facts;
+    out["panel"]["restarts"] = panel->worker->restarts();
+    out["panel"]["panel_steps"] = panel->worker->panel_steps();
+    out["panel"]["worker_degradations"] = r.telemetry.worker_degradations;
+    out["panel"]["worker_weight"] = r.telemetry.worker_weight;
+  }
   std::printf("%s\n", out.dump().c_str());
   return 0;
 }
@@ -123,6 +152,9 @@ CommandHandler AddRunCommand(CLI::App* parent) {
                 "with --deterministic: feed a recorded log's inbound frames at their recorded times")
       ->check(CLI::ExistingFile);
   c->add_flag("--no-status", p->no_status, "no live status line on the terminal");
+  c->add_flag("--no-panel", run.no_panel,
+              "run a scenario with a seakeeping.panel section on its table model alone (its database), without the "
+              "live panel solver");
   c->add_flag("--no-dds", p->no_dds, "do not start the DDS bridge (it is on by default)");
   run.dds.enabled = true;
   p->dds_domain = c->add_option("--dds-domain", run.dds.domain_id, "DDS domain id")

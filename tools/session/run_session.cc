@@ -83,6 +83,10 @@ nlohmann::json TelemetryJson(const LoopTelemetry& t, const LoopConfig& c) {
       {"worker_rejected_implausible", t.worker_rejected_implausible},
       {"worker_exceptions", t.worker_exceptions},
       {"worker_stalls", t.worker_stalls},
+      {"worker_coupling", c.worker_coupling == WorkerCoupling::kBlend ? "blend" : "add"},
+      {"worker_degradations", t.worker_degradations},
+      {"worker_degraded_ticks", t.worker_degraded_ticks},
+      {"worker_weight", t.worker_weight},
       {"commands_applied", t.commands_applied},
       {"script_events_applied", t.script_events_applied},
       {"commands_dropped", t.commands_dropped},
@@ -167,7 +171,7 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   }
   std::unique_ptr<TraceWriter> trace;
   if (!opt.trace_file.empty()) {
-    auto t = TraceWriter::Attach(opt.trace_file, loop);
+    auto t = TraceWriter::Attach(opt.trace_file, loop, seakeeping->rom != nullptr || worker != nullptr);
     if (!t) return std::unexpected(t.error());
     trace = std::move(*t);
   }

@@ -42,6 +42,7 @@ struct RunOptions {
   double spin_us = 0;
   bool status = true;                 // live status line when stderr is a terminal
   std::string waves;                  // --waves: the sea from the start instead of the scenario's (shipsim run)
+  bool no_panel = false;              // --no-panel: the table model alone in a scenario with seakeeping.panel
   std::string can_interface;          // --can IFACE: SocketCAN node on this interface
   std::string can_log_file;           // --can-log FILE: all CAN traffic, candump -l format, simulation time
   std::string can_replay_file;        // --can-replay FILE: feed a recorded log's inbound frames (deterministic)

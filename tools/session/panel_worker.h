@@ -1,0 +1,34 @@
+// The live panel coupling's set-up for `shipsim run` (a scenario's `seakeeping.panel:` section, config/config.h
+// PanelCouplingSpec): the hull mesh from the ship file, the body's mass, restoring and roll damping as `shipsim
+// panel drift` builds them, the free surface sized for the scenario's initial (design) wave at the approach speed,
+// the system assembled and factorised - all before the loop starts, with progress on stderr - and the loop's blend
+// settings. docs/live_coupling.md.
+#pragma once
+
+#include <expected>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "config/config.h"
+#include "rt_core/loop/loop_config.h"
+#include "rt_core/panel/live_worker.h"
+
+namespace shipsim::tools {
+
+struct PanelWorkerSetup {
+  std::unique_ptr<panel::LiveWorker> worker;
+  nlohmann::json facts;  // what was built: panels, time step, design wave and encounter frequency, set-up time
+};
+
+// `deterministic`: CPU-independent linear algebra (detla), as the loop's deterministic mode needs for bits that do
+// not depend on the CPU. `say`: progress and notes, one line each. Errors: text naming what failed.
+std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scenario& sc, bool deterministic,
+                                                              const std::function<void(const std::string&)>& say);
+
+// The loop's settings for the blended coupling with the panel worker (kBlend, its fade and staleness).
+void ApplyPanelCoupling(const config::PanelCouplingSpec& p, LoopConfig* lc);
+
+}  // namespace shipsim::tools
