@@ -35,7 +35,8 @@
 // kWorkerNotReady with zeros.
 //
 // Determinism: the answers are a function of the sequence of snapshots alone (no clock, no thread count in the
-// arithmetic: BoundarySystemOptions::deterministic and OPENBLAS_NUM_THREADS=1 for bits independent of the CPU).
+// arithmetic; with BoundarySystemOptions::deterministic the same bits on every x86-64: detla and the spline's
+// separable solve instead of OpenBLAS and UMFPACK).
 // In the loop's deterministic mode every snapshot is sent, so the run is bit-identical whatever the worker's
 // timing.
 #pragma once

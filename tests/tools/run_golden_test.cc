@@ -22,6 +22,7 @@ namespace {
 // FNV-1a 64 of the trace file's first 12 columns (tick and the 11 kinematic columns; tools/output/csv.h appended
 // the first-order wave motions after them, which are zero in this run without a hydrodynamic database and are
 // checked to be so): the value from before the columns were appended, so the state history is unchanged bit for bit.
+// (With a worker attached the trace goes on with the wave forces, the worker's weight and the flags: not checked.)
 constexpr uint64_t kGoldenTraceHash = 0x8aa6245f965b423eull;
 constexpr size_t kHashedColumns = 12;
 
@@ -38,7 +39,8 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
-// Each line cut after its first `n` comma-separated columns; the columns after them must read "0" (else *nonzero).
+// Each line cut after its first `n` comma-separated columns; the six wave-motion columns after them must read "0"
+// (else *nonzero).
 std::string FirstColumns(const std::string& text, size_t n, size_t* nonzero) {
   std::string out;
   std::istringstream in(text);
@@ -56,7 +58,7 @@ std::string FirstColumns(const std::string& text, size_t n, size_t* nonzero) {
     if (!header && pos != std::string::npos) {
       std::istringstream rest(line.substr(pos + 1));
       std::string v;
-      while (std::getline(rest, v, ',')) *nonzero += v != "0" ? 1 : 0;
+      for (int k = 0; k < 6 && std::getline(rest, v, ','); ++k) *nonzero += v != "0" ? 1 : 0;
     }
     header = false;
   }

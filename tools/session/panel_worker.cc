@@ -10,6 +10,8 @@
 #include "tools/commands/panel_drift_setup.h"
 #include "tools/commands/panel_mesh_command.h"
 
+extern "C" void openblas_set_num_threads(int num_threads);  // OpenBLAS (the BLAS Eigen uses: EIGEN_USE_BLAS)
+
 namespace shipsim::tools {
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -79,6 +81,9 @@ std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scen
                   opt.froude_number, ls.dt_s, deterministic ? " (CPU-independent linear algebra)" : ""));
   auto worker = panel::LiveWorker::Create(body.body, ls, progress);
   if (!worker) return std::unexpected(fmt::format("{}: seakeeping.panel: {}", sc.file, worker.error()));
+  // The set-up above used every core; the steps on the worker thread use one, so that the loop thread keeps the
+  // other (OpenBLAS's threaded kernels would take both and spin; the deterministic path uses none of them).
+  openblas_set_num_threads(1);
   PanelWorkerSetup out;
   out.worker = std::move(*worker);
   const panel::LiveWorker& w = *out.worker;
