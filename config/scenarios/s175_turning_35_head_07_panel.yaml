@@ -21,6 +21,11 @@ initial:
   propeller: self_propulsion
   waves: {height: 3.5 m, wavelength_ratio: 0.7, direction: 0 deg}
 
+# The panel solver's answer to the request of tick k is applied at tick k + 10 (one worker period): at k + 5 a few
+# answers in a thousand came late in real time on the 2-core development VM (bench/live_coupling.sh, 2026-12-24:
+# 4 of 1,199 at L = 5, none at L = 10); a deterministic run waits for it either way.
+loop: {worker_period: 10, worker_latency: 10}
+
 seakeeping:
   # VERES strip theory, S-175 at T 9.5 m, forward speeds 0-20 kn, with the mean drift coefficients (docs/validation.md)
   database: ../hydro/s175_veres.nc
