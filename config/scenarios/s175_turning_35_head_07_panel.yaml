@@ -32,11 +32,14 @@ seakeeping:
   # The live coupling (docs/live_coupling.md): the time-domain Rankine panel solver on the loop's worker, fed the
   # ship's track every worker period (0.1 s); once warmed up (4 encounter periods of ramp and one of running mean)
   # its drift of the source paper's eq. (9) replaces the table's over blend_time, the table staying the fallback.
-  # The mesh and free surface of the S-175 turning study of docs/forward_speed.md (1,830 hull panels, the free
-  # surface sized to 2 panels per shortest wave at Fn 0.15, 2 incident wavelengths with a 1-wavelength beach);
+  # The mesh and free surface of config/hydro/s175_panel.nc, the panel solver's own database (820 hull panels, 12
+  # free-surface panels per incident wavelength and 2 per shortest wave at Fn 0.15, 2 wavelengths with a
+  # 1-wavelength beach), so that this live case and the table case on that database differ only in the coupling.
   # `shipsim maneuver --no-panel` / `shipsim run --no-panel` run the same case on the table alone.
   panel:
     time_step: 0.1 s
+    panels: 40
+    panels_per_wavelength: 12
     panels_per_short_wavelength: 2
     domain_wavelengths: 2
     beach_wavelengths: 1

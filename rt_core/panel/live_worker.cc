@@ -86,8 +86,29 @@ std::expected<std::unique_ptr<LiveWorker>, std::string> LiveWorker::Create(const
   lw.drift_ = std::make_unique<DriftIntegrator>(std::move(*drift));
   const long capacity = std::lround(std::ceil(s.window_capacity_periods * 2 * kPi / lw.we_design_ / s.dt_s));
   lw.ring_.assign(static_cast<std::size_t>(capacity), Vector6d::Zero());
+  lw.pending_snapshots_ = s.snapshot_times_s;
+  std::sort(lw.pending_snapshots_.begin(), lw.pending_snapshots_.end());
   lw.setup_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
   return worker;
+}
+
+void LiveWorker::TakeSnapshots() {
+  const double t = t0_ + td_->time_s();
+  if (td_->time_s() < td_->incident_wave().ramp_s) return;  // not while the wave ramps in
+  const double inv_a = 1.0 / td_->incident_wave().amplitude_m;
+  while (!pending_snapshots_.empty() && t >= pending_snapshots_.front() - 0.5 * s_.dt_s) {
+    FreeSurfaceSnapshot snap;
+    snap.requested_t_s = pending_snapshots_.front();
+    snap.t_s = t;
+    snap.pose = td_->frame_pose();
+    snap.elevation_m = td_->fs_elevation() * inv_a;
+    snap.incident_elevation_m.resize(fs_.size());
+    for (int i = 0; i < fs_.size(); ++i)
+      snap.incident_elevation_m(i) =
+          td_->IncidentElevation(fs_.panels[static_cast<std::size_t>(i)].centroid, td_->time_s()) * inv_a;
+    snapshots_.push_back(std::move(snap));
+    pending_snapshots_.erase(pending_snapshots_.begin());
+  }
 }
 
 double LiveWorker::LocalEncounter() const {
@@ -162,6 +183,7 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
     drift_->Evaluate(*td_, terms_);
     ring_[static_cast<std::size_t>(pushed_ % capacity)] = terms_.total;
     ++pushed_;
+    if (!pending_snapshots_.empty()) TakeSnapshots();
   }
   last_ = s;
   // the running mean over the local encounter period ending at the last step

@@ -51,6 +51,7 @@
 #include "rt_core/loop/worker.h"
 #include "rt_core/panel/drift.h"
 #include "rt_core/panel/time_domain.h"
+#include "rt_core/panel/turning_response.h"
 #include "rt_core/panel/wave_response.h"
 
 namespace shipsim::panel {
@@ -72,6 +73,10 @@ struct LiveWorkerSettings {
   double restart_gap_s = 5.0;      // a snapshot this much after the last restarts instead of catching up
   double frequency_tolerance = 0.05;  // the live sea's frequency within this fraction of the design's
   int window_capacity_periods = 4;    // the running mean's buffer, in design encounter periods
+  // Loop times (s) at which to keep the free surface's elevation (the wave pattern round the maneuvering ship,
+  // like the source paper's Fig. 3): at the first panel step at or after each, while the solver is ramped (a
+  // snapshot during a warm-up is taken at the first step after it). snapshots() holds them, per A.
+  std::vector<double> snapshot_times_s;
 };
 
 class LiveWorker final : public SeakeepingWorker {
@@ -93,6 +98,9 @@ class LiveWorker final : public SeakeepingWorker {
   // The time (loop time, s) the last answer's panel state belongs to, and the loop time of the current ramp's start.
   double solver_time_s() const { return t0_ + td_->time_s(); }
   double ramp_start_s() const { return t0_; }
+  // The snapshots taken (LiveWorkerSettings::snapshot_times_s): t_s and requested_t_s in loop time, the frame's
+  // pose in the seakeeping earth frame (x north, y west), elevations per A on free_surface()'s panels.
+  const std::vector<FreeSurfaceSnapshot>& snapshots() const { return snapshots_; }
 
  private:
   LiveWorker() = default;
@@ -116,6 +124,9 @@ class LiveWorker final : public SeakeepingWorker {
   // the running mean: a ring of the instantaneous totals (frame axes, about the reference point)
   std::vector<Vector6d> ring_;
   long pushed_ = 0;
+  std::vector<double> pending_snapshots_;  // sorted, not yet taken
+  std::vector<FreeSurfaceSnapshot> snapshots_;
+  void TakeSnapshots();
 };
 
 }  // namespace shipsim::panel

@@ -83,7 +83,13 @@ sed 's|ramp_periods: 2|ramp_periods: 100|' "$long" >"$tmp/never.yaml"
 "$bin" maneuver "$tmp/never.yaml" --out "$tmp/m1" --json >"$tmp/m_never.json" 2>/dev/null || fail "maneuver (never ready)"
 "$bin" maneuver "$tmp/never.yaml" --out "$tmp/m2" --json --no-panel >"$tmp/m_table.json" || fail "maneuver --no-panel"
 cmp -s "$tmp/m1/never.csv" "$tmp/m2/never.csv" || fail "the live path with the panel solver never ready is not the table's"
-"$bin" maneuver "$long" --out "$tmp/m3" --json >"$tmp/m_live.json" 2>"$tmp/m_live.err" || fail "maneuver (live)"
+"$bin" maneuver "$long" --out "$tmp/m3" --json --panel-snapshots 0,60 >"$tmp/m_live.json" 2>"$tmp/m_live.err" \
+  || fail "maneuver (live)"
+for t in 0 60; do
+  for f in long_t${t}_waves.vtp long_t${t}_waves.png long_t${t}_waves_total.png; do
+    [[ -s "$tmp/m3/$f" ]] || fail "no wave pattern $f"
+  done
+done
 grep -q "live panel coupling: 100%" "$tmp/m_live.err" || fail "no progress"
 python3 - "$tmp" <<'PY' || fail "maneuver reports"
 import json, sys
@@ -96,6 +102,7 @@ for k in table:
 assert never["panel"]["worker_weight_at_end"] == 0.0
 assert set(table) <= set(live), set(table) - set(live)
 assert live["panel"]["worker_weight_at_end"] == 1.0 and live["panel"]["restarts"] == 1
+assert live["panel"]["wave_patterns"] == 2
 for k in ("tactical_diameter_m", "advance_m", "transfer_m"):
     assert k in live, k
 assert live["advance_m"] != table["advance_m"]

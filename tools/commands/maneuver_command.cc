@@ -421,6 +421,12 @@ std::vector<PlotPanel> ComparisonPlot(const std::vector<const ManeuverReport*>& 
 }
 
 int ManeuverMain(const ManeuverOptions& opt) {
+  for (double t : opt.panel_snapshots_s) {
+    if (!std::isfinite(t)) {
+      std::fprintf(stderr, "shipsim maneuver: --panel-snapshots: expected finite times [s] after the execute\n");
+      return 2;
+    }
+  }
   std::error_code ec;
   std::filesystem::create_directories(opt.out_dir, ec);
   if (ec) {
@@ -454,16 +460,21 @@ int ManeuverMain(const ManeuverOptions& opt) {
                    file.c_str());
     }
     const bool live = sc->panel && !opt.no_panel;
+    const std::string stem = (std::filesystem::path(opt.out_dir) / std::filesystem::path(file).stem()).string();
+    if (!opt.panel_snapshots_s.empty() && !live) {
+      std::fprintf(stderr, "shipsim maneuver: warning: --panel-snapshots: %s runs without the live panel solver: "
+                   "no wave patterns\n", file.c_str());
+    }
     auto report = live ? RunLiveManeuverScenario(*sc, loaded->model, sk,
                                                  [](const std::string& s) {
                                                    std::fprintf(stderr, "shipsim maneuver: %s\n", s.c_str());
-                                                 })
+                                                 },
+                                                 opt.panel_snapshots_s, stem)
                        : RunManeuverScenario(*sc, loaded->model, sk);
     if (!report) {
       std::fprintf(stderr, "shipsim maneuver: %s\n", report.error().c_str());
       return 1;
     }
-    const std::string stem = (std::filesystem::path(opt.out_dir) / std::filesystem::path(file).stem()).string();
     const nlohmann::json j = ReportJson(*report);
     std::expected<void, std::string> written = WriteCsv(stem + ".csv", *report, sc->output_interval_s);
     if (written && !WriteJsonFile(stem + ".json", j)) written = std::unexpected(stem + ".json: cannot write");
@@ -519,6 +530,10 @@ CommandHandler AddManeuverCommand(CLI::App* parent) {
   c->add_flag("--no-panel", opt->no_panel,
               "scenarios with a seakeeping.panel section on their table model alone (the database), without the "
               "live panel solver");
+  c->add_option("--panel-snapshots", opt->panel_snapshots_s,
+                "with the live panel coupling: the wave pattern round the ship (the panel solver's free surface: VTK "
+                "and PNG, like the source paper's Fig. 3) at these times [s] after the scenario's execute time")
+      ->delimiter(',');
   c->add_option("--compare-plot", opt->compare_plot,
                 "also write the turning trajectories of all the scenarios on one figure (SVG, or PNG by extension), "
                 "each from its execute");

@@ -58,9 +58,12 @@ std::expected<void, std::string> FinishManeuverReport(const config::Scenario& sc
 // The same maneuver with the live panel coupling (the scenario's `seakeeping.panel`): the fixed-rate loop in
 // deterministic mode, the panel solver on its worker (built first, progress through `say`), one sample per tick,
 // the same analysis. maneuver_live.cc.
+// `snapshots_after_execute_s` (with `snapshot_stem`): the wave pattern round the turning ship at these times after
+// the scenario's execute_time (like the source paper's Fig. 3), written as <stem>_t<T>_waves.vtp/.png.
 std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
     const config::Scenario& scenario, const ShipModel& model, const LoadedSeakeeping* seakeeping,
-    const std::function<void(const std::string&)>& say);
+    const std::function<void(const std::string&)>& say, const std::vector<double>& snapshots_after_execute_s = {},
+    const std::string& snapshot_stem = {});
 
 nlohmann::json ReportJson(const ManeuverReport& r);
 std::string ReportText(const ManeuverReport& r);
@@ -81,6 +84,7 @@ struct ManeuverOptions {
   std::string compare_plot;  // --compare-plot FILE: every scenario's trajectory on one figure
   std::string ship_file;     // --ship FILE: the scenarios on this ship file instead of their own
   bool no_panel = false;     // --no-panel: scenarios with seakeeping.panel on their table model alone
+  std::vector<double> panel_snapshots_s;  // --panel-snapshots: wave patterns this long after the execute time
 };
 // The subcommand: exit code 0 ok, 2 bad input (config), 1 the run failed.
 int ManeuverMain(const ManeuverOptions& opt);

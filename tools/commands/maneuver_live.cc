@@ -2,7 +2,9 @@
 // mode, unpaced), the panel solver on its worker blended with the table model (docs/live_coupling.md), one sample
 // per tick; then the same analysis and outputs as the table path (maneuver_command.cc).
 #include <atomic>
+#include <cmath>
 #include <memory>
+#include <numbers>
 #include <thread>
 
 #include <fmt/format.h>
@@ -10,20 +12,24 @@
 #include "rt_core/loop/loop.h"
 #include "rt_core/step.h"
 #include "tools/commands/maneuver_command.h"
+#include "tools/commands/panel_wave_pattern.h"
 #include "tools/session/panel_worker.h"
 
 namespace shipsim::tools {
 
 std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
     const config::Scenario& sc, const ShipModel& model, const LoadedSeakeeping* seakeeping,
-    const std::function<void(const std::string&)>& say) {
+    const std::function<void(const std::string&)>& say, const std::vector<double>& snapshots_after_execute_s,
+    const std::string& snapshot_stem) {
   auto begun = BeginManeuverReport(sc, model, seakeeping);
   if (!begun) return std::unexpected(begun.error());
   ManeuverReport& r = *begun;
   if (!seakeeping || !seakeeping->rom)
     return std::unexpected(sc.file + ": seakeeping.panel needs seakeeping.database too (the table model the panel "
                                      "solver is blended with, and its fallback)");
-  auto panel = BuildPanelWorker(sc, /*deterministic=*/true, say);
+  std::vector<double> snapshot_times;
+  for (double t : snapshots_after_execute_s) snapshot_times.push_back(r.spec.execute_time_s + t);
+  auto panel = BuildPanelWorker(sc, /*deterministic=*/true, say, snapshot_times);
   if (!panel) return std::unexpected(panel.error());
   r.seakeeping_mode = "live_panel";
 
@@ -90,6 +96,18 @@ std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
   r.panel["worker_degraded_ticks"] = t.worker_degraded_ticks;
   r.panel["worker_weight_at_end"] = t.worker_weight;
   if (auto finished = FinishManeuverReport(sc, r); !finished) return std::unexpected(finished.error());
+  // the wave patterns (the worker thread has ended: its snapshots are ours to read)
+  const auto& snaps = panel->worker->snapshots();
+  for (const panel::FreeSurfaceSnapshot& snap : snaps) {
+    const double after = snap.requested_t_s - r.spec.execute_time_s;
+    const double psi_deg = -snap.pose.heading_rad * 180 / std::numbers::pi;  // loop heading, clockwise
+    const std::string label = fmt::format("{:.0f} s after the execute, heading {:.0f} deg", after,
+                                          std::fmod(std::fmod(psi_deg, 360.0) + 360.0, 360.0));
+    WriteWavePatternFields(fmt::format("{}_t{:g}", snapshot_stem, after), *panel->body, panel->worker->free_surface(),
+                           snap.elevation_m, snap.incident_elevation_m, snap.t_s, "shipsim maneuver (live panel)",
+                           label, say);
+  }
+  r.panel["wave_patterns"] = snaps.size();
   return std::move(r);
 }
 

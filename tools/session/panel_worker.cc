@@ -24,7 +24,8 @@ void ApplyPanelCoupling(const config::PanelCouplingSpec& p, LoopConfig* lc) {
 }
 
 std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scenario& sc, bool deterministic,
-                                                              const std::function<void(const std::string&)>& say) {
+                                                              const std::function<void(const std::string&)>& say,
+                                                              std::vector<double> snapshot_times_s) {
   if (!sc.panel) return std::unexpected(sc.file + ": no seakeeping.panel section");
   const config::PanelCouplingSpec& p = *sc.panel;
   const WaveEnvironment& sea = sc.initial_waves;
@@ -66,6 +67,7 @@ std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scen
   ls.dt_s = p.time_step_s;
   ls.ramp_periods = p.ramp_periods;
   ls.restart_gap_s = p.restart_gap_s;
+  ls.snapshot_times_s = std::move(snapshot_times_s);
   int last = -1;
   std::string last_stage;
   auto progress = [&](const char* stage, double f) {
@@ -75,7 +77,7 @@ std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scen
     last = pct;
     say(fmt::format("panel solver: {} {}%", stage, pct));
   };
-  say(fmt::format("panel solver: {} body panels, design wave lambda/L {:.3g} from {:.0f} deg relative, Fn {:.3g}, "
+  say(fmt::format("panel solver: {} body panels, design wave lambda/L {:.3g} from {:.0f} deg off the bow, Fn {:.3g}, "
                   "step {:g} s{}",
                   body.body.size(), opt.lambda_over_l[0], std::fmod(opt.heading_deg + 180, 360.0),
                   opt.froude_number, ls.dt_s, deterministic ? " (CPU-independent linear algebra)" : ""));
@@ -100,6 +102,7 @@ std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scen
                {"stability_dt_limit_s", w.solver().stability().dt_limit_s}};
   say(fmt::format("panel solver: {} + {} panels ready in {:.1f} s (time step limit {:.3g} s)", body.body.size(),
                   w.free_surface().size(), w.setup_s(), w.solver().stability().dt_limit_s));
+  out.body = std::make_unique<PanelMeshResult>(std::move(*built));  // last: `body` refers to it until here
   return out;
 }
 

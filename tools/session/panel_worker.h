@@ -9,24 +9,29 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "config/config.h"
 #include "rt_core/loop/loop_config.h"
 #include "rt_core/panel/live_worker.h"
+#include "tools/commands/panel_mesh_command.h"
 
 namespace shipsim::tools {
 
 struct PanelWorkerSetup {
   std::unique_ptr<panel::LiveWorker> worker;
+  std::unique_ptr<PanelMeshResult> body;  // the hull mesh and its facts (for the wave-pattern writer)
   nlohmann::json facts;  // what was built: panels, time step, design wave and encounter frequency, set-up time
 };
 
 // `deterministic`: CPU-independent linear algebra (detla), as the loop's deterministic mode needs for bits that do
 // not depend on the CPU. `say`: progress and notes, one line each. Errors: text naming what failed.
+// `snapshot_times_s`: loop times of wave-pattern snapshots (LiveWorkerSettings::snapshot_times_s).
 std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scenario& sc, bool deterministic,
-                                                              const std::function<void(const std::string&)>& say);
+                                                              const std::function<void(const std::string&)>& say,
+                                                              std::vector<double> snapshot_times_s = {});
 
 // The loop's settings for the blended coupling with the panel worker (kBlend, its fade and staleness).
 void ApplyPanelCoupling(const config::PanelCouplingSpec& p, LoopConfig* lc);
