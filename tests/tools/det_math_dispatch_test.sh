@@ -50,9 +50,9 @@ compare() {  # NAME ARGS...: runs shipsim twice, compares the traces
 # covers their approach and the wave-trough execute, to keep the test's time in bounds
 for s in "$repo"/config/scenarios/*.yaml "$repo"/tests/testdata/scenarios/s175_script_600s.yaml; do
   if grep -q '^  panel:' "$s"; then
-    # the live panel coupling's full-size scenarios on their table model here (the set-up alone is half a minute
-    # each); the coupling itself below, on the CI-size mesh
-    compare "$(basename "$s") (--no-panel, first 700 s)" "$s" --duration 700 --no-panel
+    # the live panel coupling's full-size scenarios: their table model is their table case's, compared here; the
+    # coupling itself below, on the CI-size mesh (the full-size set-up alone is half a minute each)
+    continue
   elif grep -q '^seakeeping:' "$s"; then
     compare "$(basename "$s") (first 700 s)" "$s" --duration 700
   else

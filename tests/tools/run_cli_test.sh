@@ -11,12 +11,13 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 grep -q -- "--deterministic" <<<"$("$bin" run --help)" || fail "run --help"
 
-# every shipped scenario, deterministic, 20 s (those with the live panel solver on their table model: the panel
-# set-up of the full-size meshes is half a minute each; tests/tools/run_panel_test.sh runs the coupling)
+# every shipped scenario, deterministic, 20 s; those with the live panel solver are their table cases plus the
+# seakeeping.panel section (tests/tools/run_panel_test.sh runs the coupling; their set-up alone is half a minute), so
+# here they are run once, on their table model, for 1 s
 for f in "$root"/config/scenarios/*.yaml; do
-  panel=()
-  if grep -q '^  panel:' "$f"; then panel=(--no-panel); fi
-  "$bin" run "$f" --no-dds --deterministic --speed max --duration 20 --no-status "${panel[@]}" > "$tmp/out.json" \
+  args=(--duration 20)
+  if grep -q '^  panel:' "$f"; then args=(--duration 1 --no-panel); fi
+  "$bin" run "$f" --no-dds --deterministic --speed max --no-status "${args[@]}" > "$tmp/out.json" \
     || fail "run $f"
   python3 -c "import json,sys; j=json.load(open('$tmp/out.json')); assert j['ticks'] > 0" || fail "output of $f"
 done
