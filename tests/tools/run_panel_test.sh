@@ -14,6 +14,10 @@ root=$(cd "$2" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# One OpenBLAS thread for the set-up (the worker uses one anyway): its own threads are uninstrumented code whose spin
+# waits ThreadSanitizer cannot see, so in the TSan pass every threaded kernel (the set-up's infinite-frequency added
+# mass) showed as a race in dgemm_oncopy; our threads - the loop's, the worker's, the feeder's - are what is tested.
+export OPENBLAS_NUM_THREADS=1
 sc="$root/tests/testdata/scenarios/s175_panel_small.yaml"
 run() { "$bin" run "$sc" --no-dds --no-status "$@"; }
 

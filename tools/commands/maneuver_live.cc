@@ -47,8 +47,8 @@ std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
   Loop loop(model, lc, initial, input, sc.initial_waves);
   loop.AttachSeakeeping(seakeeping->rom.get());
   loop.SetManeuverProgram(r.spec);  // the approach autopilot, the execute (at a time or a wave trough), the orders
-  WorkerThread worker(panel->worker.get());
-  loop.AttachWorker(&worker);
+  auto worker = std::make_unique<WorkerThread>(panel->worker.get());
+  loop.AttachWorker(worker.get());
   auto trace = std::make_unique<TraceQueue>();
   loop.AttachTrace(trace.get());
   r.samples.reserve(static_cast<size_t>(lc.max_ticks) + 1);
@@ -72,7 +72,8 @@ std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
   int last_pct = -1;
   while (!done.load()) {
     take();
-    const int pct = static_cast<int>(100.0 * static_cast<double>(loop.tick()) / static_cast<double>(lc.max_ticks));
+    // from the records taken here (the loop's own counters are the loop thread's)
+    const int pct = static_cast<int>(100.0 * static_cast<double>(r.samples.size()) / static_cast<double>(lc.max_ticks));
     if (pct / 10 != last_pct / 10) {
       say(fmt::format("live panel coupling: {}% of {:g} s", pct, r.spec.duration_s));
       last_pct = pct;
@@ -80,6 +81,9 @@ std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   run.join();
+  // the last request may still be in flight: the worker thread is joined (its destructor waits for it) before its
+  // figures and snapshots are read here
+  worker.reset();
   take();
   if (last_pct != 100) say(fmt::format("live panel coupling: 100% of {:g} s", r.spec.duration_s));
   if (r.samples.size() != lc.max_ticks + 1)
