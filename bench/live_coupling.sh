@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark (not a test; not registered with ctest): the live panel coupling of issue #15 (docs/live_coupling.md).
-# On one scenario with seakeeping.panel (default: the S-175, Fn 0.15, head seas lambda/L 0.7 at the mesh of the
-# turning study, 1,830 + 5,612 panels), in one run of this script:
+# On one scenario with seakeeping.panel (default: the S-175, Fn 0.15, head seas lambda/L 0.7 on its scenario's mesh),
+# in one run of this script:
 #  1. deterministic mode, unpaced: the wall time per simulated second of the stepping (set-up apart), as a
 #     multiple of real time;
 #  2. real-time mode at 100 Hz: the worker's answers per simulated second, how many arrived late (after k + L),
