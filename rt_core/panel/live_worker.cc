@@ -95,18 +95,8 @@ std::expected<std::unique_ptr<LiveWorker>, std::string> LiveWorker::Create(const
 void LiveWorker::TakeSnapshots() {
   const double t = t0_ + td_->time_s();
   if (td_->time_s() < td_->incident_wave().ramp_s) return;  // not while the wave ramps in
-  const double inv_a = 1.0 / td_->incident_wave().amplitude_m;
   while (!pending_snapshots_.empty() && t >= pending_snapshots_.front() - 0.5 * s_.dt_s) {
-    FreeSurfaceSnapshot snap;
-    snap.requested_t_s = pending_snapshots_.front();
-    snap.t_s = t;
-    snap.pose = td_->frame_pose();
-    snap.elevation_m = td_->fs_elevation() * inv_a;
-    snap.incident_elevation_m.resize(fs_.size());
-    for (int i = 0; i < fs_.size(); ++i)
-      snap.incident_elevation_m(i) =
-          td_->IncidentElevation(fs_.panels[static_cast<std::size_t>(i)].centroid, td_->time_s()) * inv_a;
-    snapshots_.push_back(std::move(snap));
+    snapshots_.push_back(SnapshotFreeSurface(*td_, fs_, pending_snapshots_.front(), t));
     pending_snapshots_.erase(pending_snapshots_.begin());
   }
 }

@@ -16,6 +16,21 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 }  // namespace
 
+FreeSurfaceSnapshot SnapshotFreeSurface(const RankineTimeDomain& td, const Mesh& fs, double requested_t_s,
+                                        double t_s) {
+  const double inv_a = 1.0 / td.incident_wave().amplitude_m;
+  FreeSurfaceSnapshot snap;
+  snap.requested_t_s = requested_t_s;
+  snap.t_s = t_s;
+  snap.pose = td.frame_pose();
+  snap.elevation_m = td.fs_elevation() * inv_a;
+  snap.incident_elevation_m.resize(fs.size());
+  for (int i = 0; i < fs.size(); ++i)
+    snap.incident_elevation_m(i) =
+        td.IncidentElevation(fs.panels[static_cast<std::size_t>(i)].centroid, td.time_s()) * inv_a;
+  return snap;
+}
+
 BasisFlow InterpolateManeuver(const std::vector<ManeuverSample>& m, double t) {
   if (m.empty()) return {};
   if (t <= m.front().t_s) return m.front().basis;
@@ -125,16 +140,7 @@ std::expected<TurningResult, std::string> RunTurningResponse(const Mesh& body, c
                                  ? Vector6d((prefix.back() - prefix[static_cast<std::size_t>(have - n)]) / n)
                                  : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
     while (next_snapshot < snapshots.size() && t >= snapshots[next_snapshot] - 0.5 * res.dt_s) {
-      FreeSurfaceSnapshot snap;
-      snap.requested_t_s = snapshots[next_snapshot];
-      snap.t_s = t;
-      snap.pose = td->frame_pose();
-      snap.elevation_m = td->fs_elevation() * inv_a;
-      snap.incident_elevation_m.resize(fs.size());
-      for (int i = 0; i < fs.size(); ++i)
-        snap.incident_elevation_m(i) =
-            td->IncidentElevation(fs.panels[static_cast<std::size_t>(i)].centroid, td->time_s()) * inv_a;
-      res.snapshots.push_back(std::move(snap));
+      res.snapshots.push_back(SnapshotFreeSurface(*td, fs, snapshots[next_snapshot], t));
       ++next_snapshot;
     }
     if (progress && (step % w.steps_per_period == 0 || step + 1 == total))

@@ -66,6 +66,11 @@ struct TurningResult {
 std::expected<TurningResult, std::string> RunTurningResponse(const Mesh& body, const TurningSettings& s,
                                                              const ProgressFn& progress = {});
 
+// The free surface of `td` now (its elevation and the incident wave's, per A, on `fs`, the free surface it was built
+// on; the frame's pose), for a snapshot asked for at requested_t_s and taken at t_s (the caller's clock).
+FreeSurfaceSnapshot SnapshotFreeSurface(const RankineTimeDomain& td, const Mesh& fs, double requested_t_s,
+                                        double t_s);
+
 // The basis flow of `maneuver` at time t (linear between samples, held outside them).
 BasisFlow InterpolateManeuver(const std::vector<ManeuverSample>& maneuver, double t_s);
 
