@@ -461,12 +461,14 @@ Diagnostics ValidateHydroDatabase(const HydroDatabase& db, const std::string& fi
   if (db.added_mass.empty() != db.radiation_damping.empty())
     err(db.added_mass.empty() ? "added_mass" : "radiation_damping",
         "added_mass and radiation_damping come together: one is missing");
-  auto finite_c = [&](const char* name, const std::vector<Complex>& v) {
-    for (size_t i = 0; i < v.size(); ++i)
-      if (!std::isfinite(v[i].real()) || !std::isfinite(v[i].imag())) {
-        err(name, fmt::format("non-finite value at flat index {} (values must be finite)", i));
-        return;
-      }
+  auto finite_c = [&](const char* name, const std::vector<Complex>& v, bool nan_ok) {
+    for (size_t i = 0; i < v.size(); ++i) {
+      const bool unknown = std::isnan(v[i].real()) && std::isnan(v[i].imag());
+      if ((nan_ok && unknown) || (std::isfinite(v[i].real()) && std::isfinite(v[i].imag()))) continue;
+      err(name, fmt::format("non-finite value at flat index {}{}", i,
+                            nan_ok ? " (NaN in both parts, unknown, is allowed)" : " (values must be finite)"));
+      return;
+    }
   };
   auto finite_r = [&](const char* name, const std::vector<double>& v, bool nan_ok) {
     for (size_t i = 0; i < v.size(); ++i)
@@ -475,8 +477,8 @@ Diagnostics ValidateHydroDatabase(const HydroDatabase& db, const std::string& fi
         return;
       }
   };
-  finite_c("rao", db.rao);
-  finite_c("excitation_force", db.excitation);
+  finite_c("rao", db.rao, true);
+  finite_c("excitation_force", db.excitation, false);
   finite_r("drift_force", db.drift, true);
   finite_r("added_mass", db.added_mass, false);
   finite_r("radiation_damping", db.radiation_damping, false);

@@ -35,6 +35,10 @@ WorkerBounds WorkerBounds::For(const ShipModel& model) noexcept {
   WorkerBounds b;
   b.force_n = kWorkerForceBoundWeights * model.weight_N;
   b.moment_nm = kWorkerForceBoundWeights * model.weight_N * model.lpp_m();
+  const double gm_m = model.params.particulars.gm_m;
+  b.roll_moment_nm = model.has_roll && gm_m > 0
+                         ? std::min(b.moment_nm, model.weight_N * gm_m * std::sin(kWorkerRollBoundHeelRad))
+                         : b.moment_nm;
   b.translation_m = model.lpp_m();
   b.angle_rad = std::numbers::pi / 2;
   return b;
@@ -47,11 +51,11 @@ WorkerVerdict CheckWorkerResult(const WorkerResult& r, const WorkerBounds& b) no
   for (const double m : r.motions) finite = finite && std::isfinite(m);
   if (!finite) return WorkerVerdict::kNonFinite;
   const double f = std::max(std::abs(r.wave_forces(0)), std::abs(r.wave_forces(1)));
-  const double m = std::max(std::abs(r.wave_forces(2)), std::abs(r.wave_forces(3)));
+  const bool m_out = std::abs(r.wave_forces(2)) > b.roll_moment_nm || std::abs(r.wave_forces(3)) > b.moment_nm;
   double tr = 0, an = 0;
   for (size_t i = 0; i < 3; ++i) tr = std::max(tr, std::abs(r.motions[i]));
   for (size_t i = 3; i < 6; ++i) an = std::max(an, std::abs(r.motions[i]));
-  if (f > b.force_n || m > b.moment_nm || tr > b.translation_m || an > b.angle_rad) return WorkerVerdict::kImplausible;
+  if (f > b.force_n || m_out || tr > b.translation_m || an > b.angle_rad) return WorkerVerdict::kImplausible;
   return WorkerVerdict::kAccepted;
 }
 

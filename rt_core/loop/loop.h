@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -51,8 +52,15 @@ inline constexpr double kWorkerForceBoundWeights = 2.0;
 // phases along the hull cancel). So |X|, |Y| <= 2 W and |K|, |N| <= 2 W Lpp never reject a physical answer, and a
 // diverging solver (exponential growth) crosses them within a few of its periods. Motions: an amplitude beyond one
 // ship length, or an angle beyond 90 degrees (capsized), is no first-order motion.
+// The roll moment has a tighter bound of its own in a model with roll: W Lpp is a thousand times the roll moment
+// the ship can stand (W GM with the S-175's GM of 1 m), so a diverging K would capsize the MMG long before it
+// crossed 2 W Lpp (it did: docs/live_coupling.md). |K| <= W GM sin 30 deg, the steady moment that heels the ship
+// 30 degrees on its initial stability - past the angle where an intact ship's righting lever is asked to peak (IMO
+// 2008 IS Code, 2.2.3: at least 25 degrees) and far past any mean wave moment (second order in the wave height:
+// for the S-175 in the H 3.5 m validation waves about a tenth of it).
+inline constexpr double kWorkerRollBoundHeelRad = std::numbers::pi / 6;
 struct WorkerBounds {
-  double force_n = 0, moment_nm = 0, translation_m = 0, angle_rad = 0;
+  double force_n = 0, moment_nm = 0, roll_moment_nm = 0, translation_m = 0, angle_rad = 0;
   static WorkerBounds For(const ShipModel& model) noexcept;
 };
 enum class WorkerVerdict { kAccepted, kThrew, kNonFinite, kImplausible };

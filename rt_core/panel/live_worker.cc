@@ -52,6 +52,8 @@ std::expected<std::unique_ptr<LiveWorker>, std::string> LiveWorker::Create(const
   if (!(s.restart_gap_s > 0)) return std::unexpected("live worker: the restart gap must be positive");
   if (!(s.frequency_tolerance >= 0)) return std::unexpected("live worker: the frequency tolerance must be >= 0");
   if (s.window_capacity_periods < 2) return std::unexpected("live worker: the mean's buffer needs >= 2 periods");
+  if (!(s.max_angle_rad > 0) || !(s.max_translation_lengths > 0))
+    return std::unexpected("live worker: the divergence bounds (angle, translation) must be positive");
   if (!(w.omega_radps > 0) || !std::isfinite(w.omega_radps) || !std::isfinite(w.forward_speed_mps))
     return std::unexpected("live worker: the design wave needs a positive frequency and a finite speed");
   if (w.radiation_mode >= 0) return std::unexpected("live worker: waves, not radiation");
@@ -59,6 +61,14 @@ std::expected<std::unique_ptr<LiveWorker>, std::string> LiveWorker::Create(const
   LiveWorker& lw = *worker;
   lw.s_ = s;
   lw.ref_ = w.reference_point;
+  if (!body.vertices.empty()) {
+    double lo = body.vertices.front().x(), hi = lo;
+    for (const Eigen::Vector3d& v : body.vertices) {
+      lo = std::min(lo, v.x());
+      hi = std::max(hi, v.x());
+    }
+    lw.body_length_m_ = hi - lo;
+  }
   lw.k_design_ = waves::DeepWaterWavenumber(w.omega_radps, w.g_mps2);
   lw.we_design_ = EncounterFrequency(w.omega_radps, w.direction_rad, w.forward_speed_mps, w.g_mps2);
   if (!(lw.we_design_ > 1e-3 * w.omega_radps))
@@ -109,6 +119,16 @@ double LiveWorker::LocalEncounter() const {
   return w.omega_radps - w.k_1pm * (b.u0_mps * cs + b.v0_mps * sn);
 }
 
+double LiveWorker::SnapshotTau(const WorkerSnapshot& s) const {
+  const waves::PlaneWave earth = waves::EarthWave(s.waves, s_.wave.g_mps2);
+  if (!earth.active()) return 0;
+  // the wave's travel direction relative to the heading, both clockwise from north: the velocity over it
+  double sn = 0, cs = 1;
+  dmath::SinCos(earth.to_rad - s.psi_rad, &sn, &cs);
+  const double we = earth.omega_radps - earth.k_1pm * (s.u_mps * cs + s.v_mps * sn);
+  return std::sqrt(s.u_mps * s.u_mps + s.v_mps * s.v_mps) * std::abs(we) / s_.wave.g_mps2;  // sqrt: exact on every CPU
+}
+
 void LiveWorker::Restart(const WorkerSnapshot& s, const waves::PlaneWave& earth) {
   const waves::PlaneWave p = seakeeping::SeakeepingEarthWave(earth, s.t_s);
   AiryWave wave;
@@ -148,6 +168,12 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
   if (!std::isfinite(s.u_mps) || !std::isfinite(s.v_mps) || !std::isfinite(s.r_radps) || !std::isfinite(s.t_s) ||
       !std::isfinite(s.x_m) || !std::isfinite(s.y_m) || !std::isfinite(s.psi_rad)) {
     r->status = kWorkerNotReady | kLiveBadSnapshot;
+    return;
+  }
+  if (NearCriticalTau(SnapshotTau(s))) {
+    started_ = false;  // the first snapshot out of the band starts a new ramp
+    ++critical_tau_snapshots_;
+    r->status = kWorkerNotReady | kLiveCriticalTau;
     return;
   }
   if (!started_ || !SameSea(s.waves, sea_) || s.t_s < last_.t_s || s.t_s - last_.t_s > s_.restart_gap_s) {
@@ -194,9 +220,20 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
   for (long i = pushed_ - have; i < pushed_; ++i) mean += ring_[static_cast<std::size_t>(i % capacity)];
   if (have > 0) mean /= static_cast<double>(have);
   if (clamped) r->status |= kLiveWindowClamped;
+  // the solution's health: a diverging solver is restarted, its answer dropped
+  const Vector6d& x = td_->position();
+  const bool diverged = !mean.allFinite() || !x.allFinite() ||
+                        x.head<3>().cwiseAbs().maxCoeff() > s_.max_translation_lengths * body_length_m_ ||
+                        x.tail<3>().cwiseAbs().maxCoeff() > s_.max_angle_rad;
+  if (diverged) {
+    started_ = false;
+    ++divergences_;
+    r->status = (r->status & kLiveRestarted) | kWorkerNotReady | kLiveDiverged;
+    return;
+  }
   // to maneuvering axes about the body origin (the seam: seakeeping/frames.h)
   r->wave_forces = seakeeping::ManeuveringForces(AboutOrigin(mean, ref_));
-  const Vector6d xi = seakeeping::ManeuveringFromSeakeeping(MotionAtOrigin(td_->position(), ref_));
+  const Vector6d xi = seakeeping::ManeuveringFromSeakeeping(MotionAtOrigin(x, ref_));
   for (int i = 0; i < 6; ++i) r->motions[static_cast<std::size_t>(i)] = xi(i);
 }
 

@@ -34,6 +34,16 @@
 // sized for (LiveWorkerSettings::wave); any height and direction. Anything else is answered kLiveUnsupportedSea |
 // kWorkerNotReady with zeros.
 //
+// Where the solver has no answer, it does not pretend to one (the loop covers these with the table model):
+//  - tau = U omega_e / g near 1/4 (NearCriticalTau, wave_response.h: U the snapshot's speed over ground in the
+//    water, omega_e its local encounter frequency): the waves sent upstream keep pace with the ship and pile up,
+//    the linear problem has no periodic solution. A turning ship slowing down from head to following seas passes
+//    through it in every turn. The snapshot is answered kLiveCriticalTau | kWorkerNotReady with zeros and nothing
+//    is stepped; the first snapshot outside the band restarts (a new ramp).
+//  - the solution diverging: first-order motions beyond max_angle_rad or max_translation_lengths of the body, or
+//    a non-finite force: answered kLiveDiverged | kWorkerNotReady with zeros, counted (divergences()), and the next
+//    snapshot restarts.
+//
 // Determinism: the answers are a function of the sequence of snapshots alone (no clock, no thread count in the
 // arithmetic; with BoundarySystemOptions::deterministic the same bits on every x86-64: detla and the spline's
 // separable solve instead of OpenBLAS and UMFPACK).
@@ -62,6 +72,8 @@ inline constexpr uint32_t kLiveWarmingUp = 1u << 1;        // ramp or first wind
 inline constexpr uint32_t kLiveUnsupportedSea = 1u << 2;   // calm, irregular or another frequency
 inline constexpr uint32_t kLiveWindowClamped = 1u << 3;    // the local encounter period exceeds the mean's buffer
 inline constexpr uint32_t kLiveBadSnapshot = 1u << 4;      // a non-finite velocity (refused, nothing stepped)
+inline constexpr uint32_t kLiveCriticalTau = 1u << 5;      // tau near 1/4 at the snapshot (nothing stepped)
+inline constexpr uint32_t kLiveDiverged = 1u << 6;         // the solver's motions beyond first order (restarts)
 
 struct LiveWorkerSettings {
   // The body (free or held), the free surface (sized for `wave.omega_radps` at `wave.forward_speed_mps`), the
@@ -73,6 +85,10 @@ struct LiveWorkerSettings {
   double restart_gap_s = 5.0;      // a snapshot this much after the last restarts instead of catching up
   double frequency_tolerance = 0.05;  // the live sea's frequency within this fraction of the design's
   int window_capacity_periods = 4;    // the running mean's buffer, in design encounter periods
+  // The solution's own health: first-order motions beyond these (an angle, a translation as a fraction of the
+  // body's length) are a diverging solver, not a response; it is restarted.
+  double max_angle_rad = 0.7853981633974483;  // 45 degrees
+  double max_translation_lengths = 0.25;
   // Loop times (s) at which to keep the free surface's elevation (the wave pattern round the maneuvering ship,
   // like the source paper's Fig. 3): at the first panel step at or after each, while the solver is ramped (a
   // snapshot during a warm-up is taken at the first step after it). snapshots() holds them, per A.
@@ -93,6 +109,10 @@ class LiveWorker final : public SeakeepingWorker {
   const Mesh& free_surface() const { return fs_; }
   long restarts() const { return restarts_; }
   long panel_steps() const { return panel_steps_; }   // since Create
+  long critical_tau_snapshots() const { return critical_tau_snapshots_; }  // answered kLiveCriticalTau
+  long divergences() const { return divergences_; }                        // answered kLiveDiverged
+  // tau = U omega_e / g of a snapshot (its speed and local encounter frequency in the loop's sea).
+  double SnapshotTau(const WorkerSnapshot& s) const;
   double design_encounter_omega_radps() const { return we_design_; }
   double setup_s() const { return setup_s_; }
   // The time (loop time, s) the last answer's panel state belongs to, and the loop time of the current ramp's start.
@@ -120,7 +140,8 @@ class LiveWorker final : public SeakeepingWorker {
   waves::PlaneWave earth_;    // ... as an earth-frame wave (the loop's frame)
   double t0_ = 0;             // loop time of the ramp's start (panel time 0)
   WorkerSnapshot last_;       // the last snapshot stepped to
-  long restarts_ = 0, panel_steps_ = 0;
+  long restarts_ = 0, panel_steps_ = 0, critical_tau_snapshots_ = 0, divergences_ = 0;
+  double body_length_m_ = 0;
   // the running mean: a ring of the instantaneous totals (frame axes, about the reference point)
   std::vector<Vector6d> ring_;
   long pushed_ = 0;

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "rt_core/det_math.h"
+#include "rt_core/panel/wave_response.h"
 
 namespace shipsim::panel {
 namespace {
@@ -117,7 +118,7 @@ std::expected<RadiationResult, std::string> RunRadiation(const Mesh& body, const
   }
   res.stepping_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.tau = std::abs(s.forward_speed_mps) * w / s.g_mps2;
-  res.near_critical_tau = s.forward_speed_mps != 0 && std::abs(res.tau - 0.25) < 0.05;
+  res.near_critical_tau = s.forward_speed_mps != 0 && NearCriticalTau(res.tau);
   res.periodicity_error = std::nan("");
   if (s.analysis_periods >= 2) {
     std::complex<double> a[2];

@@ -55,10 +55,8 @@ struct RadiationResult {
   double dt_s = 0, fs_outer_m = 0, fs_panel_m = 0;
   BoundarySystem::Timings timings;
   StabilityReport stability;  // of the run's time stepper (at speed: its Courant and panel Froude numbers)
-  // At forward speed: tau = |U| omega / g. Within 0.05 of 1/4 the waves sent upstream travel at the body's speed
-  // (their group velocity is U), pile up and never leave: the linear problem has no periodic solution there, and
-  // near_critical_tau says so (the band is this code's choice: the Wigley at tau 0.25 gave B35 = 1.5 where the
-  // strip-theory value U A33 is 32, at tau 0.5 nothing of the kind; docs/forward_speed.md). periodicity_error: the change of the oscillated mode's force
+  // At forward speed: tau = |U| omega / g; near_critical_tau: within kCriticalTauBand of 1/4, where the linear
+  // problem has no periodic solution (NearCriticalTau, wave_response.h). periodicity_error: the change of the oscillated mode's force
   // amplitude (complex, at omega) from the last analysed period but one to the last, over the last's: how far the
   // response is from periodic (NaN with one analysis period).
   double tau = 0;

@@ -127,7 +127,7 @@ std::expected<WaveResponseResult, std::string> RunWaveResponse(const Mesh& body,
   const bool speed = s.forward_speed_mps != 0;
   res.encounter_omega_radps = we;
   res.tau = std::abs(s.forward_speed_mps) * we / s.g_mps2;
-  res.near_critical_tau = speed && std::abs(res.tau - 0.25) < 0.05;
+  res.near_critical_tau = speed && NearCriticalTau(res.tau);
   res.short_wavelength_m = ShortestWavelengthAtSpeed(we, s.forward_speed_mps, s.g_mps2);
   res.period_s = 2.0 * kPi / we;
   res.dt_s = res.period_s / s.steps_per_period;

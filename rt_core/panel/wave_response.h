@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <complex>
 #include <expected>
 #include <string>
@@ -139,6 +140,14 @@ TimeDomainOptions WaveResponseTimeDomain(const WaveResponseSettings& s, double d
 
 // The encounter frequency omega - k U cos(direction) of a deep-water wave (direction: travel towards, ccw from +x).
 double EncounterFrequency(double omega_radps, double direction_rad, double forward_speed_mps, double g_mps2);
+
+// tau = U omega_e / g within kCriticalTauBand of 1/4: the waves the body sends upstream travel at its speed (their
+// group velocity is U), pile up and never leave, and the linear forward-speed problem has no periodic solution. The
+// band is this code's choice (the Wigley at tau 0.25 gave B35 = 1.5 where strip theory's U A33 is 32, at tau 0.5
+// nothing of the kind: docs/forward_speed.md); the radiation and wave runs report it, the live worker does not
+// answer inside it (live_worker.h).
+inline constexpr double kCriticalTauBand = 0.05;
+inline bool NearCriticalTau(double tau) { return std::abs(tau - 0.25) < kCriticalTauBand; }
 
 // The shortest wave of the linear free surface at speed U for an oscillation at omega_e: the downstream root k_4 =
 // (g / 2U^2) (1 + 2 tau + sqrt(1 + 4 tau)), tau = U omega_e / g, of (omega_e - k U)^2 = g k (the moving frame's

@@ -151,7 +151,8 @@ GTEST_TEST(LoopWorkerFaultTest, DivergingWorkerIsAppliedUntilItCrossesTheBoundTh
   ASSERT_DOUBLE_EQ(b.force_n, 2 * f.model.weight_N);
   ASSERT_GT(b.force_n, 1e6 * std::pow(4.0, 6));
   ASSERT_LT(b.force_n, 1e6 * std::pow(4.0, 7));
-  ASSERT_GT(b.moment_nm, 1e8 * std::pow(4.0, 6));  // N = 100 X: the force bound decides
+  ASSERT_GT(b.moment_nm, 1e8 * std::pow(4.0, 6));  // N = 100 X, K = 0.1 X: the force bound decides
+  ASSERT_GT(b.roll_moment_nm, 1e5 * std::pow(4.0, 6));
   FaultWorker w(WorkerFault::kDiverge, 0);
   LoopTelemetry tel;
   const auto rec = RunDeterministic(&w, kTicks, &tel);
@@ -183,6 +184,26 @@ GTEST_TEST(LoopWorkerFaultTest, PlausibilityBoundIsInclusiveAndPerComponent) {
   EXPECT_EQ(CheckWorkerResult(r, b), WorkerVerdict::kNonFinite);
   r.status = kWorkerThrew;
   EXPECT_EQ(CheckWorkerResult(r, b), WorkerVerdict::kThrew);
+}
+
+GTEST_TEST(LoopWorkerFaultTest, TheRollMomentIsBoundedByTheShipsOwnStabilityNotItsLength) {
+  // W GM sin 30 deg (the KVLCC2's GM 5.71 m): a K that heels the ship more than 30 degrees is a runaway solver's,
+  // though far below 2 W Lpp; a model without roll keeps the length bound for K (the MMG ignores it there)
+  Fixture f;
+  ShipModel rolling = f.model;  // the fixture's KVLCC2 is 3-DOF: its bounds with the roll extension
+  rolling.has_roll = true;
+  const WorkerBounds b = WorkerBounds::For(rolling);
+  EXPECT_DOUBLE_EQ(b.roll_moment_nm, f.model.weight_N * f.model.params.particulars.gm_m * 0.5);
+  EXPECT_LT(b.roll_moment_nm, 1e-2 * b.moment_nm);
+  WorkerResult r;
+  r.wave_forces(2) = -b.roll_moment_nm;
+  EXPECT_EQ(CheckWorkerResult(r, b), WorkerVerdict::kAccepted);
+  r.wave_forces(2) = -std::nextafter(b.roll_moment_nm, 1e300);
+  EXPECT_EQ(CheckWorkerResult(r, b), WorkerVerdict::kImplausible);
+  r.wave_forces(2) = 0;
+  r.wave_forces(3) = 0.5 * b.moment_nm;  // yaw keeps the length bound
+  EXPECT_EQ(CheckWorkerResult(r, b), WorkerVerdict::kAccepted);
+  EXPECT_DOUBLE_EQ(WorkerBounds::For(f.model).roll_moment_nm, b.moment_nm);
 }
 
 GTEST_TEST(LoopWorkerFaultTest, ThrowingWorkerIsCaughtOnItsThreadAndCounted) {

@@ -263,6 +263,93 @@ GTEST_TEST(PanelLiveWorkerTest, ItWarmsUpRestartsAfterAGapAResetOrANewSeaAndRefu
   EXPECT_EQ(lw.panel_steps(), steps);
 }
 
+GTEST_TEST(PanelLiveWorkerTest, ItDoesNotAnswerNearTauAQuarterAndRestartsWhenTheShipLeavesIt) {
+  // the design case (Fn 0.3 head seas, ka 1) is at tau 0.39; the same sea met at u 0.649 m/s is at tau 0.25:
+  // u (omega + k u) / g = 1/4 with k = 1, omega = sqrt(g)
+  const Mesh body = MakeHemisphere(1.0, 12, 4);
+  LiveWorkerSettings ls;
+  ls.wave = Hemisphere();
+  ls.wave.panels_per_wavelength = 6;
+  ls.wave.free = false;
+  const double we = EncounterFrequency(ls.wave.omega_radps, ls.wave.direction_rad, ls.wave.forward_speed_mps, kG);
+  ls.dt_s = 2 * kPi / we / 20;
+  ls.ramp_periods = 1;
+  auto created = LiveWorker::Create(body, ls);
+  ASSERT_TRUE(created) << created.error();
+  LiveWorker& lw = **created;
+  const WaveEnvironment sea = SeaFor(ls.wave);
+  const double u_critical = 0.5 * (-std::sqrt(kG) + std::sqrt(kG + 4 * 0.25 * kG));
+  const LoopTrack design{ls.wave.forward_speed_mps, 0, 0}, slow{u_critical, 0, 0}, near{1.15 * u_critical, 0, 0};
+  EXPECT_NEAR(lw.SnapshotTau(design.At(0, sea)), ls.wave.forward_speed_mps * we / kG, 1e-12);
+  EXPECT_NEAR(lw.SnapshotTau(slow.At(0, sea)), 0.25, 1e-12);
+  // sway counts in the speed and in the encounter: the same tau from (u, v) turned by the drift angle with the sea
+  WorkerSnapshot drifting = slow.At(0, sea);
+  drifting.u_mps = u_critical * std::cos(0.3), drifting.v_mps = u_critical * std::sin(0.3), drifting.psi_rad = -0.3;
+  EXPECT_NEAR(lw.SnapshotTau(drifting), 0.25, 1e-12);
+  WorkerResult r;
+  double t = 0;
+  for (; t < 3 * 2 * kPi / we; t += ls.dt_s) lw.Compute(design.At(t, sea), &r);
+  ASSERT_EQ(r.status, 0u);
+  const long steps = lw.panel_steps();
+  lw.Compute(slow.At(t, sea), &r);
+  EXPECT_EQ(r.status, kWorkerNotReady | kLiveCriticalTau);
+  EXPECT_EQ(r.wave_forces.norm(), 0.0);
+  EXPECT_EQ(lw.panel_steps(), steps);  // nothing stepped inside the band
+  t += ls.dt_s;
+  ASSERT_LT(std::abs(lw.SnapshotTau(near.At(t, sea)) - 0.25), kCriticalTauBand);  // 1.15 u: still inside
+  lw.Compute(near.At(t, sea), &r);
+  EXPECT_EQ(r.status, kWorkerNotReady | kLiveCriticalTau);
+  EXPECT_EQ(lw.critical_tau_snapshots(), 2);
+  t += ls.dt_s;
+  lw.Compute(design.At(t, sea), &r);  // out of the band: a new ramp
+  EXPECT_EQ(r.status, kWorkerNotReady | kLiveWarmingUp | kLiveRestarted);
+  EXPECT_EQ(lw.restarts(), 2);
+  EXPECT_EQ(lw.divergences(), 0);
+}
+
+GTEST_TEST(PanelLiveWorkerTest, ASolutionBeyondFirstOrderIsDroppedAndTheSolverRestarted) {
+  // free in heave in a 5 cm wave: its heave of centimetres is made a "divergence" by a bound of 1 cm (half a
+  // percent of its 2 m length); the default bound (a quarter length) never trips on it
+  const Mesh body = MakeHemisphere(1.0, 12, 4);
+  LiveWorkerSettings ls;
+  ls.wave = Hemisphere();
+  ls.wave.panels_per_wavelength = 6;
+  const double we = EncounterFrequency(ls.wave.omega_radps, ls.wave.direction_rad, ls.wave.forward_speed_mps, kG);
+  ls.dt_s = 2 * kPi / we / 20;
+  ls.ramp_periods = 1;
+  const WaveEnvironment sea = SeaFor(ls.wave);
+  const LoopTrack track{ls.wave.forward_speed_mps, 0, 0};
+  std::vector<uint32_t> status[2];
+  long divergences[2] = {0, 0};
+  for (int tight = 0; tight < 2; ++tight) {
+    if (tight) ls.max_translation_lengths = 0.005;
+    auto created = LiveWorker::Create(body, ls);
+    ASSERT_TRUE(created) << created.error();
+    LiveWorker& lw = **created;
+    WorkerResult r;
+    for (double t = 0; t < 4 * 2 * kPi / we; t += ls.dt_s) {
+      lw.Compute(track.At(t, sea), &r);
+      status[tight].push_back(r.status);
+      if (r.status & kLiveDiverged) {
+        EXPECT_EQ(r.wave_forces.norm(), 0.0);
+      }
+    }
+    divergences[tight] = lw.divergences();
+    if (tight) {
+      EXPECT_EQ(lw.restarts(), 1 + lw.divergences());  // each divergence, then a restart
+    }
+  }
+  EXPECT_EQ(divergences[0], 0);
+  EXPECT_EQ(status[0].back(), 0u);  // the default bound: ready, answering
+  EXPECT_GT(divergences[1], 0);
+  // the snapshot after a divergence restarts
+  for (size_t i = 0; i + 1 < status[1].size(); ++i) {
+    if (status[1][i] & kLiveDiverged) {
+      EXPECT_TRUE(status[1][i + 1] & kLiveRestarted) << i;
+    }
+  }
+}
+
 // The worker started later, elsewhere and on another heading, in a sea turned with the ship and met at the same
 // phase, gives the same answers as one started at the origin at t = 0: the earth-to-panel seam's heading, direction
 // and time origin. The start is a quarter period after three whole ones, at the place where the wave's phase

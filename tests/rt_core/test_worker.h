@@ -62,7 +62,7 @@ class FaultWorker final : public SeakeepingWorker {
     if (fault_ == WorkerFault::kDiverge) {
       // finite, growing without bound: x4 per answer from 1 MN (a runaway solver); plausible at first
       const double g = 1e6 * std::pow(4.0, call);
-      r->wave_forces = Vector4d(g, -g, 10 * g, 100 * g);
+      r->wave_forces = Vector4d(g, -g, 0.1 * g, 100 * g);
       return;
     }
     if (call < good_calls_) return;

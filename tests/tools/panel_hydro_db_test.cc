@@ -7,12 +7,15 @@
 // settings are not reused; bad input is refused with the flag named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "config/hydro_db_file.h"
@@ -204,4 +207,63 @@ TEST_F(PanelHydroDbTest, BadInputIsRefusedWithTheFlagNamed) {
 }
 
 }  // namespace
+// The shipped S-175 database (config/hydro/s175_panel.nc) against its own cases: PanelCaseDiverged finds exactly
+// the two following-sea cases at Fn 0.15 whose solution grew without bound (lambda/L 1.4: 76 m/m, drift 2e23;
+// 1.6: 1e33 m/m), and passes the other 78 - near tau = 1/4 included, whose values are large but finite and of the
+// size of their neighbours'. The file holds NaN there and nothing beyond the bound anywhere else: before this check
+// it held the 1e85 of lambda/L 1.6, which the reduced-order model would have fed to the MMG in long following seas.
+TEST(PanelHydroDbShipped, TheDivergedCasesAreUnknownAndNothingElseIsOutOfBounds) {
+  const std::string nc = std::string(SHIPSIM_SOURCE_DIR) + "/config/hydro/s175_panel.nc";
+  const std::vector<nlohmann::json> cases = Cases(nc + ".cases.jsonl");
+  ASSERT_EQ(cases.size(), 80u);
+  constexpr double kRho = 1025, kG = 9.81, kL = 175;
+  std::vector<std::string> diverged;
+  for (const auto& c : cases) {
+    std::array<std::complex<double>, 6> rao;
+    std::array<double, 6> drift;
+    for (std::size_t d = 0; d < 6; ++d) {
+      rao[d] = {c["rao"][d][0].get<double>(), c["rao"][d][1].get<double>()};
+      drift[d] = c["drift"][d].get<double>();
+    }
+    if (PanelCaseDiverged(rao, drift, kL, kRho, kG))
+      diverged.push_back(fmt::format("{:g} {:g} {:g}", c["speed_mps"].get<double>(), c["heading_deg"].get<double>(),
+                                     c["lambda_over_l"].get<double>()));
+  }
+  std::sort(diverged.begin(), diverged.end());
+  EXPECT_EQ(diverged, (std::vector<std::string>{"6.21505 0 1.4", "6.21505 0 1.6"}));
+  // a healthy case with one value made absurd, or non-finite, is caught
+  std::array<std::complex<double>, 6> rao{};
+  std::array<double, 6> drift{};
+  EXPECT_FALSE(PanelCaseDiverged(rao, drift, kL, kRho, kG));
+  rao[2] = 10.5;
+  EXPECT_TRUE(PanelCaseDiverged(rao, drift, kL, kRho, kG));
+  rao[2] = 1.0, rao[3] = 1.5;
+  EXPECT_TRUE(PanelCaseDiverged(rao, drift, kL, kRho, kG));
+  rao[3] = 0.1, drift[1] = 1.01 * kRho * kG * kL * kL;
+  EXPECT_TRUE(PanelCaseDiverged(rao, drift, kL, kRho, kG));
+  drift[1] = 0, drift[5] = std::nan("");
+  EXPECT_TRUE(PanelCaseDiverged(rao, drift, kL, kRho, kG));
+
+  auto db = config::LoadHydroDatabase(nc);
+  ASSERT_TRUE(db) << db.error().front().message;
+  EXPECT_NE(db->provenance.find("diverged, written as NaN"), std::string::npos);
+  std::size_t unknown = 0;
+  for (std::size_t s = 0; s < db->ns(); ++s)
+    for (std::size_t b = 0; b < db->nb(); ++b)
+      for (std::size_t w = 0; w < db->nw(); ++w) {
+        const bool nan = std::isnan(db->drift[db->Index(s, b, w, 0)]);
+        if (nan) ++unknown;
+        for (int d = 0; d < 6; ++d) {
+          const double f = db->drift[db->Index(s, b, w, d)];
+          const std::complex<double> x = db->rao[db->Index(s, b, w, d)];
+          EXPECT_EQ(std::isnan(f), nan);
+          EXPECT_EQ(std::isnan(x.real()), nan);
+          if (!nan) {
+            EXPECT_LE(std::abs(f), (d < 3 ? 1.0 : kL) * kRho * kG * kL * kL) << s << " " << b << " " << w;
+          }
+        }
+      }
+  EXPECT_EQ(unknown, 2u);  // heading 0 has no mirror image
+}
+
 }  // namespace shipsim::tools

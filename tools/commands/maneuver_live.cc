@@ -95,6 +95,8 @@ std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
   r.panel = panel->facts;
   r.panel["restarts"] = panel->worker->restarts();
   r.panel["panel_steps"] = panel->worker->panel_steps();
+  r.panel["critical_tau_snapshots"] = panel->worker->critical_tau_snapshots();
+  r.panel["divergences"] = panel->worker->divergences();
   r.panel["worker_results"] = t.worker_results;
   r.panel["worker_degradations"] = t.worker_degradations;
   r.panel["worker_degraded_ticks"] = t.worker_degraded_ticks;

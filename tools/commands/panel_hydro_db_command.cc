@@ -122,6 +122,22 @@ std::vector<Done> ReadDone(const std::string& path, int& broken) {
   return done;
 }
 
+}  // namespace
+
+bool PanelCaseDiverged(const std::array<std::complex<double>, 6>& rao, const std::array<double, 6>& drift,
+                       double length_m, double rho_kgpm3, double g_mps2) {
+  const double f_max = rho_kgpm3 * g_mps2 * length_m * length_m, m_max = f_max * length_m;
+  for (std::size_t d = 0; d < 6; ++d) {
+    const double a = std::abs(rao[d]);
+    if (!std::isfinite(rao[d].real()) || !std::isfinite(rao[d].imag()) || !std::isfinite(drift[d])) return true;
+    if (a > (d < 3 ? 10.0 : 1.0)) return true;
+    if (std::abs(drift[d]) > (d < 3 ? f_max : m_max)) return true;
+  }
+  return false;
+}
+
+namespace {
+
 std::optional<std::string> CheckOptions(const PanelHydroDbOptions& o) {
   if (o.speeds_mps.empty() && o.froude_numbers.empty())
     return "give the forward speeds as --speeds LIST [m/s], --froude-numbers LIST or both (0: zero speed)";
@@ -311,17 +327,20 @@ int PanelHydroDbMain(const PanelHydroDbOptions& opt) {
   for (double l : lam_by_omega) db.omega_radps.push_back(std::sqrt(2 * kPi * g / (l * lpp)));
   db.rao.assign(db.ns() * db.nb() * db.nw() * 6, {});
   db.drift.assign(db.ns() * db.nb() * db.nw() * 6, 0.0);
-  std::vector<std::string> near;
+  std::vector<std::string> near, diverged;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t si = 0; si < db.ns(); ++si)
     for (std::size_t b = 0; b < db.nb(); ++b)
       for (std::size_t w = 0; w < db.nw(); ++w) {
         const Key k{speeds[si], dirs[b].heading_deg, lam_by_omega[w]};
         const Result& r = results.at(k.Id());
         if (r.near_critical_tau && !dirs[b].mirrored) near.push_back(k.Text());
+        const bool bad = PanelCaseDiverged(r.rao, r.drift, lpp, body.rho_kgpm3, g);
+        if (bad && !dirs[b].mirrored) diverged.push_back(k.Text());
         for (int d = 0; d < 6; ++d) {
           const double m = dirs[b].mirrored ? kMirror[static_cast<std::size_t>(d)] : 1.0;
-          db.rao[db.Index(si, b, w, d)] = m * r.rao[static_cast<std::size_t>(d)];
-          db.drift[db.Index(si, b, w, d)] = m * r.drift[static_cast<std::size_t>(d)];
+          db.rao[db.Index(si, b, w, d)] = bad ? std::complex<double>(nan, nan) : m * r.rao[static_cast<std::size_t>(d)];
+          db.drift[db.Index(si, b, w, d)] = bad ? nan : m * r.drift[static_cast<std::size_t>(d)];
         }
       }
   std::string speeds_text, heads_text, lam_text;
@@ -331,14 +350,18 @@ int PanelHydroDbMain(const PanelHydroDbOptions& opt) {
   db.provenance = fmt::format(
       "shipsim panel hydro-db: the time-domain Rankine panel solver (Neumann-Kelvin at speed; docs/forward_speed.md), "
       "{} free (held in yaw at speed), RAOs and the mean drift of eq. (9) by direct pressure integration about G; "
-      "speeds [m/s] {}, headings [deg] {}(the other side by port-starboard symmetry), lambda/L {}; settings: {}{}",
+      "speeds [m/s] {}, headings [deg] {}(the other side by port-starboard symmetry), lambda/L {}; settings: {}{}{}",
       body.name, speeds_text, heads_text, lam_text, fingerprints[0],
-      near.empty() ? "" : "; near tau = 1/4 (no periodic solution): " + fmt::format("{}", fmt::join(near, "; ")));
+      near.empty() ? "" : "; near tau = 1/4 (no periodic solution): " + fmt::format("{}", fmt::join(near, "; ")),
+      diverged.empty() ? ""
+                       : "; diverged, written as NaN (unknown): " + fmt::format("{}", fmt::join(diverged, "; ")));
   if (auto wr = config::WriteHydroDatabase(db, opt.out); !wr) return Fail(1, wr.error());
   Progress(fmt::format("wrote {} ({} speeds x {} directions x {} frequencies; {} cases run now, {} reused)", opt.out,
                        db.ns(), db.nb(), db.nw(), finished, reused));
   if (!near.empty())
     Progress(fmt::format("near tau = 1/4, no periodic solution (in the file all the same): {}", fmt::join(near, "; ")));
+  if (!diverged.empty())
+    Progress(fmt::format("diverged (no first-order solution; written as NaN, unknown): {}", fmt::join(diverged, "; ")));
   return 0;
 }
 

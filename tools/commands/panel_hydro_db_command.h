@@ -20,9 +20,13 @@
 // its key, the settings' fingerprint, the RAO and the drift); a rerun with the same settings reuses the cases found
 // there and runs only the rest (an interrupted last line, or cases of other settings, are not reused, and the
 // message says how many). Cases near tau = 1/4 (no periodic solution) are written all the same and listed at the end.
+// A case whose solution diverged (PanelCaseDiverged) is written as unknown - NaN in its RAOs and drift, which the
+// reduced-order model reads as zero - and listed in the provenance and at the end: its numbers are not data.
 // Exit 0 ok, 2 bad input (the flag named), 1 a case that failed (the finished ones stay in FILE.cases.jsonl).
 #pragma once
 
+#include <array>
+#include <complex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +42,15 @@ struct PanelHydroDbOptions {
   std::string out;
   int jobs = 1;
 };
+
+// A case's RAOs (per unit amplitude, about G) and drift (per amplitude squared) that are no first-order solution: a
+// non-finite value, a translation beyond 10 m/m or a rotation beyond 1 rad/m (57 deg/m: resonant roll with viscous
+// damping stays below a tenth of it), a drift force beyond rho g L^2 or moment beyond rho g L^3 per m^2 (the
+// largest physical values in the S-175's database are below a thousandth of these). The time-domain solution grows
+// without bound where the linear problem has none (following seas at speed, tau below or near 1/4: the S-175 at
+// Fn 0.15 in lambda/L 1.4 and 1.6 following waves gave 76 m/m and 1e33).
+bool PanelCaseDiverged(const std::array<std::complex<double>, 6>& rao, const std::array<double, 6>& drift,
+                       double length_m, double rho_kgpm3, double g_mps2);
 
 int PanelHydroDbMain(const PanelHydroDbOptions& opt);
 CommandHandler AddPanelHydroDbCommand(CLI::App* panel);

@@ -84,6 +84,8 @@ int RunMain(const RunOptions& opt) {
     out["panel"] = panel->facts;
     out["panel"]["restarts"] = panel->worker->restarts();
     out["panel"]["panel_steps"] = panel->worker->panel_steps();
+    out["panel"]["critical_tau_snapshots"] = panel->worker->critical_tau_snapshots();
+    out["panel"]["divergences"] = panel->worker->divergences();
     out["panel"]["worker_degradations"] = r.telemetry.worker_degradations;
     out["panel"]["worker_weight"] = r.telemetry.worker_weight;
   }

@@ -3,8 +3,8 @@
 `shipsim panel hydro-db`) and VERES strip theory's (config/hydro/s175_veres.nc, imported from the same .re1/.re2 as
 ../shared/data/s175_veres).
 
-Reads the panel database's cases (config/hydro/s175_panel.nc.cases.jsonl, the values the .nc holds: the test
-tools_panel_hydro_db_test checks that they are the same) and VERES's text files (the readers of
+Reads the panel database's cases (config/hydro/s175_panel.nc.cases.jsonl, the values the .nc holds but for the two diverged following-sea
+cases, NaN there, which are not drawn: the test tools_panel_hydro_db_test checks both) and VERES's text files (the readers of
 tools/scripts/s175_panel_drift.py; VERES interpolated linearly in U to the panel database's speeds), and draws
 docs/img/panel/s175_hydro_db_compare.svg: per speed, head-sea heave, pitch and sigma_x, beam-sea roll and sigma_y.
 Conventions as tools/scripts/s175_panel_speed.py (sigma_x = -F_x / (rho g A^2 B^2 / L), sigma_y = F_y / (...);
