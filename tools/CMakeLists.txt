@@ -43,6 +43,7 @@ add_library(shipsim_tools_lib STATIC
   session/can_attachment.cc
   session/command_feeder.cc
   session/dds_attachment.cc
+  session/panel_cache.cc
   session/panel_worker.cc
   session/run_session.cc
   session/status_line.cc
@@ -52,6 +53,22 @@ add_library(shipsim_tools_lib STATIC
 target_include_directories(shipsim_tools_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shipsim_tools_lib PUBLIC shipsim_config shipsim_rt_core shipsim_analysis shipsim_panel shipsim_io shipsim_bridge
                       fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+# The panel system cache's key includes the version of the code that assembles and factorises the system
+# (session/panel_cache.h): a SHA-256 of its sources, taken now and again whenever one of them changes (CMake
+# re-configures then), so that a kept operator is never used with code that would compute another.
+set(SHIPSIM_PANEL_ASSEMBLY_SOURCES
+    rt_core/panel/bvp.cc rt_core/panel/bvp.h rt_core/panel/influence.cc rt_core/panel/influence.h
+    rt_core/panel/det_linalg.cc rt_core/panel/det_linalg.h rt_core/det_math.cc rt_core/det_math.h
+    rt_core/panel/mesh_types.cc)
+set(_assembly_text "")
+foreach(f IN LISTS SHIPSIM_PANEL_ASSEMBLY_SOURCES)
+  file(SHA256 "${PROJECT_SOURCE_DIR}/${f}" _h)
+  string(APPEND _assembly_text "${_h}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${f}")
+endforeach()
+string(SHA256 SHIPSIM_PANEL_ASSEMBLY_SHA256 "${_assembly_text}")
+set_source_files_properties(session/panel_cache.cc PROPERTIES
+                            COMPILE_DEFINITIONS "SHIPSIM_PANEL_ASSEMBLY_SHA256=\"${SHIPSIM_PANEL_ASSEMBLY_SHA256}\"")
 # the fallback for --dds-config's default (common/dds_common.h: DefaultDdsConfigFile); on that file only, so that
 # the other objects' compile lines name no absolute path and ccache can share them between clones (tools/build)
 set_source_files_properties(common/dds_common.cc PROPERTIES

@@ -4,7 +4,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -109,6 +112,68 @@ std::expected<BoundarySystem, std::string> BoundarySystem::Build(const Mesh& bod
   if (options.mode == SolveMode::kOperator) s.FormOperator(progress);
   s.work_.resize(s.size(), std::max(options.max_rhs, 6));
   return s;
+}
+
+std::expected<BoundarySystem, std::string> BoundarySystem::FromOperator(int n_body, int n_fs, Eigen::MatrixXd op,
+                                                                        const BoundarySystemOptions& options) {
+  if (n_body < 1 || n_fs < 0) return std::unexpected("a system needs body panels");
+  if (options.max_rhs < 1) return std::unexpected("max_rhs must be at least 1");
+  const Eigen::Index n = n_body + n_fs;
+  if (op.rows() != n || op.cols() != n)
+    return std::unexpected("the operator is " + std::to_string(op.rows()) + " x " + std::to_string(op.cols()) +
+                           ", the meshes need " + std::to_string(n) + " x " + std::to_string(n));
+  if (!op.allFinite()) return std::unexpected("the operator has a non-finite entry");
+  BoundarySystem s;
+  s.n_body_ = n_body;
+  s.n_fs_ = n_fs;
+  s.deterministic_ = options.deterministic;
+  s.threads_ = std::max(1, options.assembly_threads);
+  s.op_ = std::move(op);
+  s.mode_ = SolveMode::kOperator;
+  s.work_.resize(s.size(), std::max(options.max_rhs, 6));
+  return s;
+}
+
+namespace {
+// FNV-1a over 64-bit words with two seeds and primes: not cryptographic, a change detector.
+struct Hash128 {
+  uint64_t a = 0xcbf29ce484222325ull, b = 0x84222325cbf29ce4ull;
+  void Word(uint64_t w) {
+    a = (a ^ w) * 0x100000001b3ull;
+    b = (b ^ (w + 0x9e3779b97f4a7c15ull)) * 0x00000100000001b3ull * 0xff51afd7ed558ccdull;
+    b ^= b >> 29;
+  }
+  void Double(double x) {
+    uint64_t w;
+    std::memcpy(&w, &x, sizeof w);
+    Word(w);
+  }
+};
+void HashMesh(Hash128& h, const Mesh& m) {
+  h.Word(static_cast<uint64_t>(m.size()));
+  for (const Panel& p : m.panels) {
+    for (int v : p.v) h.Word(static_cast<uint64_t>(static_cast<int64_t>(v)));
+    for (int i = 0; i < 3; ++i) h.Double(p.centroid(i));
+    for (int i = 0; i < 3; ++i) h.Double(p.normal(i));
+    h.Double(p.area_m2);
+    h.Double(p.diameter_m);
+    for (int i = 0; i < 9; ++i) h.Double(p.second_moment(i));
+  }
+}
+}  // namespace
+
+std::string BoundarySystemFingerprint(const Mesh& body, const Mesh& free_surface,
+                                      const BoundarySystemOptions& options) {
+  Hash128 h;
+  HashMesh(h, body);
+  HashMesh(h, free_surface);
+  h.Double(options.far_ratio);
+  h.Word(options.mode == SolveMode::kOperator ? 1 : 0);
+  h.Word(options.deterministic ? 1 : 0);
+  char out[33];
+  std::snprintf(out, sizeof out, "%016llx%016llx", static_cast<unsigned long long>(h.a),
+                static_cast<unsigned long long>(h.b));
+  return out;
 }
 
 void BoundarySystem::FormOperator(const ProgressFn& progress) {

@@ -56,6 +56,14 @@ class BoundarySystem {
                                                           const BoundarySystemOptions& options = {},
                                                           const ProgressFn& progress = {});
 
+  // A kOperator system from its solution operator A^-1 R (size() x size(), body rows and columns first), one built
+  // before and kept (tools/session/panel_cache.h keeps them on disk, keyed by BoundarySystemFingerprint): no
+  // assembly, no factorisation. The steps use the operator alone, so the results have the bits of the system it
+  // came from. lu(), det_lu() and rhs_matrix() are empty; options.deterministic must be the original's (the
+  // fingerprint holds it). Fails on a shape that does not match or a non-finite entry.
+  static std::expected<BoundarySystem, std::string> FromOperator(int n_body, int n_fs, Eigen::MatrixXd op,
+                                                                 const BoundarySystemOptions& options = {});
+
   int n_body() const { return n_body_; }
   int n_fs() const { return n_fs_; }
   int size() const { return n_body_ + n_fs_; }
@@ -101,6 +109,12 @@ class BoundarySystem {
   Eigen::MatrixXd work_;       // size() x max_rhs
   Timings timings_;
 };
+
+// What a system's operator depends on, as 32 hex digits (two independent 64-bit hashes): the meshes' panels (every
+// vertex index, centroid, normal, area, diameter and second moment, bit for bit), far_ratio, mode and
+// deterministic. Not the code: a cache adds its own version of the assembly (tools/session/panel_cache.h).
+std::string BoundarySystemFingerprint(const Mesh& body, const Mesh& free_surface,
+                                      const BoundarySystemOptions& options);
 
 // Assembles A and R (exposed for tests): rows/cols ordered body panels first, then free-surface panels.
 void AssembleBoundaryMatrices(const Mesh& body, const Mesh& free_surface, double far_ratio, int threads,

@@ -83,7 +83,9 @@ std::expected<std::unique_ptr<LiveWorker>, std::string> LiveWorker::Create(const
   lw.fs_ = std::move(*fs);
   TimeDomainOptions o = WaveResponseTimeDomain(w, s.dt_s, lw.we_design_);
   o.maneuvering = true;
-  auto system = BoundarySystem::Build(body, lw.fs_, w.system, progress);
+  auto system = s.build_system ? s.build_system(body, lw.fs_, w.system, progress)
+                               : BoundarySystem::Build(body, lw.fs_, w.system, progress);
+  lw.s_.build_system = nullptr;  // used once; what it refers to need not outlive Create
   if (!system) return std::unexpected("live worker: " + system.error());
   auto td = RankineTimeDomain::Create(body, lw.fs_, std::move(*system), o);
   if (!td) return std::unexpected("live worker: " + td.error());

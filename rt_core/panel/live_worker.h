@@ -54,6 +54,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <expected>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -93,6 +94,12 @@ struct LiveWorkerSettings {
   // like the source paper's Fig. 3): at the first panel step at or after each, while the solver is ramped (a
   // snapshot during a warm-up is taken at the first step after it). snapshots() holds them, per A.
   std::vector<double> snapshot_times_s;
+  // How the meshes' system is built: BoundarySystem::Build when empty; tools/session/panel_cache.h passes one that
+  // keeps the operator on disk, so that the second start of a scenario skips the assembly and factorisation.
+  std::function<std::expected<BoundarySystem, std::string>(const Mesh& body, const Mesh& free_surface,
+                                                           const BoundarySystemOptions& options,
+                                                           const ProgressFn& progress)>
+      build_system;
 };
 
 class LiveWorker final : public SeakeepingWorker {

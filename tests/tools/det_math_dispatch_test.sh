@@ -63,10 +63,12 @@ done
 # under other OpenBLAS kernels (the panel solver's other dispatch; tests/tools/panel_det_dispatch_test.sh has the
 # solver alone)
 panel_sc="$repo/tests/testdata/scenarios/s175_panel_small.yaml"
-compare "s175_panel_small.yaml (live panel coupling)" "$panel_sc"
+# --no-panel-cache: each run assembles and factorises (a kept operator would hide the dispatch of those)
+compare "s175_panel_small.yaml (live panel coupling)" "$panel_sc" --no-panel-cache
 for k in Prescott Sandybridge SkylakeX; do
-  "$shipsim" run "$panel_sc" --deterministic --speed max --no-dds --no-status --trace "$work/a.csv" >/dev/null
-  OPENBLAS_CORETYPE=$k "$shipsim" run "$panel_sc" --deterministic --speed max --no-dds --no-status \
+  "$shipsim" run "$panel_sc" --deterministic --speed max --no-dds --no-status --no-panel-cache \
+    --trace "$work/a.csv" >/dev/null
+  OPENBLAS_CORETYPE=$k "$shipsim" run "$panel_sc" --deterministic --speed max --no-dds --no-status --no-panel-cache \
     --trace "$work/b.csv" >/dev/null 2>&1
   if cmp -s "$work/a.csv" "$work/b.csv"; then
     echo "  s175_panel_small.yaml with OPENBLAS_CORETYPE=$k: identical"

@@ -6,7 +6,9 @@
 #    departs; the weight fades in at 1 / blend_time and the degraded flag clears;
 #  - the run's JSON reports the panel set-up; the telemetry the blend;
 #  - a real-time run (paced at 4 x real time) couples too and reports its counters (no timing decides a pass);
-#  - bad panel settings exit 2 naming the key.
+#  - bad panel settings exit 2 naming the key;
+#  - the factorised system is kept (a cache in the test's own directory): the first run builds and keeps it, the
+#    next read it, with the same bits (the jittered run below is a cache hit, compared with the first).
 # Usage: run_panel_test.sh SHIPSIM REPO_DIR
 set -euo pipefail
 bin=$1
@@ -18,6 +20,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # waits ThreadSanitizer cannot see, so in the TSan pass every threaded kernel (the set-up's infinite-frequency added
 # mass) showed as a race in dgemm_oncopy; our threads - the loop's, the worker's, the feeder's - are what is tested.
 export OPENBLAS_NUM_THREADS=1
+export SHIPSIM_CACHE_DIR="$tmp/cache"
 sc="$root/tests/testdata/scenarios/s175_panel_small.yaml"
 run() { "$bin" run "$sc" --no-dds --no-status "$@"; }
 
@@ -27,6 +30,18 @@ run --deterministic --speed max --trace "$tmp/b.csv" --worker-jitter-ms 3 >/dev/
 cmp -s "$tmp/a.csv" "$tmp/b.csv" || fail "deterministic traces differ with worker jitter"
 run --deterministic --speed max --trace "$tmp/t.csv" --no-panel >"$tmp/t.json" 2>/dev/null || fail "--no-panel run"
 grep -q "panel solver: .* panels ready" "$tmp/a.err" || fail "no set-up progress on stderr"
+grep -q "panel system: kept in the cache $tmp/cache/" "$tmp/a.err" || fail "the first run did not keep its system"
+run --deterministic --speed max --duration 1 >"$tmp/c.json" 2>"$tmp/c.err" || fail "cached run"
+grep -q "panel system: from the cache $tmp/cache/" "$tmp/c.err" || fail "the second run did not read the cache"
+run --deterministic --speed max --duration 1 --no-panel-cache >"$tmp/n.json" 2>"$tmp/n.err" || fail "--no-panel-cache"
+grep -q "cache" "$tmp/n.err" && fail "--no-panel-cache: the cache was used"
+python3 - "$tmp" <<'PY' || fail "cache outcomes in the JSON"
+import json, sys
+d = sys.argv[1]
+got = [json.load(open(f"{d}/{n}.json"))["panel"]["system_cache"] for n in "acn"]
+assert got == ["miss", "hit", "off"], got
+assert json.load(open(f"{d}/c.json"))["panel"]["system_cache_file"].startswith(f"{d}/cache/")
+PY
 python3 - "$tmp" <<'PY' || fail "coupled run"
 import csv, json, sys
 d = sys.argv[1]
@@ -105,7 +120,11 @@ for k in table:
         assert never[k] == table[k], k
 assert never["panel"]["worker_weight_at_end"] == 0.0
 assert set(table) <= set(live), set(table) - set(live)
-assert live["panel"]["worker_weight_at_end"] == 1.0 and live["panel"]["restarts"] == 1
+# the turn slows the ship into tau = U omega_e / g near 1/4 at about 130 s (tau 0.26, psi 71 deg) and keeps it there
+# (0.23-0.28) to the end: the worker answers nothing there (kLiveCriticalTau) and the loop fades to the table once
+p = live["panel"]
+assert p["critical_tau_snapshots"] > 2000 and p["divergences"] == 0, p
+assert p["worker_degradations"] == 1 and p["worker_weight_at_end"] == 0.0 and p["restarts"] >= 1, p
 assert live["panel"]["wave_patterns"] == 2
 for k in ("tactical_diameter_m", "advance_m", "transfer_m"):
     assert k in live, k

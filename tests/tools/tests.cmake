@@ -38,6 +38,8 @@ set_tests_properties(tools_dds_link_loss PROPERTIES LABELS "dds;netns" SKIP_RETU
 # `shipsim panel mesh`, its VTK and PNG output
 shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS shipsim_tools_lib)
 shipsim_test(tools_panel_hydro_db_test tools/panel_hydro_db_test.cc LIBS shipsim_tools_lib)
+# the panel system cache (tools/session/panel_cache.h)
+shipsim_test(tools_panel_cache_test tools/panel_cache_test.cc LIBS shipsim_tools_lib)
 # plots (tools/output/plot): the same panels as SVG and PNG
 shipsim_test(tools_plot_output_test tools/plot_output_test.cc LIBS shipsim_tools_lib)
 add_test(NAME tools_panel_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})

@@ -469,7 +469,8 @@ int ManeuverMain(const ManeuverOptions& opt) {
                                                  [](const std::string& s) {
                                                    std::fprintf(stderr, "shipsim maneuver: %s\n", s.c_str());
                                                  },
-                                                 opt.panel_snapshots_s, stem)
+                                                 opt.panel_snapshots_s, stem,
+                                                 PanelCache{opt.no_panel_cache ? "" : DefaultPanelCacheDir()})
                        : RunManeuverScenario(*sc, loaded->model, sk);
     if (!report) {
       std::fprintf(stderr, "shipsim maneuver: %s\n", report.error().c_str());
@@ -497,11 +498,14 @@ int ManeuverMain(const ManeuverOptions& opt) {
       std::fprintf(stderr, "shipsim maneuver: --compare-plot: none of the scenarios is a turning circle\n");
       return 2;
     }
-    if (auto w = WritePlot(opt.compare_plot, ComparisonPlot(turns)); !w) {
-      std::fprintf(stderr, "shipsim maneuver: %s\n", w.error().c_str());
-      return 1;
+    const auto plot = ComparisonPlot(turns);
+    for (const std::string& file : opt.compare_plot) {
+      if (auto w = WritePlot(file, plot); !w) {
+        std::fprintf(stderr, "shipsim maneuver: %s\n", w.error().c_str());
+        return 1;
+      }
+      text.append(fmt::format("wrote {} ({} trajectories)\n", file, turns.size()));
     }
-    text.append(fmt::format("wrote {} ({} trajectories)\n", opt.compare_plot, turns.size()));
   }
   if (opt.json) {
     std::printf("%s\n", (all.size() == 1 ? all.front() : all).dump().c_str());
@@ -530,13 +534,17 @@ CommandHandler AddManeuverCommand(CLI::App* parent) {
   c->add_flag("--no-panel", opt->no_panel,
               "scenarios with a seakeeping.panel section on their table model alone (the database), without the "
               "live panel solver");
+  c->add_flag("--no-panel-cache", opt->no_panel_cache,
+              "build the live panel solver's system (assembly, factorisation) without reading or keeping it in the "
+              "cache ($SHIPSIM_CACHE_DIR, else ~/.cache/shipsim/panel)");
   c->add_option("--panel-snapshots", opt->panel_snapshots_s,
                 "with the live panel coupling: the wave pattern round the ship (the panel solver's free surface: VTK "
                 "and PNG, like the source paper's Fig. 3) at these times [s] after the scenario's execute time")
       ->delimiter(',');
   c->add_option("--compare-plot", opt->compare_plot,
                 "also write the turning trajectories of all the scenarios on one figure (SVG, or PNG by extension), "
-                "each from its execute");
+                "each from its execute; several files comma separated (a.svg,a.png: one run, both formats)")
+      ->delimiter(',');
   return {c, [opt] { return ManeuverMain(*opt); }};
 }
 

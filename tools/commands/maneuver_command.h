@@ -18,6 +18,7 @@
 #include "tools/commands/command.h"
 #include "tools/common/load_seakeeping.h"
 #include "tools/output/plot.h"
+#include "tools/session/panel_cache.h"
 
 namespace shipsim::tools {
 
@@ -63,7 +64,7 @@ std::expected<void, std::string> FinishManeuverReport(const config::Scenario& sc
 std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
     const config::Scenario& scenario, const ShipModel& model, const LoadedSeakeeping* seakeeping,
     const std::function<void(const std::string&)>& say, const std::vector<double>& snapshots_after_execute_s = {},
-    const std::string& snapshot_stem = {});
+    const std::string& snapshot_stem = {}, const PanelCache& cache = {});
 
 nlohmann::json ReportJson(const ManeuverReport& r);
 std::string ReportText(const ManeuverReport& r);
@@ -81,9 +82,10 @@ struct ManeuverOptions {
   std::vector<std::string> scenario_files;
   std::string out_dir = "out";
   bool json = false;
-  std::string compare_plot;  // --compare-plot FILE: every scenario's trajectory on one figure
+  std::vector<std::string> compare_plot;  // --compare-plot FILE[,FILE]: every scenario's trajectory on one figure
   std::string ship_file;     // --ship FILE: the scenarios on this ship file instead of their own
   bool no_panel = false;     // --no-panel: scenarios with seakeeping.panel on their table model alone
+  bool no_panel_cache = false;  // --no-panel-cache: build the panel system, do not read or keep it (panel_cache.h)
   std::vector<double> panel_snapshots_s;  // --panel-snapshots: wave patterns this long after the execute time
 };
 // The subcommand: exit code 0 ok, 2 bad input (config), 1 the run failed.

@@ -20,7 +20,7 @@ namespace shipsim::tools {
 std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
     const config::Scenario& sc, const ShipModel& model, const LoadedSeakeeping* seakeeping,
     const std::function<void(const std::string&)>& say, const std::vector<double>& snapshots_after_execute_s,
-    const std::string& snapshot_stem) {
+    const std::string& snapshot_stem, const PanelCache& cache) {
   auto begun = BeginManeuverReport(sc, model, seakeeping);
   if (!begun) return std::unexpected(begun.error());
   ManeuverReport& r = *begun;
@@ -29,7 +29,7 @@ std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
                                      "solver is blended with, and its fallback)");
   std::vector<double> snapshot_times;
   for (double t : snapshots_after_execute_s) snapshot_times.push_back(r.spec.execute_time_s + t);
-  auto panel = BuildPanelWorker(sc, /*deterministic=*/true, say, snapshot_times);
+  auto panel = BuildPanelWorker(sc, /*deterministic=*/true, say, snapshot_times, cache);
   if (!panel) return std::unexpected(panel.error());
   r.seakeeping_mode = "live_panel";
 

@@ -43,7 +43,8 @@ int RunMain(const RunOptions& opt) {
       return RunFail(2, "--waves: the panel solver's free surface is sized for the scenario's initial sea; give "
                         "--no-panel to run another sea on the table model, or change the scenario");
     auto built = BuildPanelWorker(loaded->scenario, opt.deterministic,
-                                  [](const std::string& s) { std::fprintf(stderr, "shipsim run: %s\n", s.c_str()); });
+                                  [](const std::string& s) { std::fprintf(stderr, "shipsim run: %s\n", s.c_str()); },
+                                  {}, PanelCache{opt.no_panel_cache ? "" : DefaultPanelCacheDir()});
     if (!built) return RunFail(1, built.error());
     panel = std::move(*built);
     ApplyPanelCoupling(*loaded->scenario.panel, &loaded->scenario.loop);
@@ -157,6 +158,9 @@ CommandHandler AddRunCommand(CLI::App* parent) {
   c->add_flag("--no-panel", run.no_panel,
               "run a scenario with a seakeeping.panel section on its table model alone (its database), without the "
               "live panel solver");
+  c->add_flag("--no-panel-cache", run.no_panel_cache,
+              "build the live panel solver's system (assembly, factorisation) without reading or keeping it in the "
+              "cache ($SHIPSIM_CACHE_DIR, else ~/.cache/shipsim/panel)");
   c->add_flag("--no-dds", p->no_dds, "do not start the DDS bridge (it is on by default)");
   run.dds.enabled = true;
   p->dds_domain = c->add_option("--dds-domain", run.dds.domain_id, "DDS domain id")

@@ -6,9 +6,12 @@
   live panel coupling  config/scenarios/s175_turning_35_{head,beam}_{07,10,12}_panel.yaml (the same mesh, live)
 
 Each case is one `shipsim maneuver A B C --compare-plot` run: the three trajectories on one figure from the execute
-(docs/img/live/s175_live_<case>.svg and .png) and a JSON of the three reports' figures
-(docs/img/live/s175_live_<case>.json). Cases already in docs/img/live are not rerun unless --rerun. Two cases run at
-a time (the live solve is one thread; a case takes about 5 minutes here). Prints the summary table of the docs.
+(docs/img/live/s175_live_<case>.svg and .png), a JSON of the three reports' figures
+(docs/img/live/s175_live_<case>.json) and the live run's wave pattern round the ship 30, 90 and 180 s after the
+execute time (s175_live_<case>_t<T>_waves.png, the paper's Fig. 3). Besides the paper's six starboard cases, the
+head-sea ones turned to port (port_head_07, port_head_10: the paper's Fig. 6), their scenario files written from the
+starboard ones with `direction: port`. Cases already in docs/img/live are not rerun unless --rerun. Two cases run at
+a time (the live solve is one thread; a case takes about 11 minutes here). Prints the summary table of the docs.
 
 Usage: tools/scripts/s175_live_coupling.py [--shipsim build/bin/shipsim] [--cases head_07,beam_10] [--rerun]
 """
@@ -16,6 +19,7 @@ import argparse
 import concurrent.futures
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -23,37 +27,52 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SC = os.path.join(ROOT, "config", "scenarios")
 OUT = os.path.join(ROOT, "docs", "img", "live")
-CASES = [f"{k}_{c}" for k in ("head", "beam") for c in ("07", "10", "12")]
+CASES = [f"{k}_{c}" for k in ("head", "beam") for c in ("07", "10", "12")] + ["port_head_07", "port_head_10"]
+# the wave pattern round the turning ship (the paper's Fig. 3) at these times [s] after the execute time
+SNAPSHOTS_S = [30, 90, 180]
 KEYS = ["speed_at_execute_mps", "advance_m", "transfer_m", "tactical_diameter_m", "steady_diameter_m",
         "steady_speed_mps", "drift_angle_deg", "steady_heel_deg", "max_heel_deg", "drift_distance_m",
         "drift_direction_deg", "execute_time_s"]
 
 
-def panel_table_scenario(case, tmp):
-    """The VERES case with the panel solver's database instead, paths made absolute."""
-    src = open(os.path.join(SC, f"s175_turning_35_{case}.yaml")).read()
-    name = f"s175_turning_35_{case}"
+def scenario(case, tmp, suffix="", panel_table=False):
+    """A case's scenario file: as shipped, or (port_ cases) the starboard one turned to port, or (panel_table) with
+    the panel solver's database instead of VERES's; rewritten ones in tmp with their paths made absolute."""
+    port = case.startswith("port_")
+    base = case[len("port_"):] if port else case
+    path = os.path.join(SC, f"s175_turning_35_{base}{suffix}.yaml")
+    if not port and not panel_table:
+        return path
+    src = open(path).read()
+    name = f"s175_turning_35_{base}{suffix}"
     assert f"  name: {name}" in src and "database: ../hydro/s175_veres.nc" in src, case
-    s = src.replace(f"  name: {name} ", f"  name: {name}_panel_table ", 1)
-    s = s.replace("database: ../hydro/s175_veres.nc", f"database: {ROOT}/config/hydro/s175_panel.nc", 1)
+    new_name = f"s175_turning_35_{case}{suffix}" + ("_panel_table" if panel_table else "")
+    s = src.replace(f"  name: {name} ", f"  name: {new_name} ", 1)
+    if port:
+        assert "  direction: starboard\n" in s, case
+        s = s.replace("  direction: starboard\n", "  direction: port\n", 1)
+    db = "s175_panel.nc" if panel_table else "s175_veres.nc"
+    s = s.replace("database: ../hydro/s175_veres.nc", f"database: {ROOT}/config/hydro/{db}", 1)
     s = s.replace("ship: ../ships/", f"ship: {ROOT}/config/ships/", 1)
-    path = os.path.join(tmp, f"{name}_panel_table.yaml")
-    open(path, "w").write(s)
-    return path
+    out = os.path.join(tmp, f"{new_name}.yaml")
+    open(out, "w").write(s)
+    return out
 
 
 def run_case(shipsim, case):
     with tempfile.TemporaryDirectory() as tmp:
-        files = [os.path.join(SC, f"s175_turning_35_{case}.yaml"), panel_table_scenario(case, tmp),
-                 os.path.join(SC, f"s175_turning_35_{case}_panel.yaml")]
+        files = [scenario(case, tmp), scenario(case, tmp, panel_table=True), scenario(case, tmp, "_panel")]
         svg = os.path.join(OUT, f"s175_live_{case}.svg")
-        cmd = [shipsim, "maneuver", *files, "--out", tmp, "--json", "--compare-plot", svg]
+        cmd = [shipsim, "maneuver", *files, "--out", tmp, "--json", "--compare-plot", f"{svg},{svg[:-4]}.png",
+               "--panel-snapshots", ",".join(str(t) for t in SNAPSHOTS_S)]
         r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
         if r.returncode != 0:
             sys.exit(f"s175_live_coupling: {' '.join(cmd)} failed ({r.returncode}):\n{r.stderr[-3000:]}")
         reports = json.loads(r.stdout)
-        subprocess.run([shipsim, "maneuver", *files, "--out", tmp, "--compare-plot", svg[:-4] + ".png"], cwd=ROOT,
-                       capture_output=True, text=True, check=True)
+        for f in sorted(os.listdir(tmp)):  # the wave patterns of the live run
+            if f.endswith("_waves.png"):
+                t = f.rsplit("_t", 1)[1][:-len("_waves.png")]
+                shutil.copy(os.path.join(tmp, f), os.path.join(OUT, f"s175_live_{case}_t{t}_waves.png"))
     ways = ["table_veres", "table_panel", "live_panel"]
     out = {"case": case, "source": "tools/scripts/s175_live_coupling.py"}
     for way, rep in zip(ways, reports):
@@ -91,7 +110,9 @@ def main():
         for way, label in (("table_veres", "table, VERES"), ("table_panel", "table, panel database"),
                            ("live_panel", "live panel coupling")):
             r = d[way]
-            print(f"| {c.replace('_', ' λ/L ').replace('07', '0.7').replace('10', '1.0').replace('12', '1.2')} "
+            label_case = c.replace("port_", "port, ").replace("_", " λ/L ")
+            label_case = label_case.replace("07", "0.7").replace("10", "1.0").replace("12", "1.2")
+            print(f"| {label_case} "
                   f"| {label} | {fmt(r['speed_at_execute_mps'], '{:.2f}')} m/s | {fmt(r['advance_m'])} m "
                   f"| {fmt(r['tactical_diameter_m'])} m | {fmt(r['steady_diameter_m'])} m "
                   f"| {fmt(r['drift_angle_deg'], '{:.1f}')}° | {fmt(r['steady_heel_deg'], '{:.2f}')}° "

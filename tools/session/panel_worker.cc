@@ -25,7 +25,8 @@ void ApplyPanelCoupling(const config::PanelCouplingSpec& p, LoopConfig* lc) {
 
 std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scenario& sc, bool deterministic,
                                                               const std::function<void(const std::string&)>& say,
-                                                              std::vector<double> snapshot_times_s) {
+                                                              std::vector<double> snapshot_times_s,
+                                                              const PanelCache& cache) {
   if (!sc.panel) return std::unexpected(sc.file + ": no seakeeping.panel section");
   const config::PanelCouplingSpec& p = *sc.panel;
   const WaveEnvironment& sea = sc.initial_waves;
@@ -81,7 +82,14 @@ std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scen
                   "step {:g} s{}",
                   body.body.size(), opt.lambda_over_l[0], std::fmod(opt.heading_deg + 180, 360.0),
                   opt.froude_number, ls.dt_s, deterministic ? " (CPU-independent linear algebra)" : ""));
+  PanelCacheOutcome cache_outcome = PanelCacheOutcome::kOff;
+  std::string cache_file;
+  ls.build_system = [&](const panel::Mesh& b, const panel::Mesh& f, const panel::BoundarySystemOptions& o,
+                        const panel::ProgressFn& pr) {
+    return CachedBoundarySystem(b, f, o, cache, pr, say, &cache_outcome, &cache_file);
+  };
   auto worker = panel::LiveWorker::Create(body.body, ls, progress);
+  ls.build_system = nullptr;  // it refers to locals
   if (!worker) return std::unexpected(fmt::format("{}: seakeeping.panel: {}", sc.file, worker.error()));
   // The set-up above used every core; the steps on the worker thread use one, so that the loop thread keeps the
   // other (OpenBLAS's threaded kernels would take both and spin; the deterministic path uses none of them).
@@ -99,6 +107,8 @@ std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scen
                {"ramp_periods", ls.ramp_periods},
                {"deterministic_linear_algebra", deterministic},
                {"setup_s", w.setup_s()},
+               {"system_cache", PanelCacheOutcomeName(cache_outcome)},
+               {"system_cache_file", cache_file},
                {"stability_dt_limit_s", w.solver().stability().dt_limit_s}};
   say(fmt::format("panel solver: {} + {} panels ready in {:.1f} s (time step limit {:.3g} s)", body.body.size(),
                   w.free_surface().size(), w.setup_s(), w.solver().stability().dt_limit_s));

@@ -17,6 +17,7 @@
 #include "rt_core/loop/loop_config.h"
 #include "rt_core/panel/live_worker.h"
 #include "tools/commands/panel_mesh_command.h"
+#include "tools/session/panel_cache.h"
 
 namespace shipsim::tools {
 
@@ -29,9 +30,12 @@ struct PanelWorkerSetup {
 // `deterministic`: CPU-independent linear algebra (detla), as the loop's deterministic mode needs for bits that do
 // not depend on the CPU. `say`: progress and notes, one line each. Errors: text naming what failed.
 // `snapshot_times_s`: loop times of wave-pattern snapshots (LiveWorkerSettings::snapshot_times_s).
+// `cache`: where the factorised system is kept between starts (panel_cache.h; an empty dir: none). The facts
+// say `system_cache` (off, hit, miss, unusable) and `system_cache_file`.
 std::expected<PanelWorkerSetup, std::string> BuildPanelWorker(const config::Scenario& sc, bool deterministic,
                                                               const std::function<void(const std::string&)>& say,
-                                                              std::vector<double> snapshot_times_s = {});
+                                                              std::vector<double> snapshot_times_s = {},
+                                                              const PanelCache& cache = {});
 
 // The loop's settings for the blended coupling with the panel worker (kBlend, its fade and staleness).
 void ApplyPanelCoupling(const config::PanelCouplingSpec& p, LoopConfig* lc);

@@ -43,6 +43,7 @@ struct RunOptions {
   bool status = true;                 // live status line when stderr is a terminal
   std::string waves;                  // --waves: the sea from the start instead of the scenario's (shipsim run)
   bool no_panel = false;              // --no-panel: the table model alone in a scenario with seakeeping.panel
+  bool no_panel_cache = false;        // --no-panel-cache: build the panel system, do not read or keep it
   std::string can_interface;          // --can IFACE: SocketCAN node on this interface
   std::string can_log_file;           // --can-log FILE: all CAN traffic, candump -l format, simulation time
   std::string can_replay_file;        // --can-replay FILE: feed a recorded log's inbound frames (deterministic)
