@@ -61,7 +61,7 @@ struct DdsBridge::Impl {
 
   // counters: written by the publisher thread only, read by counters()
   std::atomic<uint64_t> n_state{0}, n_status{0}, n_wave{0}, n_accepted{0}, n_rejected{0}, n_ignored{0},
-      n_inbox_full{0}, n_write_errors{0}, n_clashes{0};
+      n_inbox_full{0}, n_write_errors{0}, n_clashes{0}, n_wave_disturbance{0};
 
   // publisher-thread state
   TickRecord rec;
@@ -79,6 +79,8 @@ struct DdsBridge::Impl {
   std::vector<float> wave_buf;
   std::unique_ptr<SeaState> sea = std::make_unique<SeaState>();  // the wave field's sea (large: on the heap)
   bool sea_valid = false;
+  const seakeeping::DisturbanceWaveSource* disturbance_source = nullptr;  // set before Start
+  seakeeping::DisturbanceGrid disturbance;
 
   ~Impl() {
     Stop();
@@ -346,6 +348,14 @@ void DdsBridge::Impl::PublishStatus() {
 void DdsBridge::Impl::PublishWaveField() {
   const int n = cfg.wavefield_n;
   const double d = cfg.wavefield_spacing_m, half = 0.5 * (n - 1);
+  // the live solver's disturbance on the same grid, if there is a fresh one: then its time and centre
+  const bool with_disturbance = disturbance_source && disturbance_source->LatestDisturbance(&disturbance) &&
+                                disturbance.n == n && std::abs(disturbance.spacing_m - d) <= 1e-9 * d &&
+                                disturbance.elevation_m.size() == static_cast<size_t>(n) * n &&
+                                std::abs(rec.t_s - disturbance.t_s) <= kDisturbanceMaxAgeS;
+  const double t = with_disturbance ? disturbance.t_s : rec.t_s;
+  const double cx = with_disturbance ? disturbance.center_x_m : rec.x_m;
+  const double cy = with_disturbance ? disturbance.center_y_m : rec.y_m;
   // the sea state's components from rt_core/sea_state.h, the tick's own code: rebuilt when the sea changes
   if (!sea_valid || !SameSea(sea->env, rec.waves)) {
     BuildSeaState(rec.waves, info.g_mps2, sea.get());  // calm water: no components, zeros
@@ -353,16 +363,18 @@ void DdsBridge::Impl::PublishWaveField() {
   }
   const double scale = rec.wave_ramp;  // a new sea ramping in
   for (int i = 0; i < n; ++i) {
-    const double x = rec.x_m + (i - half) * d;
+    const double x = cx + (i - half) * d;
     for (int j = 0; j < n; ++j) {
-      const double y = rec.y_m + (j - half) * d;
-      wave_buf[static_cast<size_t>(i * n + j)] = static_cast<float>(SeaElevation(*sea, x, y, rec.t_s, scale));
+      const double y = cy + (j - half) * d;
+      const size_t k = static_cast<size_t>(i * n + j);
+      wave_buf[k] = static_cast<float>(SeaElevation(*sea, x, y, t, scale) +
+                                       (with_disturbance ? disturbance.elevation_m[k] : 0.0f));
     }
   }
   shipsim_msgs_msg_dds__WaveField_ s{};
   s.ship_id = C(cfg.ship_id);
-  s.sim_time_s = rec.t_s;
-  s.center_x_m = rec.x_m, s.center_y_m = rec.y_m, s.spacing_m = d;
+  s.sim_time_s = t;
+  s.center_x_m = cx, s.center_y_m = cy, s.spacing_m = d;
   s.nx = s.ny = static_cast<uint16_t>(n);
   s.elevation_m._maximum = s.elevation_m._length = static_cast<uint32_t>(wave_buf.size());
   s.elevation_m._buffer = wave_buf.data();
@@ -374,6 +386,8 @@ void DdsBridge::Impl::PublishWaveField() {
   s.n_frequencies = e.n_frequencies, s.n_directions = e.n_directions;
   s.seed = e.seed;
   s.ramp = rec.wave_ramp;
+  s.disturbance = with_disturbance ? 1 : 0;
+  if (with_disturbance) n_wave_disturbance.fetch_add(1, std::memory_order_relaxed);
   Write(w_wave, &s, &n_wave);
 }
 
@@ -475,12 +489,17 @@ std::atomic<uint32_t>* DdsBridge::TickNotifier() {
 
 void DdsBridge::SetCanSummary(const CanSummary& c) { impl_->can.Write(c); }
 
+void DdsBridge::AttachDisturbance(const seakeeping::DisturbanceWaveSource* source) {
+  impl_->disturbance_source = source;
+}
+
 DdsCounters DdsBridge::counters() {
   const Impl& m = *impl_;
   DdsCounters c;
   c.state_published = m.n_state.load(std::memory_order_relaxed);
   c.status_published = m.n_status.load(std::memory_order_relaxed);
   c.wavefield_published = m.n_wave.load(std::memory_order_relaxed);
+  c.wavefield_with_disturbance = m.n_wave_disturbance.load(std::memory_order_relaxed);
   c.commands_accepted = m.n_accepted.load(std::memory_order_relaxed);
   c.commands_rejected = m.n_rejected.load(std::memory_order_relaxed);
   c.commands_ignored = m.n_ignored.load(std::memory_order_relaxed);

@@ -18,6 +18,7 @@
 #include "rt_core/loop/loop_config.h"
 #include "rt_core/loop/mailbox.h"
 #include "rt_core/loop/records.h"
+#include "rt_core/seakeeping/disturbance_field.h"
 
 namespace shipsim::bridge {
 
@@ -27,6 +28,8 @@ inline constexpr const char* kTopicShipInfo = "rt/shipsim/ship_info";
 inline constexpr const char* kTopicSimStatus = "rt/shipsim/sim_status";
 inline constexpr const char* kTopicWaveField = "rt/shipsim/wave_field";
 inline constexpr const char* kTopicInstructorCommand = "rt/shipsim/instructor_command";
+// A live solver's disturbance grid older than this (loop time) is not added to WaveField: the sea state alone.
+inline constexpr double kDisturbanceMaxAgeS = 2.0;
 
 struct StaticInfo {
   std::string name, scenario, hull_model, ship_file;
@@ -60,6 +63,7 @@ struct CanSummary {
 
 struct DdsCounters {
   uint64_t state_published = 0, status_published = 0, wavefield_published = 0;
+  uint64_t wavefield_with_disturbance = 0;  // of those, with the live panel solver's waves (AttachDisturbance)
   uint64_t commands_accepted = 0, commands_rejected = 0, inbox_full = 0, write_errors = 0;
   uint64_t commands_ignored = 0;  // addressed to another ship (the command topic is shared): not rejections
   // other DDS writers seen publishing ShipInfo under our own ship_id (another simulator with the same id), each
@@ -80,6 +84,10 @@ class DdsBridge {
   void Start();
   void Stop();
   void SetCanSummary(const CanSummary& c);  // any thread (single writer)
+  // Before Start: WaveField then adds this source's disturbance (the live panel solver's diffracted and radiated
+  // waves, seakeeping/disturbance_field.h) when it has a grid of the bridge's size and spacing at most
+  // kDisturbanceMaxAgeS old, and says so (WaveField_::disturbance = 1); the sea state alone otherwise.
+  void AttachDisturbance(const seakeeping::DisturbanceWaveSource* source);
   // For Loop::AttachTickNotifier: the publisher then sleeps until the next tick instead of polling every 2 ms.
   std::atomic<uint32_t>* TickNotifier();
   DdsCounters counters();                   // one reader

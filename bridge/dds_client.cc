@@ -156,7 +156,7 @@ json ToJson(const shipsim_msgs_msg_dds__WaveField_& s) {
               {"spectrum", s.spectrum},     {"height_m", s.height_m},     {"period_s", s.period_s},
               {"direction_rad", s.direction_rad}, {"gamma", s.gamma},     {"spreading_s", s.spreading_s},
               {"n_frequencies", s.n_frequencies}, {"n_directions", s.n_directions}, {"seed", s.seed},
-              {"ramp", s.ramp}};
+              {"ramp", s.ramp}, {"disturbance", s.disturbance}};
 }
 
 json ToJson(TopicKind k, const void* p) {

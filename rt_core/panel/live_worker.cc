@@ -81,6 +81,33 @@ std::expected<std::unique_ptr<LiveWorker>, std::string> LiveWorker::Create(const
   auto fs = MakeWaveResponseFreeSurface(body, w);
   if (!fs) return std::unexpected("live worker: " + fs.error());
   lw.fs_ = std::move(*fs);
+  // the free surface's panels in cells of about a panel's size, for DisturbanceAt
+  if (lw.fs_.size() > 0) {
+    std::vector<double> diam;
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const Panel& p : lw.fs_.panels) {
+      diam.push_back(p.diameter_m);
+      x0 = std::min(x0, p.centroid.x()), x1 = std::max(x1, p.centroid.x());
+      y0 = std::min(y0, p.centroid.y()), y1 = std::max(y1, p.centroid.y());
+    }
+    std::nth_element(diam.begin(), diam.begin() + static_cast<long>(diam.size() / 2), diam.end());
+    lw.cell_m_ = std::max(diam[diam.size() / 2], 1e-6);
+    lw.cell_x0_ = x0, lw.cell_y0_ = y0;
+    lw.cells_x_ = static_cast<int>((x1 - x0) / lw.cell_m_) + 1;
+    lw.cells_y_ = static_cast<int>((y1 - y0) / lw.cell_m_) + 1;
+    std::vector<int> count(static_cast<std::size_t>(lw.cells_x_) * lw.cells_y_ + 1, 0);
+    auto cell = [&](const Panel& p) {
+      const int i = std::min(lw.cells_x_ - 1, static_cast<int>((p.centroid.x() - x0) / lw.cell_m_));
+      const int j = std::min(lw.cells_y_ - 1, static_cast<int>((p.centroid.y() - y0) / lw.cell_m_));
+      return static_cast<std::size_t>(i) * lw.cells_y_ + j;
+    };
+    for (const Panel& p : lw.fs_.panels) ++count[cell(p) + 1];
+    for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+    lw.cell_start_ = count;
+    lw.cell_panels_.resize(lw.fs_.panels.size());
+    for (int k = 0; k < lw.fs_.size(); ++k)
+      lw.cell_panels_[static_cast<std::size_t>(count[cell(lw.fs_.panels[static_cast<std::size_t>(k)])]++)] = k;
+  }
   TimeDomainOptions o = WaveResponseTimeDomain(w, s.dt_s, lw.we_design_);
   o.maneuvering = true;
   auto system = s.build_system ? s.build_system(body, lw.fs_, w.system, progress)
@@ -119,6 +146,82 @@ double LiveWorker::LocalEncounter() const {
   double sn = 0, cs = 1;
   dmath::SinCos(w.to_rad - td_->frame_pose().heading_rad, &sn, &cs);
   return w.omega_radps - w.k_1pm * (b.u0_mps * cs + b.v0_mps * sn);
+}
+
+void LiveWorker::EnableDisturbanceGrid(int n, double spacing_m, double interval_s) {
+  grid_n_ = std::max(0, n);
+  grid_spacing_m_ = spacing_m;
+  grid_interval_s_ = std::max(0.0, interval_s);
+  work_grid_.n = grid_n_;
+  work_grid_.spacing_m = spacing_m;
+  work_grid_.elevation_m.assign(static_cast<std::size_t>(grid_n_) * grid_n_, 0.0f);
+  next_grid_t_ = -1e300;
+}
+
+bool LiveWorker::LatestDisturbance(seakeeping::DisturbanceGrid* out) const {
+  std::lock_guard<std::mutex> lock(grid_mu_);
+  if (!grid_ready_) return false;
+  out->t_s = grid_.t_s;
+  out->center_x_m = grid_.center_x_m, out->center_y_m = grid_.center_y_m, out->spacing_m = grid_.spacing_m;
+  out->n = grid_.n;
+  out->elevation_m.assign(grid_.elevation_m.begin(), grid_.elevation_m.end());
+  return true;
+}
+
+double LiveWorker::DisturbanceAt(double x_m, double y_m) const {
+  if (cells_x_ == 0) return 0;
+  // the loop's earth frame -> the seakeeping earth frame (y west) -> the frame's axes
+  const FramePose f = td_->frame_pose();
+  double sn = 0, cs = 1;
+  dmath::SinCos(f.heading_rad, &sn, &cs);
+  const double dx = x_m - f.x_m, dy = -y_m - f.y_m;
+  const double xf = cs * dx + sn * dy, yf = -sn * dx + cs * dy;
+  const int ci = static_cast<int>(std::floor((xf - cell_x0_) / cell_m_));
+  const int cj = static_cast<int>(std::floor((yf - cell_y0_) / cell_m_));
+  int best = -1;
+  double best_d2 = 1e300;
+  for (int i = std::max(0, ci - 1); i <= std::min(cells_x_ - 1, ci + 1); ++i) {
+    for (int j = std::max(0, cj - 1); j <= std::min(cells_y_ - 1, cj + 1); ++j) {
+      const std::size_t c = static_cast<std::size_t>(i) * cells_y_ + j;
+      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        const Panel& p = fs_.panels[static_cast<std::size_t>(cell_panels_[static_cast<std::size_t>(k)])];
+        const double d2 = (p.centroid.x() - xf) * (p.centroid.x() - xf) + (p.centroid.y() - yf) * (p.centroid.y() - yf);
+        if (d2 < best_d2) best_d2 = d2, best = cell_panels_[static_cast<std::size_t>(k)];
+      }
+    }
+  }
+  // within the nearest panel (to about its half-diameter): else off the free surface
+  if (best < 0) return 0;
+  const double r = 0.5 * fs_.panels[static_cast<std::size_t>(best)].diameter_m;
+  if (best_d2 > r * r) return 0;
+  return td_->fs_elevation()(best);
+}
+
+void LiveWorker::UpdateGrid(bool solver_usable) {
+  if (grid_n_ == 0) return;
+  if (!solver_usable || td_->time_s() < td_->incident_wave().ramp_s) {
+    std::lock_guard<std::mutex> lock(grid_mu_);
+    grid_ready_ = false;
+    return;
+  }
+  const double t = t0_ + td_->time_s();
+  if (t < next_grid_t_) return;
+  next_grid_t_ = t + grid_interval_s_ - 1e-9;
+  const FramePose f = td_->frame_pose();
+  work_grid_.t_s = t;
+  work_grid_.center_x_m = f.x_m, work_grid_.center_y_m = -f.y_m;
+  const double half = 0.5 * (grid_n_ - 1);
+  for (int i = 0; i < grid_n_; ++i) {
+    for (int j = 0; j < grid_n_; ++j) {
+      work_grid_.elevation_m[static_cast<std::size_t>(i) * grid_n_ + j] =
+          static_cast<float>(DisturbanceAt(work_grid_.center_x_m + (i - half) * grid_spacing_m_,
+                                           work_grid_.center_y_m + (j - half) * grid_spacing_m_));
+    }
+  }
+  std::lock_guard<std::mutex> lock(grid_mu_);
+  std::swap(grid_, work_grid_);
+  if (work_grid_.elevation_m.size() != grid_.elevation_m.size()) work_grid_ = grid_;
+  grid_ready_ = true;
 }
 
 double LiveWorker::SnapshotTau(const WorkerSnapshot& s) const {
@@ -165,6 +268,7 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
   if (!supported) {
     started_ = false;  // the next supported sea starts a new ramp
     r->status = kWorkerNotReady | kLiveUnsupportedSea;
+    UpdateGrid(false);
     return;
   }
   if (!std::isfinite(s.u_mps) || !std::isfinite(s.v_mps) || !std::isfinite(s.r_radps) || !std::isfinite(s.t_s) ||
@@ -176,6 +280,7 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
     started_ = false;  // the first snapshot out of the band starts a new ramp
     ++critical_tau_snapshots_;
     r->status = kWorkerNotReady | kLiveCriticalTau;
+    UpdateGrid(false);
     return;
   }
   if (!started_ || !SameSea(s.waves, sea_) || s.t_s < last_.t_s || s.t_s - last_.t_s > s_.restart_gap_s) {
@@ -231,12 +336,14 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
     started_ = false;
     ++divergences_;
     r->status = (r->status & kLiveRestarted) | kWorkerNotReady | kLiveDiverged;
+    UpdateGrid(false);
     return;
   }
   // to maneuvering axes about the body origin (the seam: seakeeping/frames.h)
   r->wave_forces = seakeeping::ManeuveringForces(AboutOrigin(mean, ref_));
   const Vector6d xi = seakeeping::ManeuveringFromSeakeeping(MotionAtOrigin(x, ref_));
   for (int i = 0; i < 6; ++i) r->motions[static_cast<std::size_t>(i)] = xi(i);
+  UpdateGrid(true);
 }
 
 }  // namespace shipsim::panel

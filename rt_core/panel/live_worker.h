@@ -56,6 +56,7 @@
 #include <expected>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,7 @@
 #include "rt_core/panel/time_domain.h"
 #include "rt_core/panel/turning_response.h"
 #include "rt_core/panel/wave_response.h"
+#include "rt_core/seakeeping/disturbance_field.h"
 
 namespace shipsim::panel {
 
@@ -102,7 +104,7 @@ struct LiveWorkerSettings {
       build_system;
 };
 
-class LiveWorker final : public SeakeepingWorker {
+class LiveWorker final : public SeakeepingWorker, public seakeeping::DisturbanceWaveSource {
  public:
   // Builds the meshes' system (the slow part: assembly and factorisation, with `progress`) and the solver. Errors:
   // the settings' and the solver's (named).
@@ -111,6 +113,16 @@ class LiveWorker final : public SeakeepingWorker {
                                                                         const ProgressFn& progress = {});
 
   void Compute(const WorkerSnapshot& snapshot, WorkerResult* result) override;
+
+  // The disturbance (diffracted and radiated waves) on the WaveField's grid (seakeeping/disturbance_field.h):
+  // n x n points spacing_m apart round the ship, computed every interval_s of loop time while the solver is past its
+  // ramp (none while it warms up, restarts, or has no answer: then LatestDisturbance is false). Call before the
+  // worker thread starts. The grid is read under a mutex (the worker's thread, not the loop's, takes it).
+  void EnableDisturbanceGrid(int n, double spacing_m, double interval_s);
+  bool LatestDisturbance(seakeeping::DisturbanceGrid* out) const override;
+  // The disturbance elevation (m, z up) now at a point of the loop's earth frame (x north, y east): that of the
+  // free-surface panel the point falls in, 0 off the free surface (beyond its domain, inside the waterline).
+  double DisturbanceAt(double x_m, double y_m) const;
 
   const RankineTimeDomain& solver() const { return *td_; }
   const Mesh& free_surface() const { return fs_; }
@@ -152,6 +164,18 @@ class LiveWorker final : public SeakeepingWorker {
   // the running mean: a ring of the instantaneous totals (frame axes, about the reference point)
   std::vector<Vector6d> ring_;
   long pushed_ = 0;
+  // the free surface's panels by centroid in frame-fixed cells (DisturbanceAt): CSR, cell (i, j) at i * cells_y_ + j
+  double cell_m_ = 1, cell_x0_ = 0, cell_y0_ = 0;
+  int cells_x_ = 0, cells_y_ = 0;
+  std::vector<int> cell_start_, cell_panels_;
+  // the disturbance grid: computed into work_grid_, published into grid_ under grid_mu_
+  int grid_n_ = 0;
+  double grid_spacing_m_ = 0, grid_interval_s_ = 0, next_grid_t_ = 0;
+  seakeeping::DisturbanceGrid work_grid_;
+  mutable std::mutex grid_mu_;
+  seakeeping::DisturbanceGrid grid_;
+  bool grid_ready_ = false;
+  void UpdateGrid(bool solver_usable);
   std::vector<double> pending_snapshots_;  // sorted, not yet taken
   std::vector<FreeSurfaceSnapshot> snapshots_;
   void TakeSnapshots();

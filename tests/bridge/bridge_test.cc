@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -383,6 +384,81 @@ TEST(DdsBridge, WaveFieldIsAiryWaveAroundTheShip) {
     return true;
   });
   EXPECT_TRUE(calm);
+}
+
+// A live solver's disturbance (seakeeping/disturbance_field.h; the live panel worker in a run): a fresh grid of the
+// bridge's size is added to the sea state's elevation at the grid's own time and centre, and the sample says so;
+// one of another size, or older than kDisturbanceMaxAgeS, is not (the sea state alone, disturbance 0).
+struct FakeDisturbance : seakeeping::DisturbanceWaveSource {
+  seakeeping::DisturbanceGrid grid;
+  std::atomic<bool> have{false};
+  mutable std::mutex mu;
+  bool LatestDisturbance(seakeeping::DisturbanceGrid* out) const override {
+    std::lock_guard<std::mutex> lock(mu);
+    if (!have.load()) return false;
+    *out = grid;
+    return true;
+  }
+};
+
+TEST(DdsBridge, WaveFieldAddsALiveSolversDisturbanceAtItsTimeAndPlace) {
+  const DdsConfig cfg = Cfg(24);
+  Rig rig(cfg);
+  ASSERT_TRUE(rig.bridge);
+  FakeDisturbance src;
+  {
+    std::lock_guard<std::mutex> lock(src.mu);
+    src.grid.n = 5;
+    src.grid.spacing_m = 10;
+    src.grid.elevation_m.resize(25);
+    for (int k = 0; k < 25; ++k) src.grid.elevation_m[static_cast<size_t>(k)] = 0.01f * static_cast<float>(k + 1);
+  }
+  rig.bridge->AttachDisturbance(&src);
+  TickRecord r = Record(1000, 0.01);
+  r.waves = {3.0, 8.0, 0.3};
+  {
+    std::lock_guard<std::mutex> lock(src.mu);
+    src.grid.t_s = r.t_s - 0.4;  // the worker's last answer, 0.4 s before the record
+    src.grid.center_x_m = r.x_m - 2.5, src.grid.center_y_m = r.y_m + 1.0;
+  }
+  src.have = true;
+  rig.state.Write(r);
+  rig.bridge->Start();
+  auto client = Client(cfg, {Topic::kWaveField});
+  ASSERT_TRUE(client);
+  auto w = PollFor(*client, Topic::kWaveField, 5, [](const json& e) { return e["disturbance"] == 1; });
+  ASSERT_TRUE(w);
+  const json& j = *w;
+  const double t = r.t_s - 0.4, cx = r.x_m - 2.5, cy = r.y_m + 1.0;
+  EXPECT_DOUBLE_EQ(j["sim_time_s"].get<double>(), t);
+  EXPECT_DOUBLE_EQ(j["center_x_m"].get<double>(), cx);
+  EXPECT_DOUBLE_EQ(j["center_y_m"].get<double>(), cy);
+  const double w0 = 2 * kPi / 8.0, k = w0 * w0 / Info().g_mps2, beta = 0.3 + kPi;
+  for (int i = 0; i < 5; ++i)
+    for (int jj = 0; jj < 5; ++jj) {
+      const double x = cx + (i - 2) * 10.0, y = cy + (jj - 2) * 10.0;
+      const double eta = 1.5 * std::cos(k * (x * std::cos(beta) + y * std::sin(beta)) - w0 * t);
+      EXPECT_NEAR(j["elevation_m"][i * 5 + jj].get<double>(), eta + 0.01 * (i * 5 + jj + 1), 1e-5) << i << "," << jj;
+    }
+  // stale (the worker stopped answering 3 s ago): the sea state alone, at the record's time and place
+  {
+    std::lock_guard<std::mutex> lock(src.mu);
+    src.grid.t_s = r.t_s - 3.0;
+  }
+  auto stale = PollFor(*client, Topic::kWaveField, 5, [&](const json& e) {
+    return e["disturbance"] == 0 && e["sim_time_s"].get<double>() == r.t_s;
+  });
+  EXPECT_TRUE(stale);
+  // another grid size: not added either
+  {
+    std::lock_guard<std::mutex> lock(src.mu);
+    src.grid.t_s = r.t_s;
+    src.grid.n = 4;
+    src.grid.elevation_m.resize(16);
+  }
+  auto other = PollFor(*client, Topic::kWaveField, 5, [&](const json& e) { return e["disturbance"] == 0; });
+  EXPECT_TRUE(other);
+  EXPECT_GE(rig.bridge->counters().wavefield_with_disturbance, 1u);
 }
 
 TEST(DdsBridge, EveryInstructorActionReachesTheInbox) {

@@ -350,6 +350,64 @@ GTEST_TEST(PanelLiveWorkerTest, ASolutionBeyondFirstOrderIsDroppedAndTheSolverRe
   }
 }
 
+GTEST_TEST(PanelLiveWorkerTest, TheDisturbanceGridIsTheFreeSurfaceRoundTheShipInTheLoopsFrameOnceRamped) {
+  // the waves the solver adds (its free surface's elevation) where WaveField shows them: every free-surface panel's
+  // elevation found at its centroid taken to the loop's earth frame (x north, y east) through the frame's pose on a
+  // turning track; zero off the free surface; none during the ramp or in the tau band
+  const Mesh body = MakeHemisphere(1.0, 12, 4);
+  LiveWorkerSettings ls;
+  ls.wave = Hemisphere();
+  ls.wave.panels_per_wavelength = 6;
+  ls.wave.free = false;
+  const double we = EncounterFrequency(ls.wave.omega_radps, ls.wave.direction_rad, ls.wave.forward_speed_mps, kG);
+  ls.dt_s = 2 * kPi / we / 20;
+  ls.ramp_periods = 1;
+  auto created = LiveWorker::Create(body, ls);
+  ASSERT_TRUE(created) << created.error();
+  LiveWorker& lw = **created;
+  lw.EnableDisturbanceGrid(9, 0.5, 0.0);
+  const WaveEnvironment sea = SeaFor(ls.wave);
+  const LoopTrack track{ls.wave.forward_speed_mps, 0.05, 0.08};  // turning to starboard
+  WorkerResult r;
+  seakeeping::DisturbanceGrid g;
+  double t = 0;
+  for (; t < 2 * kPi / we - 1.5 * ls.dt_s; t += ls.dt_s) {
+    lw.Compute(track.At(t, sea), &r);
+    EXPECT_FALSE(lw.LatestDisturbance(&g)) << t;  // ramping
+  }
+  for (; t < 2.5 * 2 * kPi / we; t += ls.dt_s) lw.Compute(track.At(t, sea), &r);
+  ASSERT_TRUE(lw.LatestDisturbance(&g));
+  const WorkerSnapshot last = track.At(t - ls.dt_s, sea);
+  EXPECT_EQ(g.n, 9);
+  EXPECT_EQ(g.elevation_m.size(), 81u);
+  EXPECT_DOUBLE_EQ(g.t_s, lw.solver_time_s());
+  EXPECT_NEAR(g.center_x_m, last.x_m, 1e-3);  // the frame on the loop's track
+  EXPECT_NEAR(g.center_y_m, last.y_m, 1e-3);
+  const FramePose f = lw.solver().frame_pose();
+  const Eigen::VectorXd& zeta = lw.solver().fs_elevation();
+  ASSERT_GT(zeta.cwiseAbs().maxCoeff(), 1e-3);
+  for (int i = 0; i < lw.free_surface().size(); ++i) {
+    const Eigen::Vector3d& c = lw.free_surface().panels[static_cast<std::size_t>(i)].centroid;
+    const double xs = f.x_m + std::cos(f.heading_rad) * c.x() - std::sin(f.heading_rad) * c.y();
+    const double ys = f.y_m + std::sin(f.heading_rad) * c.x() + std::cos(f.heading_rad) * c.y();
+    ASSERT_EQ(lw.DisturbanceAt(xs, -ys), zeta(i)) << i;
+  }
+  EXPECT_EQ(lw.DisturbanceAt(last.x_m + 1000, last.y_m), 0.0);  // beyond the domain
+  EXPECT_EQ(lw.DisturbanceAt(g.center_x_m, g.center_y_m), 0.0);  // inside the waterline
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j)
+      EXPECT_EQ(g.elevation_m[static_cast<std::size_t>(i * 9 + j)],
+                static_cast<float>(lw.DisturbanceAt(g.center_x_m + (i - 4) * 0.5, g.center_y_m + (j - 4) * 0.5)));
+  // in the tau band: none
+  const double u_critical = 0.5 * (-std::sqrt(kG) + std::sqrt(kG + 4 * 0.25 * kG));
+  WorkerSnapshot slow = track.At(t, sea);
+  slow.u_mps = u_critical, slow.v_mps = 0;
+  slow.psi_rad = 0;
+  lw.Compute(slow, &r);
+  ASSERT_EQ(r.status, kWorkerNotReady | kLiveCriticalTau);
+  EXPECT_FALSE(lw.LatestDisturbance(&g));
+}
+
 // The worker started later, elsewhere and on another heading, in a sea turned with the ship and met at the same
 // phase, gives the same answers as one started at the origin at t = 0: the earth-to-panel seam's heading, direction
 // and time origin. The start is a quarter period after three whole ones, at the place where the wave's phase

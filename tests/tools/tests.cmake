@@ -13,6 +13,9 @@ set_tests_properties(tools_run_cli PROPERTIES LABELS threads)  # the loop thread
 # the live panel coupling of `shipsim run` (docs/live_coupling.md): the worker thread beside the loop's
 add_test(NAME tools_run_panel COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_panel_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_run_panel PROPERTIES LABELS threads)
+# the live coupling's waves in WaveField over DDS (a private network namespace)
+add_test(NAME tools_run_panel_dds COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_panel_dds_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_run_panel_dds PROPERTIES LABELS "dds;netns;threads" SKIP_RETURN_CODE 77 TIMEOUT 180)
 # DDS end to end in its own network namespace (unshare -n; lo only): run, dds-echo, instructor, console, tshark
 add_test(NAME tools_dds_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_dds_cli PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 180)

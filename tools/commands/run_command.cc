@@ -69,6 +69,9 @@ int RunMain(const RunOptions& opt) {
     if (opt.dds_given.ship_id) o.dds.ship_id = opt.dds.ship_id;
     if (opt.dds_given.state_rate_hz) o.dds.state_rate_hz = opt.dds.state_rate_hz;
   }
+  // the live solver's waves on WaveField's grid, at its rate (the bridge adds them to the sea state's)
+  if (panel && o.dds.enabled && o.dds.wavefield_rate_hz > 0)
+    panel->worker->EnableDisturbanceGrid(o.dds.wavefield_n, o.dds.wavefield_spacing_m, 1.0 / o.dds.wavefield_rate_hz);
   const auto run = RunSession(*sc, *model, o, panel ? panel->worker.get() : nullptr, StopFlag());
   if (!run) {
     std::fprintf(stderr, "shipsim run: %s\n", run.error().c_str());

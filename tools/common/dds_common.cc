@@ -63,6 +63,7 @@ nlohmann::json DdsCountersJson(const bridge::DdsCounters& c) {
   return {{"state_published", c.state_published},
           {"status_published", c.status_published},
           {"wavefield_published", c.wavefield_published},
+          {"wavefield_with_disturbance", c.wavefield_with_disturbance},
           {"commands_accepted", c.commands_accepted},
           {"commands_rejected", c.commands_rejected},
           {"commands_ignored", c.commands_ignored},

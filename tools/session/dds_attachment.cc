@@ -43,6 +43,10 @@ std::optional<std::string> DdsAttachment::ShipIdWarning() {
                      cfg_.ship_id, cfg_.domain_id, n, n == 1 ? "" : "s");
 }
 
+void DdsAttachment::AttachDisturbance(const seakeeping::DisturbanceWaveSource* source) {
+  if (bridge_) bridge_->AttachDisturbance(source);
+}
+
 void DdsAttachment::Start() {
   if (bridge_) bridge_->Start();
 }

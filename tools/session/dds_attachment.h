@@ -27,6 +27,8 @@ class DdsAttachment {
   void Start();  // the publisher threads, before the loop's
   void Stop();   // after the loop has ended
   void SetCanSummary(const bridge::CanSummary& c);
+  // Before Start: WaveField adds this source's waves (bridge::DdsBridge::AttachDisturbance).
+  void AttachDisturbance(const seakeeping::DisturbanceWaveSource* source);
   std::optional<bridge::DdsCounters> counters();
   const std::string& error() const { return error_; }  // why the bridge was not started, when asked for
   // Another simulator publishing our ship id (DdsCounters::ship_id_clashes): the warning to print when the count of

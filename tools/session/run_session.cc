@@ -166,6 +166,8 @@ std::expected<RunResult, std::string> RunSession(const config::Scenario& sc, con
   if (!can) return std::unexpected(can.error());
   CanAttachment* const can_att = can->get();  // null: no CAN
   DdsAttachment dds(opt.dds, sc, model, lc, loop);
+  // a worker that also has the waves it adds round the ship (the live panel solver): WaveField shows them
+  if (const auto* d = dynamic_cast<const seakeeping::DisturbanceWaveSource*>(worker)) dds.AttachDisturbance(d);
   if (can_att) {
     if (const auto replayed = can_att->ReplaySummary()) dds.SetCanSummary(*replayed);  // known up front
   }
