@@ -27,8 +27,11 @@ initial:
 loop: {worker_period: 10, worker_latency: 10}
 
 seakeeping:
-  # VERES strip theory, S-175 at T 9.5 m, forward speeds 0-20 kn, with the mean drift coefficients (docs/validation.md)
-  database: ../hydro/s175_veres.nc
+  # The table model the panel solver is blended with, and its fallback where the solver has no answer (warming up,
+  # tau near 1/4): the panel solver's own database on the same mesh (config/hydro/README.md; 0 and Fn 0.15, 8
+  # directions, lambda/L 0.5-1.6), so that this live case and the table case on that database differ only in the
+  # coupling. The VERES table case is s175_turning_35_<case>.yaml.
+  database: ../hydro/s175_panel.nc
   # The live coupling (docs/live_coupling.md): the time-domain Rankine panel solver on the loop's worker, fed the
   # ship's track every worker period (0.1 s); once warmed up (4 encounter periods of ramp and one of running mean)
   # its drift of the source paper's eq. (9) replaces the table's over blend_time, the table staying the fallback.

@@ -41,6 +41,8 @@ set_tests_properties(tools_dds_link_loss PROPERTIES LABELS "dds;netns" SKIP_RETU
 # `shipsim panel mesh`, its VTK and PNG output
 shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS shipsim_tools_lib)
 shipsim_test(tools_panel_hydro_db_test tools/panel_hydro_db_test.cc LIBS shipsim_tools_lib)
+# the source paper's drift findings at the live worker's level, CI-size mesh
+shipsim_test(tools_panel_live_physics_test tools/panel_live_physics_test.cc LIBS shipsim_tools_lib)
 # the panel system cache (tools/session/panel_cache.h)
 shipsim_test(tools_panel_cache_test tools/panel_cache_test.cc LIBS shipsim_tools_lib)
 # plots (tools/output/plot): the same panels as SVG and PNG

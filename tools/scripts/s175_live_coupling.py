@@ -3,7 +3,8 @@
 
   table, VERES         config/scenarios/s175_turning_35_{head,beam}_{07,10,12}.yaml (the VERES database)
   table, panel solver  the same with config/hydro/s175_panel.nc (the panel solver's own database, 820 hull panels)
-  live panel coupling  config/scenarios/s175_turning_35_{head,beam}_{07,10,12}_panel.yaml (the same mesh, live)
+  live panel coupling  config/scenarios/s175_turning_35_{head,beam}_{07,10,12}_panel.yaml (the same mesh, live;
+                       its table fallback, where the solver has no answer, is the panel database too)
 
 Each case is one `shipsim maneuver A B C --compare-plot` run: the three trajectories on one figure from the execute
 (docs/img/live/s175_live_<case>.svg and .png), a JSON of the three reports' figures
@@ -45,14 +46,16 @@ def scenario(case, tmp, suffix="", panel_table=False):
         return path
     src = open(path).read()
     name = f"s175_turning_35_{base}{suffix}"
-    assert f"  name: {name}" in src and "database: ../hydro/s175_veres.nc" in src, case
+    # the table cases are on VERES, the live cases' fallback on the panel database
+    shipped_db = "s175_panel.nc" if suffix == "_panel" else "s175_veres.nc"
+    assert f"  name: {name}" in src and f"database: ../hydro/{shipped_db}" in src, case
     new_name = f"s175_turning_35_{case}{suffix}" + ("_panel_table" if panel_table else "")
     s = src.replace(f"  name: {name} ", f"  name: {new_name} ", 1)
     if port:
         assert "  direction: starboard\n" in s, case
         s = s.replace("  direction: starboard\n", "  direction: port\n", 1)
-    db = "s175_panel.nc" if panel_table else "s175_veres.nc"
-    s = s.replace("database: ../hydro/s175_veres.nc", f"database: {ROOT}/config/hydro/{db}", 1)
+    db = "s175_panel.nc" if panel_table else shipped_db
+    s = s.replace(f"database: ../hydro/{shipped_db}", f"database: {ROOT}/config/hydro/{db}", 1)
     s = s.replace("ship: ../ships/", f"ship: {ROOT}/config/ships/", 1)
     out = os.path.join(tmp, f"{new_name}.yaml")
     open(out, "w").write(s)
