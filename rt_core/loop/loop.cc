@@ -276,6 +276,7 @@ void Loop::Reset() noexcept {
   watchdog_tripped_ = false;
   last_result_late_ = false;
   last_result_rejected_ = false;
+  have_due_ = false;  // an answer about the ship before the reset
   blend_from_ = blend_to_ = Vector4d::Zero();
   motions_from_ = motions_to_ = {};
   blend_t0_ticks_ = held_snapshot_tick_ = 0;
@@ -400,7 +401,15 @@ void Loop::Tick(int64_t now_ns) noexcept {
 
   StepStatus status = StepStatus::kOk;
   if (!paused_) {
-    // 2. the latest seakeeping result
+    // 2. the latest seakeeping result (one taken early at the last request, deterministic L == M, first)
+    if (have_due_ && sim_ticks_ == due_tick_ + static_cast<uint64_t>(config_.worker_latency_ticks)) {
+      const bool in_flight = pending_;
+      const int64_t sent = pending_sent_ns_;
+      pending_sent_ns_ = due_sent_ns_;
+      ApplyResult(due_, now_ns);
+      pending_ = in_flight, pending_sent_ns_ = sent;
+      have_due_ = false;
+    }
     if (worker_ && pending_) {
       WorkerResult r;
       if (config_.mode == LoopMode::kDeterministic) {
@@ -437,6 +446,16 @@ void Loop::Tick(int64_t now_ns) noexcept {
 
     // 4. a new request every M simulated steps
     if (worker_ && sim_ticks_ % static_cast<uint64_t>(config_.worker_period_ticks) == 0) {
+      // deterministic, L == M: the answer in flight is due at the next tick's start; take it now and hold it
+      if (pending_ && !discard_pending_ && config_.mode == LoopMode::kDeterministic &&
+          sim_ticks_ == pending_tick_ + static_cast<uint64_t>(config_.worker_latency_ticks)) {
+        if (worker_->WaitTake(&due_, stop_)) {
+          have_due_ = true;
+          due_tick_ = pending_tick_;
+          due_sent_ns_ = pending_sent_ns_;
+          pending_ = false;
+        }
+      }
       WorkerSnapshot s;
       static_cast<Kinematics&>(s) = state_;
       s.tick = sim_ticks_;

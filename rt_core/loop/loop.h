@@ -168,6 +168,13 @@ class Loop {
   bool pending_ = false;               // a request is in flight
   uint64_t pending_tick_ = 0;
   int64_t pending_sent_ns_ = 0;
+  // Deterministic mode with L == M: the answer to request k is due at the start of tick k + L, just after request
+  // k + M is to be made; it is taken then (waited for as it would be a moment later) and held here until its tick,
+  // so that request k + M is not skipped as busy.
+  WorkerResult due_;
+  bool have_due_ = false;
+  uint64_t due_tick_ = 0;
+  int64_t due_sent_ns_ = 0;
   bool last_result_late_ = false;
   bool last_result_rejected_ = false;
   bool stall_counted_ = false;         // the request in flight has been counted as a stall

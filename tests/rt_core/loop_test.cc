@@ -171,9 +171,11 @@ GTEST_TEST(LoopOverrunTest, LateByLessThanAPeriodIsNoOverrun) {
 
 // Records every tick through the trace queue (a consumer thread drains it).
 std::vector<TickRecord> RunWithWorker(LoopMode mode, double worker_delay_ms, double worker_extra_ms,
-                                      uint64_t ticks, LoopTelemetry* tel, bool simulated_clock = true) {
+                                      uint64_t ticks, LoopTelemetry* tel, bool simulated_clock = true,
+                                      int latency_ticks = 4) {
   Fixture f;
   LoopConfig c = f.Config(mode, ticks);
+  c.worker_latency_ticks = latency_ticks;
   c.speed = simulated_clock ? 1.0 : 0.0;
   Loop loop(f.model, c, f.initial, f.input, {});
   testing::TestWorker w(worker_delay_ms, worker_extra_ms);
@@ -210,6 +212,30 @@ GTEST_TEST(LoopDeterministicTest, ResultRequestedAtKIsAppliedAtKPlusL) {
   }
   EXPECT_EQ(tel.worker_late, 0u);
   EXPECT_EQ(tel.worker_results, 39u);  // the request at tick 400 is not answered within the run
+}
+
+GTEST_TEST(LoopDeterministicTest, ALatencyOfOneWholePeriodKeepsEveryRequest) {
+  // L == M == 10: the answer to request k is applied in the step of tick k + 10 and the next request is made at
+  // tick k + 10 all the same (before the fix every other request was skipped as busy: the loop still held k's
+  // answer when k + 10 was due, and the panel scenarios, L = M, ran on a snapshot every 2 M ticks)
+  LoopTelemetry tel;
+  const auto rec = RunWithWorker(LoopMode::kDeterministic, 0, 3, 400, &tel, true, 10);
+  ASSERT_EQ(rec.size(), 401u);
+  for (uint64_t k = 10; k + 11 <= 400; k += 10) {
+    EXPECT_EQ(rec[k + 10].wave_forces, rec[k + 9].wave_forces) << k;  // not yet
+    EXPECT_NE(rec[k + 11].wave_forces, rec[k + 10].wave_forces) << k;  // in the step of tick k + 10: record k + 11
+  }
+  EXPECT_EQ(tel.worker_busy_skips, 0u);
+  EXPECT_EQ(tel.worker_requests, 40u);  // ticks 10, 20, ..., 400
+  EXPECT_EQ(tel.worker_results, 38u);   // 390's is due in the step of tick 400, past the run; 400's later still
+  // and the run is the same bits with a slow, jittery worker (the early take waits as the late one did)
+  LoopTelemetry slow_tel;
+  const auto slow = RunWithWorker(LoopMode::kDeterministic, 5, 10, 400, &slow_tel, true, 10);
+  ASSERT_EQ(slow.size(), rec.size());
+  for (size_t i = 0; i < rec.size(); ++i) {
+    ASSERT_EQ(std::memcmp(&rec[i].wave_forces, &slow[i].wave_forces, sizeof rec[i].wave_forces), 0) << i;
+    ASSERT_EQ(rec[i].x_m, slow[i].x_m) << i;
+  }
 }
 
 GTEST_TEST(LoopDeterministicTest, LateWorkerIsWaitedForAndChangesNothing) {

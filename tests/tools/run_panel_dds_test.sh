@@ -15,10 +15,11 @@ scratch_dir "*.err"
 export OPENBLAS_NUM_THREADS=1
 export SHIPSIM_CACHE_DIR="$tmp/cache"
 sc="$root/tests/testdata/scenarios/s175_panel_small.yaml"
-# 40 s of simulated time at twice real time: the solver is past its ramp from 12.2 s
+# 40 s of simulated time at (at most) twice real time, deterministic (the loop waits for the worker: however slow
+# the build, e.g. under ThreadSanitizer, its grids stay fresh); the solver is past its ramp from 12.2 s
 "$bin" dds-echo wave_field --timeout 60 >"$tmp/echo.jsonl" 2>"$tmp/echo.err" &
 pids+=($!); echo_pid=$!
-"$bin" run "$sc" --speed 2 --duration 40 --no-status >"$tmp/run.json" 2>"$tmp/run.err" || fail "run"
+"$bin" run "$sc" --deterministic --speed 2 --duration 40 --no-status >"$tmp/run.json" 2>"$tmp/run.err" || fail "run"
 kill "$echo_pid" 2>/dev/null || true
 wait "$echo_pid" 2>/dev/null || true
 python3 - "$tmp" <<'PY' || fail "WaveField samples"

@@ -41,6 +41,9 @@ set_tests_properties(tools_dds_link_loss PROPERTIES LABELS "dds;netns" SKIP_RETU
 # `shipsim panel mesh`, its VTK and PNG output
 shipsim_test(tools_panel_mesh_output_test tools/panel_mesh_output_test.cc LIBS shipsim_tools_lib)
 shipsim_test(tools_panel_hydro_db_test tools/panel_hydro_db_test.cc LIBS shipsim_tools_lib)
+# the source paper's findings from the live coupling turning, CI-size mesh (four 1,500 s turns, a few seconds each)
+add_test(NAME tools_panel_live_findings COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_live_findings_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_panel_live_findings PROPERTIES TIMEOUT 300)
 # the source paper's drift findings at the live worker's level, CI-size mesh
 shipsim_test(tools_panel_live_physics_test tools/panel_live_physics_test.cc LIBS shipsim_tools_lib)
 # the panel system cache (tools/session/panel_cache.h)

@@ -107,7 +107,7 @@ std::expected<ManeuverReport, std::string> RunLiveManeuverScenario(
   for (const panel::FreeSurfaceSnapshot& snap : snaps) {
     const double after = snap.requested_t_s - r.spec.execute_time_s;
     const double psi_deg = -snap.pose.heading_rad * 180 / std::numbers::pi;  // loop heading, clockwise
-    const std::string label = fmt::format("{:.0f} s after the execute, heading {:.0f} deg", after,
+    const std::string label = fmt::format("{:.0f} s after the execute time, heading {:.0f} deg", after,
                                           std::fmod(std::fmod(psi_deg, 360.0) + 360.0, 360.0));
     WriteWavePatternFields(fmt::format("{}_t{:g}", snapshot_stem, after), *panel->body, panel->worker->free_surface(),
                            snap.elevation_m, snap.incident_elevation_m, snap.t_s, "shipsim maneuver (live panel)",

@@ -43,12 +43,11 @@ void WriteWavePatternFields(const std::string& stem, const PanelMeshResult& body
     lf.edges = false;
     lf.scalar = ToStd(with_incident ? total : elevation);
     RenderOptions ro;
-    ro.title = fmt::format("{}: {}, {}", body.name,
+    ro.title = fmt::format("{}: {}", body.name,
                            with_incident ? "the total wave elevation (incident + the body's)"
-                                         : "the waves the body makes (radiated + diffracted)",
-                           label);
-    ro.subtitle = fmt::format("t = {:.2f} s, {} + {} panels; per metre of incident amplitude; seen from above, "
-                              "bow to the right", t_s, body.body.size(), fs.size());
+                                         : "the waves the body makes (radiated + diffracted)");
+    ro.subtitle = fmt::format("{}; t = {:.2f} s, {} + {} panels; per metre of incident amplitude; seen from "
+                              "above, bow to the right", label, t_s, body.body.size(), fs.size());
     ro.scalar_label = "elevation [m/m]";
     ro.azimuth_deg = -90;
     ro.elevation_deg = 90;

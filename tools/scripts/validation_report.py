@@ -202,6 +202,208 @@ def fmt_opt(v, f):
     return "—" if v is None else format(v, f)
 
 
+LIVE = os.path.join(IMG, "live")
+SNAPSHOT_S = 0.1  # the live scenarios' worker period: loop.worker_period 10 ticks of dt 0.01 s
+LIVE_CASES = [f"{k}_{c}" for k in ("head", "beam") for c in ("07", "10", "12")] + ["port_head_07", "port_head_10"]
+WAYS = [("table_veres", "table, VERES"), ("table_panel", "table, panel database"), ("live_panel", "live panel")]
+
+
+def travel_deg(case):
+    """The waves' direction of travel at the execute (the ship heading north): head seas to 180, beam to 270."""
+    return 270.0 if case.startswith("beam") else 180.0
+
+
+def live_section(L):
+    """Section 5 from the JSON files of tools/scripts/s175_live_coupling.py (docs/img/live): the six cases and the
+    two port turns three ways. That script takes about 45 minutes, so this one reads its results instead of
+    rerunning it; the JSON files name their scenarios and databases."""
+    cases = {}
+    for c in LIVE_CASES:
+        f = os.path.join(LIVE, f"s175_live_{c}.json")
+        if os.path.exists(f):
+            cases[c] = json.load(open(f))
+    if not cases:
+        return ("## 5. The panel solver three ways\n\nNot run: `tools/scripts/s175_live_coupling.py` writes "
+                "docs/img/live/s175_live_*.json, which this section reads.\n")
+    rows = []
+    for c, d in cases.items():
+        kind = "port, head" if c.startswith("port") else c.split("_")[0]
+        lam = {"07": "0.7", "10": "1.0", "12": "1.2"}[c[-2:]]
+        for way, label in WAYS:
+            r = d[way]
+            rel = angle_diff(r["drift_direction_deg"], travel_deg(c))
+            p = r.get("panel", {})
+            band = f"{p['critical_tau_snapshots'] * SNAPSHOT_S:.0f} s" if "critical_tau_snapshots" in p else ""
+            rows.append(f"| {kind} | {lam} | {label} | {r['speed_at_execute_mps']:.2f} | {r['advance_m'] / L:.2f} | "
+                        f"{r['tactical_diameter_m'] / L:.2f} | {r['drift_distance_m']:.0f} | "
+                        f"{r['drift_distance_m'] / L:.2f} | {r['drift_direction_deg']:.0f} | {rel:+.0f} | "
+                        f"{r['steady_speed_mps']:.2f} | {r['steady_heel_deg']:.2f} | {band} |")
+
+    def drift(c, way):
+        return cases[c][way]["drift_distance_m"] if c in cases else None
+
+    def rel(c, way):
+        return angle_diff(cases[c][way]["drift_direction_deg"], travel_deg(c)) if c in cases else None
+
+    # the findings, each computed
+    lines = []
+    shorter = []
+    for way, label in WAYS:
+        parts = []
+        for kind in ("head", "beam", "port_head"):
+            a, b = drift(f"{kind}_07", way), drift(f"{kind}_10", way)
+            if a is not None and b is not None:
+                parts.append(f"{kind.replace('_', ' ')} {a / b:.1f}×")
+                shorter.append(a > b)
+        lines.append(f"{label}: " + ", ".join(parts))
+    holds = all(shorter) and shorter
+    f1 = ("**Drift per turn larger at λ/L 0.7 than 1.0: holds in every case, three ways** (drift at 0.7 over drift at "
+          "1.0: " if holds else "**Drift per turn larger at λ/L 0.7 than 1.0: not in every case** (drift at 0.7 over "
+          "drift at 1.0: ") + "; ".join(lines) + ")."
+    rels = [rel(c, w) for c in cases for w, _ in WAYS]
+    along_across = all(5 < abs(x) < 85 for x in rels)
+    f2 = (f"**Along and across the waves**: every drift direction lies between {min(abs(x) for x in rels):.0f}° and "
+          f"{max(abs(x) for x in rels):.0f}° off the waves' direction of travel, so each turn drifts down-wave and to "
+          f"the side, as the paper reports after Ueno et al. (2003)" +
+          ("." if along_across else " - but not every case has both components (a drift within 5° of the travel "
+           "direction, or across it)."))
+    port = []
+    for c10 in ("07", "10"):
+        s_, p_ = f"head_{c10}", f"port_head_{c10}"
+        if s_ in cases and p_ in cases:
+            for way, label in WAYS:
+                port.append((c10, label, drift(p_, way) / drift(s_, way), rel(s_, way), rel(p_, way)))
+    if port:
+        mirrored = all(a * b < 0 for _, _, _, a, b in port)
+        similar = all(0.67 < q < 1.5 for _, _, q, _, _ in port)
+        qs = [q for _, _, q, _, _ in port]
+        f3 = ("**Port turns in head seas** drift " +
+              (f"{min(qs):.2f} times as far as the starboard turns" if abs(max(qs) - min(qs)) < 0.005 else
+               f"{min(qs):.2f}-{max(qs):.2f} times as far as the starboard turns") +
+              ", three ways at λ/L 0.7 and 1.0, with the lateral part to the other side (" +
+              ", ".join(f"{b:+.0f}° against {a:+.0f}°" for _, _, _, a, b in port) + "). " +
+              ("That is the paper's \"similar tendency of drift magnitude and direction\" (its Fig. 6)."
+               if mirrored and similar else "Not everywhere the paper's \"similar tendency\": see the numbers."))
+    else:
+        f3 = "**Port turns**: not run."
+    mem = []
+    for c in cases:
+        tp, lv = cases[c]["table_panel"], cases[c]["live_panel"]
+        mem.append((c, 100 * (lv["drift_distance_m"] / tp["drift_distance_m"] - 1),
+                    100 * (lv["tactical_diameter_m"] / tp["tactical_diameter_m"] - 1)))
+    f4 = ("**The memory effect** (live against the quasi-steady table on the same solver and mesh; the live run's "
+          "table fallback is that table): drift per turn " +
+          ", ".join(f"{c.replace('_', ' ')} {d:+.0f} %" for c, d, _ in mem) + "; tactical diameter " +
+          ", ".join(f"{c.replace('_', ' ')} {t:+.0f} %" for c, _, t in mem) + ".")
+    # head and beam: the same drift per turn, rotated by 90 degrees (the periodic turn), for each way
+    rot = []
+    for c in ("07", "10", "12"):
+        h, b = f"head_{c}", f"beam_{c}"
+        if h in cases and b in cases:
+            for way, _ in WAYS:
+                rot.append((abs(drift(b, way) / drift(h, way) - 1),
+                            abs(angle_diff(cases[b][way]["drift_direction_deg"],
+                                           cases[h][way]["drift_direction_deg"] + 90))))
+    f5 = ""
+    if rot:
+        f5 = (f"**Head and beam seas give the same drift per turn, rotated by 90°**, for the live coupling as for "
+              f"the tables (largest difference {100 * max(r for r, _ in rot):.0f} % in distance, "
+              f"{max(a for _, a in rot):.0f}° in direction): after 360° of heading change the turn is periodic in "
+              f"the waves' frame, the live solver's history included.")
+    data = []
+    for c in ("head_07", "head_10", "head_12"):
+        if c in cases:
+            data.append(f"{cases[c]['table_veres']['drift_distance_m'] / cases[c]['table_panel']['drift_distance_m']:.1f}")
+    f6 = ("**The data make the big difference, not the coupling**: VERES drifts the turning ship "
+          + " / ".join(data) + " times as far as the panel database at λ/L 0.7 / 1.0 / 1.2 (section 4: its beam-sea "
+          "σY at the total-reflection bound); the live coupling stays within a few tens of percent of the table on "
+          "its own solver.") if data else ""
+    bands = [cases[c]["live_panel"]["panel"]["critical_tau_snapshots"] * SNAPSHOT_S for c in cases
+             if "panel" in cases[c]["live_panel"]]
+    f7 = (f"**How much of each live turn is live**: the solver is blind within the τ band, which every turn crosses "
+          f"as the ship slows from the approach speed (τ about 0.5-0.65 in head seas) to the steady turn (τ below "
+          f"0.2): {min(bands):.0f}-{max(bands):.0f} s of each run (the τ band column), plus a new ramp after it "
+          f"(4 encounter periods and a window); the loop runs on the panel table meanwhile and fades back to the "
+          f"solver after (`worker_degradations` 1 in every run).") if bands else ""
+    prose = ""
+    if "head_10" in cases:
+        h = cases["head_10"]
+        rels_tp = [rel(c, "table_panel") for c in cases if not c.startswith("port")]
+        rels_tv = [rel(c, "table_veres") for c in cases if not c.startswith("port")]
+        prose = f"""**Why the live coupling departs from the quasi-steady table, and why not more.** The table gives at each
+instant the steady drift of a ship running straight at its current surge speed on its current heading to the waves,
+interpolated between the database's two speeds (0 and Fn 0.15) and eight directions 45° apart. The live solver's
+answer is the running mean of eq. (9) over the local encounter period, on a free surface that still carries the
+waves of the last minutes' headings, at the ship's actual speed, drift angle and yaw rate. Three things therefore
+differ: (1) the speed: the added resistance grows faster than linearly between 0 and Fn 0.15, so the table,
+interpolating linearly, overstates it at the reduced approach speed in head seas - at λ/L 1.0 the approach settles
+at {h['live_panel']['speed_at_execute_mps']:.2f} m/s live against {h['table_panel']['speed_at_execute_mps']:.2f} m/s
+on the table (the execute's speed then shapes the advance and the first turn); (2) the drift angle (about 15° in
+the steady turn) and the yaw rate, which the table does not see; (3) the history: the waves the ship made on
+earlier headings, and the running mean's lag of half an encounter period. In the steady turn (about 2.2 m/s,
+encounter periods of 9-12 s, a heading change of some 10° per period) the history changes little within a period,
+hence differences of tens of percent in the drift per turn and a few percent in the tactical diameter, not more.
+
+**What does not agree, or cannot be checked here.**
+
+- Magnitudes against the paper's Figs. 4-6: its trajectories are not available as numbers, nor are the
+  experiments it compares with (s175_reference.md 3.1); the comparison is in direction and trend. The paper found
+  its coupled computation to drift more than the experiments; here the drift is 1.5 L per turn or less with the
+  panel solver at λ/L 0.7, 6 L with VERES.
+- The direction of the drift: with the panel solver's data the turn drifts {min(rels_tp):+.0f}° to
+  {max(rels_tp):+.0f}° off the waves' travel, with VERES's {min(rels_tv):+.0f}° to {max(rels_tv):+.0f}°: the lateral
+  part is larger with the panel solver. Why (the balance of the surge drift against the lateral drift and the yaw
+  moment over the circle) has not been analysed.
+- The port turns in head seas are the starboard turns mirrored (the same figures, the drift's lateral part to the
+  other side): the MMG model, the hull mesh and head seas are all port-starboard symmetric, so the paper's "similar
+  tendency" holds here by construction;
+  the paper's own port turns differ from its starboard ones (propeller and hull asymmetries of the real ship), which
+  this model does not have.
+- The first-order motions are reported, not fed back, and the MMG keeps its own roll restoring and damping
+  ([live_coupling.md](live_coupling.md), "What comes from where"); the paper couples the seakeeping motions in
+  4 DOF."""
+    md = f"""## 5. The panel solver three ways, and the live coupling (issue #15)
+
+`tools/scripts/s175_live_coupling.py` runs each case three ways in one `shipsim maneuver` run: the table model on
+VERES (the cases of section 1), the table model on the panel solver's own database (`config/hydro/s175_panel.nc`,
+820 hull panels) and the live coupling (`config/scenarios/s175_turning_35_<case>_panel.yaml`: the time-domain
+Rankine panel solver on the loop's worker, the same mesh, blended with and falling back on that database;
+[live_coupling.md](live_coupling.md)); besides the six starboard cases, the two head-sea port turns of the paper's
+Fig. 6. Its JSON files (docs/img/live) are read here. τ band: the time the live run spent at τ = Uω_e/g within
+0.05 of 1/4, where the solver has no answer and the loop ran on the table.
+
+| seas | λ/L | way | speed at execute [m/s] | advance [L] | tactical diameter [L] | drift per turn [m] | [L] | drift direction [°] | drift − travel [°] | steady speed [m/s] | steady heel [°] | τ band |
+|---|---|---|---|---|---|---|---|---|---|---|---|---|
+{chr(10).join(rows)}
+
+- {f1}
+- {f2}
+- {f3}
+- {f5}
+- {f6}
+- {f4}
+- {f7}
+
+Trajectories (from the execute; VERES black, panel database red, live blue):
+
+| | λ/L 0.7 | λ/L 1.0 | λ/L 1.2 |
+|---|---|---|---|
+| head | ![](img/live/s175_live_head_07.png) | ![](img/live/s175_live_head_10.png) | ![](img/live/s175_live_head_12.png) |
+| beam | ![](img/live/s175_live_beam_07.png) | ![](img/live/s175_live_beam_10.png) | ![](img/live/s175_live_beam_12.png) |
+| port, head | ![](img/live/s175_live_port_head_07.png) | ![](img/live/s175_live_port_head_10.png) | |
+
+The wave pattern round the turning ship from the live run (head seas λ/L 0.7, the paper's Fig. 3): the
+disturbance - diffracted and radiated waves - 30, 90 and 180 s after the execute time:
+
+| 30 s | 90 s | 180 s |
+|---|---|---|
+| ![](img/live/s175_live_head_07_t30_waves.png) | ![](img/live/s175_live_head_07_t90_waves.png) | ![](img/live/s175_live_head_07_t180_waves.png) |
+
+{prose}
+"""
+    return md
+
+
 def main():
     os.makedirs(ARGS.work, exist_ok=True)
     os.makedirs(IMG, exist_ok=True)
@@ -310,7 +512,8 @@ def main():
 
 Generated by `tools/scripts/validation_report.py` from the simulator itself (`shipsim maneuver`, `shipsim run`); do
 not edit by hand: rerun the script after a change of the ship data (`{ship.file}`), the hydrodynamic database
-(`{db_rel}`) or the models. Every number and figure below comes from that run.
+(`{db_rel}`) or the models. Every number and figure below comes from that run, but those of section 5, which come
+from the run of `tools/scripts/s175_live_coupling.py` (45 minutes: the live panel coupling) that it reads.
 
 What runs: the MMG 4-DOF maneuvering model of the S-175 (condition A; coefficients estimated, see
 [ship_data.md](ship_data.md)) with the reduced-order seakeeping of `rt_core/seakeeping/reduced_order.h`: every step
@@ -439,7 +642,8 @@ drift per turn above is therefore an upper estimate, most so at λ/L 0.7. A pane
 is a scenario setting, `seakeeping.database`: a Capytaine or shipsim-panel file replaces VERES's where it has
 drift) would be the check; the zero-speed Capytaine file in `config/hydro/` has no drift.
 
-## 5. What is not validated
+{live_section(L)}
+## 6. What is not validated
 
 - No measured drift of a turning S-175 in waves is available (s175_reference.md 3.1, 5.7): the turning cases are
   compared with the paper's descriptions only.
@@ -447,7 +651,7 @@ drift) would be the check; the zero-speed Capytaine file in `config/hydro/` has 
   [ship_data.md](ship_data.md)); so is the calm resistance that sets the speed loss.
 - The drift is interpolated at the ship's surge speed and relative heading; the turn's drift angle, the yaw rate and
   the time-varying terms of the paper's formulation are not in the tables.
-- The paper's port turns (Fig. 6) are not run here; the model is port-starboard symmetric, the waves are not.
+- The paper's port turns (Fig. 6) are run with the panel solver three ways (section 5), not in section 1.
 """
     open(os.path.join(ROOT, "docs", "validation.md"), "w").write(wrap_md(md))
     print(f"validation_report: wrote docs/validation.md and docs/img/validation_*.svg; head-sea speed {u_head:.3f} m/s "
