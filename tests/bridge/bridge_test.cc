@@ -12,13 +12,13 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
-#include <mutex>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <thread>
 
 #include "bridge/dds_bridge.h"
+#include "tests/bridge/bridge_rig.h"
 #include "bridge/dds_client.h"
 #include "bridge/validation.h"
 #include "rt_core/geodesy.h"
@@ -28,92 +28,7 @@ using namespace shipsim;
 using namespace shipsim::bridge;
 using nlohmann::json;
 
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-const std::string kLoopbackXml = std::string(SHIPSIM_SOURCE_DIR) + "/config/dds/loopback.xml";
-
-DdsConfig Cfg(uint32_t domain) {
-  DdsConfig c;
-  c.domain_id = domain;
-  c.config_file = kLoopbackXml;
-  c.ship_id = "ship1";
-  c.state_rate_hz = 50;
-  c.status_rate_hz = 20;
-  c.wavefield_rate_hz = 10;
-  c.wavefield_n = 5;
-  c.wavefield_spacing_m = 10;
-  return c;
-}
-
-StaticInfo Info() {
-  StaticInfo i;
-  i.name = "KCS test";
-  i.scenario = "bridge_test";
-  i.hull_model = "mmg";
-  i.ship_file = "ships/kcs.yaml";
-  i.lpp_m = 230, i.breadth_m = 32.2, i.draft_m = 10.8, i.displacement_m3 = 52030, i.mass_kg = 5.3e7, i.gm_m = 0.6;
-  i.max_rudder_rad = 35 * kPi / 180, i.max_rudder_rate_radps = 2.32 * kPi / 180, i.max_rps = 2.0;
-  i.origin_lat_deg = 60.1, i.origin_lon_deg = 24.9;
-  i.g_mps2 = 9.81;
-  return i;
-}
-
-struct Rig {
-  CommandInbox inbox;
-  TripleBuffer<TickRecord> state;
-  TripleBuffer<LoopTelemetry> telemetry;
-  std::unique_ptr<DdsBridge> bridge;
-
-  explicit Rig(const DdsConfig& cfg, LoopMode mode = LoopMode::kRealTime, double rate = 100) {
-    auto b = DdsBridge::Create(cfg, Info(), mode, rate, &inbox, &state, &telemetry);
-    if (!b) {
-      ADD_FAILURE() << b.error();
-    } else {
-      bridge = std::move(*b);
-    }
-  }
-  ~Rig() {
-    if (bridge) bridge->Stop();
-  }
-};
-
-std::unique_ptr<DdsClient> Client(const DdsConfig& cfg, std::vector<Topic> topics) {
-  auto c = DdsClient::Create(cfg, topics);
-  if (!c) {
-    ADD_FAILURE() << c.error();
-    return nullptr;
-  }
-  return std::move(*c);
-}
-
-TickRecord Record(uint64_t tick, double dt) {
-  TickRecord r;
-  r.tick = tick;
-  r.t_s = static_cast<double>(tick) * dt;
-  r.x_m = 1200 + 5 * r.t_s, r.y_m = -340;
-  r.psi_rad = -0.5;  // heading 2 pi - 0.5
-  r.u_mps = 7.5, r.v_mps = -0.4, r.r_radps = 0.01, r.p_radps = 0.002, r.phi_rad = 0.05;
-  r.rudder_rad = 0.1, r.rps = 1.5, r.rudder_order_rad = 0.2, r.rps_order = 1.6;
-  r.wave_forces = Vector4d(1e4, -2e4, 3e5, -4e5);
-  r.wave_motions = {0.11, -0.22, 0.33, 0.044, -0.055, 0.0066};  // first-order surge ... yaw
-  r.flags = kFlagRudderWatchdog | kFlagNonFinite | kFlagRudderProgram;
-  return r;
-}
-
-// Polls until pred(sample) holds or the time is up; returns the matching sample's data.
-std::optional<json> PollFor(DdsClient& c, Topic t, double timeout_s, const std::function<bool(const json&)>& pred,
-                            const std::function<void()>& each = {}) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    if (each) each();
-    for (const Sample& s : c.Poll(10))
-      if (s.topic == t && pred(s.data)) return s.data;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
+using namespace shipsim::bridge::testing;
 
 TEST(DdsBridge, EmptyConfigFileIsAnError) {
   DdsConfig cfg = Cfg(10);
@@ -345,120 +260,6 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   EXPECT_GE(rig.bridge->counters().status_published, 1u);
   EXPECT_EQ(rig.bridge->counters().ship_id_clashes, 0u);
   EXPECT_TRUE(rig.bridge->ship_id_check_error().empty()) << rig.bridge->ship_id_check_error();
-}
-
-TEST(DdsBridge, WaveFieldIsAiryWaveAroundTheShip) {
-  const DdsConfig cfg = Cfg(15);
-  Rig rig(cfg);
-  ASSERT_TRUE(rig.bridge);
-  TickRecord r = Record(1000, 0.01);
-  r.waves = {3.0, 8.0, 0.3};  // from 0.3 rad (NNE-ish), travelling to 0.3 + pi
-  rig.state.Write(r);
-  rig.bridge->Start();
-  auto client = Client(cfg, {Topic::kWaveField});
-  ASSERT_TRUE(client);
-  auto w = PollFor(*client, Topic::kWaveField, 5, [](const json&) { return true; });
-  ASSERT_TRUE(w);
-  const json& j = *w;
-  ASSERT_EQ(j["nx"], 5);
-  ASSERT_EQ(j["ny"], 5);
-  ASSERT_EQ(j["elevation_m"].size(), 25u);
-  EXPECT_DOUBLE_EQ(j["center_x_m"].get<double>(), r.x_m);
-  EXPECT_DOUBLE_EQ(j["center_y_m"].get<double>(), r.y_m);
-  EXPECT_DOUBLE_EQ(j["spacing_m"].get<double>(), 10);
-  EXPECT_DOUBLE_EQ(j["sim_time_s"].get<double>(), r.t_s);
-  // Airy by hand with the ship file's g (Info()), travelling to 0.3 + pi clockwise from north
-  const double w0 = 2 * kPi / 8.0, k = w0 * w0 / Info().g_mps2, beta = 0.3 + kPi;
-  for (int i = 0; i < 5; ++i)
-    for (int jj = 0; jj < 5; ++jj) {
-      const double x = r.x_m + (i - 2) * 10.0, y = r.y_m + (jj - 2) * 10.0;
-      const double eta = 1.5 * std::cos(k * (x * std::cos(beta) + y * std::sin(beta)) - w0 * r.t_s);
-      EXPECT_NEAR(j["elevation_m"][i * 5 + jj].get<double>(), eta, 1e-5) << i << "," << jj;
-    }
-  // calm water: zeros
-  r.waves = {0.0, 8.0, 0.3};
-  rig.state.Write(r);
-  auto calm = PollFor(*client, Topic::kWaveField, 5, [](const json& e) {
-    for (const auto& v : e["elevation_m"])
-      if (v.get<double>() != 0) return false;
-    return true;
-  });
-  EXPECT_TRUE(calm);
-}
-
-// A live solver's disturbance (seakeeping/disturbance_field.h; the live panel worker in a run): a fresh grid of the
-// bridge's size is added to the sea state's elevation at the grid's own time and centre, and the sample says so;
-// one of another size, or older than kDisturbanceMaxAgeS, is not (the sea state alone, disturbance 0).
-struct FakeDisturbance : seakeeping::DisturbanceWaveSource {
-  seakeeping::DisturbanceGrid grid;
-  std::atomic<bool> have{false};
-  mutable std::mutex mu;
-  bool LatestDisturbance(seakeeping::DisturbanceGrid* out) const override {
-    std::lock_guard<std::mutex> lock(mu);
-    if (!have.load()) return false;
-    *out = grid;
-    return true;
-  }
-};
-
-TEST(DdsBridge, WaveFieldAddsALiveSolversDisturbanceAtItsTimeAndPlace) {
-  const DdsConfig cfg = Cfg(24);
-  Rig rig(cfg);
-  ASSERT_TRUE(rig.bridge);
-  FakeDisturbance src;
-  {
-    std::lock_guard<std::mutex> lock(src.mu);
-    src.grid.n = 5;
-    src.grid.spacing_m = 10;
-    src.grid.elevation_m.resize(25);
-    for (int k = 0; k < 25; ++k) src.grid.elevation_m[static_cast<size_t>(k)] = 0.01f * static_cast<float>(k + 1);
-  }
-  rig.bridge->AttachDisturbance(&src);
-  TickRecord r = Record(1000, 0.01);
-  r.waves = {3.0, 8.0, 0.3};
-  {
-    std::lock_guard<std::mutex> lock(src.mu);
-    src.grid.t_s = r.t_s - 0.4;  // the worker's last answer, 0.4 s before the record
-    src.grid.center_x_m = r.x_m - 2.5, src.grid.center_y_m = r.y_m + 1.0;
-  }
-  src.have = true;
-  rig.state.Write(r);
-  rig.bridge->Start();
-  auto client = Client(cfg, {Topic::kWaveField});
-  ASSERT_TRUE(client);
-  auto w = PollFor(*client, Topic::kWaveField, 5, [](const json& e) { return e["disturbance"] == 1; });
-  ASSERT_TRUE(w);
-  const json& j = *w;
-  const double t = r.t_s - 0.4, cx = r.x_m - 2.5, cy = r.y_m + 1.0;
-  EXPECT_DOUBLE_EQ(j["sim_time_s"].get<double>(), t);
-  EXPECT_DOUBLE_EQ(j["center_x_m"].get<double>(), cx);
-  EXPECT_DOUBLE_EQ(j["center_y_m"].get<double>(), cy);
-  const double w0 = 2 * kPi / 8.0, k = w0 * w0 / Info().g_mps2, beta = 0.3 + kPi;
-  for (int i = 0; i < 5; ++i)
-    for (int jj = 0; jj < 5; ++jj) {
-      const double x = cx + (i - 2) * 10.0, y = cy + (jj - 2) * 10.0;
-      const double eta = 1.5 * std::cos(k * (x * std::cos(beta) + y * std::sin(beta)) - w0 * t);
-      EXPECT_NEAR(j["elevation_m"][i * 5 + jj].get<double>(), eta + 0.01 * (i * 5 + jj + 1), 1e-5) << i << "," << jj;
-    }
-  // stale (the worker stopped answering 3 s ago): the sea state alone, at the record's time and place
-  {
-    std::lock_guard<std::mutex> lock(src.mu);
-    src.grid.t_s = r.t_s - 3.0;
-  }
-  auto stale = PollFor(*client, Topic::kWaveField, 5, [&](const json& e) {
-    return e["disturbance"] == 0 && e["sim_time_s"].get<double>() == r.t_s;
-  });
-  EXPECT_TRUE(stale);
-  // another grid size: not added either
-  {
-    std::lock_guard<std::mutex> lock(src.mu);
-    src.grid.t_s = r.t_s;
-    src.grid.n = 4;
-    src.grid.elevation_m.resize(16);
-  }
-  auto other = PollFor(*client, Topic::kWaveField, 5, [&](const json& e) { return e["disturbance"] == 0; });
-  EXPECT_TRUE(other);
-  EXPECT_GE(rig.bridge->counters().wavefield_with_disturbance, 1u);
 }
 
 TEST(DdsBridge, EveryInstructorActionReachesTheInbox) {
@@ -861,47 +662,6 @@ TEST(DdsBridge, ValidatorChecksIrregularSeas) {
     ASSERT_FALSE(r) << c.reason;
     EXPECT_NE(r.error().find(c.reason), std::string::npos) << r.error();
   }
-}
-
-TEST(DdsBridge, WaveFieldOfAnIrregularSeaIsTheTicksSeaState) {
-  const DdsConfig cfg = Cfg(21);
-  Rig rig(cfg);
-  ASSERT_TRUE(rig.bridge);
-  TickRecord r = Record(1000, 0.01);
-  r.waves.height_m = 4, r.waves.period_s = 10, r.waves.direction_rad = 0.3;
-  r.waves.spectrum = WaveSpectrum::kJonswap, r.waves.gamma = 3.3, r.waves.spreading_s = 2;
-  r.waves.n_directions = 5, r.waves.n_frequencies = 40, r.waves.seed = 9;
-  r.wave_ramp = 0.5;  // half way through the ramp of a new sea
-  rig.state.Write(r);
-  rig.bridge->Start();
-  auto client = Client(cfg, {Topic::kWaveField});
-  ASSERT_TRUE(client);
-  auto w = PollFor(*client, Topic::kWaveField, 5, [](const json&) { return true; });
-  ASSERT_TRUE(w);
-  const json& j = *w;
-  EXPECT_EQ(j["spectrum"], 1);
-  EXPECT_DOUBLE_EQ(j["height_m"].get<double>(), 4);
-  EXPECT_DOUBLE_EQ(j["period_s"].get<double>(), 10);
-  EXPECT_DOUBLE_EQ(j["direction_rad"].get<double>(), 0.3);
-  EXPECT_DOUBLE_EQ(j["gamma"].get<double>(), 3.3);
-  EXPECT_DOUBLE_EQ(j["spreading_s"].get<double>(), 2);
-  EXPECT_EQ(j["n_frequencies"], 40);
-  EXPECT_EQ(j["n_directions"], 5);
-  EXPECT_EQ(j["seed"], 9);
-  EXPECT_DOUBLE_EQ(j["ramp"].get<double>(), 0.5);
-  // the elevation is rt_core/sea_state.h's, the tick's own code, scaled by the ramp
-  auto sea = std::make_unique<SeaState>();
-  BuildSeaState(r.waves, Info().g_mps2, sea.get());
-  ASSERT_EQ(sea->n, 200u);
-  double largest = 0;
-  for (int i = 0; i < 5; ++i)
-    for (int jj = 0; jj < 5; ++jj) {
-      const double x = r.x_m + (i - 2) * 10.0, y = r.y_m + (jj - 2) * 10.0;
-      const double eta = SeaElevation(*sea, x, y, r.t_s, 0.5);
-      EXPECT_NEAR(j["elevation_m"][i * 5 + jj].get<double>(), eta, 1e-5) << i << "," << jj;
-      largest = std::max(largest, std::abs(eta));
-    }
-  EXPECT_GT(largest, 0.05);  // a sea, not zeros
 }
 
 // ---- a second process: the client over the loopback of the namespace, not in-process delivery ----------------
