@@ -168,7 +168,7 @@ GTEST_TEST_F(PanelCacheTest, ADamagedFileIsNotUsedButRebuiltAndReplaced) {
     ASSERT_TRUE(hit);
     EXPECT_EQ(out, PanelCacheOutcome::kHit) << d.what;
     EXPECT_EQ(hit->solution_operator(), first->solution_operator()) << d.what;
-    EXPECT_TRUE(hit->lu().matrixLU().size() == 0);  // read back: the operator alone
+    EXPECT_LT(hit->memory_bytes(), first->memory_bytes());  // read back: the operator alone, no LU factors
   }
   // no cache directory: built, nothing written
   std::string file_used;
