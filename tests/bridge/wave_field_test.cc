@@ -72,9 +72,9 @@ struct FakeDisturbance : seakeeping::DisturbanceWaveSource {
 
 TEST(DdsBridge, WaveFieldAddsALiveSolversDisturbanceAtItsTimeAndPlace) {
   const DdsConfig cfg = Cfg(24);
+  FakeDisturbance src;  // before the rig: it must outlive the bridge's thread, which reads it until the rig stops it
   Rig rig(cfg);
   ASSERT_TRUE(rig.bridge);
-  FakeDisturbance src;
   {
     std::lock_guard<std::mutex> lock(src.mu);
     src.grid.n = 5;
