@@ -40,6 +40,21 @@ WaveResponseSettings Hemisphere() {
   return s;
 }
 
+// The body held, a coarse free surface, 20 steps per design encounter period, a ramp of one period: the settings
+// of the tests on the worker's bookkeeping (not its physics).
+LiveWorkerSettings HeldCoarse() {
+  LiveWorkerSettings ls;
+  ls.wave = Hemisphere();
+  ls.wave.panels_per_wavelength = 6;
+  ls.wave.free = false;
+  ls.dt_s = 2 * kPi / EncounterFrequency(ls.wave.omega_radps, ls.wave.direction_rad, ls.wave.forward_speed_mps, kG) / 20;
+  ls.ramp_periods = 1;
+  return ls;
+}
+
+// The speed at which Hemisphere()'s head sea is met at tau = 1/4: u (omega + k u) / g = 1/4, k = 1, omega = sqrt(g).
+double CriticalSpeed() { return 0.5 * (-std::sqrt(kG) + std::sqrt(kG + 4 * 0.25 * kG)); }
+
 // The loop's snapshots of a maneuver given in its own axes (y to starboard, r > 0 to starboard, heading clockwise
 // from north), integrated exactly (constant u, v, r over each interval), starting at the origin heading north.
 struct LoopTrack {
@@ -267,18 +282,13 @@ GTEST_TEST(PanelLiveWorkerTest, ItDoesNotAnswerNearTauAQuarterAndRestartsWhenThe
   // the design case (Fn 0.3 head seas, ka 1) is at tau 0.39; the same sea met at u 0.649 m/s is at tau 0.25:
   // u (omega + k u) / g = 1/4 with k = 1, omega = sqrt(g)
   const Mesh body = MakeHemisphere(1.0, 12, 4);
-  LiveWorkerSettings ls;
-  ls.wave = Hemisphere();
-  ls.wave.panels_per_wavelength = 6;
-  ls.wave.free = false;
+  const LiveWorkerSettings ls = HeldCoarse();
   const double we = EncounterFrequency(ls.wave.omega_radps, ls.wave.direction_rad, ls.wave.forward_speed_mps, kG);
-  ls.dt_s = 2 * kPi / we / 20;
-  ls.ramp_periods = 1;
   auto created = LiveWorker::Create(body, ls);
   ASSERT_TRUE(created) << created.error();
   LiveWorker& lw = **created;
   const WaveEnvironment sea = SeaFor(ls.wave);
-  const double u_critical = 0.5 * (-std::sqrt(kG) + std::sqrt(kG + 4 * 0.25 * kG));
+  const double u_critical = CriticalSpeed();
   const LoopTrack design{ls.wave.forward_speed_mps, 0, 0}, slow{u_critical, 0, 0}, near{1.15 * u_critical, 0, 0};
   EXPECT_NEAR(lw.SnapshotTau(design.At(0, sea)), ls.wave.forward_speed_mps * we / kG, 1e-12);
   EXPECT_NEAR(lw.SnapshotTau(slow.At(0, sea)), 0.25, 1e-12);
@@ -355,13 +365,8 @@ GTEST_TEST(PanelLiveWorkerTest, TheDisturbanceGridIsTheFreeSurfaceRoundTheShipIn
   // elevation found at its centroid taken to the loop's earth frame (x north, y east) through the frame's pose on a
   // turning track; zero off the free surface; none during the ramp or in the tau band
   const Mesh body = MakeHemisphere(1.0, 12, 4);
-  LiveWorkerSettings ls;
-  ls.wave = Hemisphere();
-  ls.wave.panels_per_wavelength = 6;
-  ls.wave.free = false;
+  const LiveWorkerSettings ls = HeldCoarse();
   const double we = EncounterFrequency(ls.wave.omega_radps, ls.wave.direction_rad, ls.wave.forward_speed_mps, kG);
-  ls.dt_s = 2 * kPi / we / 20;
-  ls.ramp_periods = 1;
   auto created = LiveWorker::Create(body, ls);
   ASSERT_TRUE(created) << created.error();
   LiveWorker& lw = **created;
@@ -399,7 +404,7 @@ GTEST_TEST(PanelLiveWorkerTest, TheDisturbanceGridIsTheFreeSurfaceRoundTheShipIn
       EXPECT_EQ(g.elevation_m[static_cast<std::size_t>(i * 9 + j)],
                 static_cast<float>(lw.DisturbanceAt(g.center_x_m + (i - 4) * 0.5, g.center_y_m + (j - 4) * 0.5)));
   // in the tau band: none
-  const double u_critical = 0.5 * (-std::sqrt(kG) + std::sqrt(kG + 4 * 0.25 * kG));
+  const double u_critical = CriticalSpeed();
   WorkerSnapshot slow = track.At(t, sea);
   slow.u_mps = u_critical, slow.v_mps = 0;
   slow.psi_rad = 0;
