@@ -217,6 +217,7 @@ class Loop {
   uint64_t commands_applied_ = 0, script_applied_ = 0, commands_dropped_ = 0, trace_dropped_ = 0, lateness_max_ = 0;
   uint64_t commands_late_ = 0, watchdog_trips_ = 0, rudder_overridden_ = 0;
   uint64_t worker_nonfinite_ = 0, worker_implausible_ = 0, worker_exceptions_ = 0, worker_stalls_ = 0;
+  uint64_t worker_not_ready_ = 0, worker_restarts_ = 0, worker_diverged_ = 0;
   LatencyHistogram compute_, wake_, worker_latency_;
   MonotonicClock wall_;                // compute time is always measured on the real clock
 };

@@ -73,6 +73,10 @@ struct LoopTelemetry {
   // and ticks spent with the worker's answers unusable or stale (fading out or on the table alone)
   uint64_t worker_degradations = 0, worker_degraded_ticks = 0;
   double worker_weight = 0;           // its current weight
+  // what the worker said of its own answers (loop/worker.h status bits; counted as they are taken): answers not
+  // usable (kWorkerNotReady: warming up, a sea or a speed it has no answer for, a dropped solution), restarts of its
+  // solution (kWorkerRestarted), solutions it found diverging and dropped (kWorkerDiverged)
+  uint64_t worker_not_ready = 0, worker_restarts = 0, worker_diverged = 0;
   // reduced-order seakeeping: ticks whose forward speed was outside the database's (clamped), sea-state
   // frequencies outside its frequency range (clamped; counted once per sea state set)
   uint64_t seakeeping_speed_clamps = 0, seakeeping_frequency_clamps = 0;

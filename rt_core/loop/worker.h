@@ -37,6 +37,14 @@ inline constexpr uint32_t kWorkerThrew = 1u << 31;
 // it was not built for). With LoopConfig::worker_coupling kBlend the loop then runs on the table model (the
 // reduced-order seakeeping) and fades the worker out; the answer is still checked like any other. Ignored by kAdd.
 inline constexpr uint32_t kWorkerNotReady = 1u << 30;
+// Set by a worker that carries a history (a time-domain solution) when this answer's snapshot started it afresh:
+// the first snapshot, a gap, a reset, a new sea, or after a divergence or an exception. Counted by the loop
+// (LoopTelemetry::worker_restarts); with kWorkerNotReady while the new solution warms up.
+inline constexpr uint32_t kWorkerRestarted = 1u << 29;
+// Set by a worker that found its own solution diverging (beyond first order, or non-finite inside) and dropped it:
+// the answer's forces and motions are zero, kWorkerNotReady is set, and the next snapshot restarts it. Counted by
+// the loop (LoopTelemetry::worker_diverged); what the loop's own checks would reject is never sent.
+inline constexpr uint32_t kWorkerDiverged = 1u << 28;
 
 // Implemented by the seakeeping computation. Runs on the worker thread only; may allocate, take its time and throw
 // (WorkerThread catches: kWorkerThrew). The loop checks every result before it applies it (Loop, docs/loop.md

@@ -285,8 +285,12 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
   }
   if (!started_ || !SameSea(s.waves, sea_) || s.t_s < last_.t_s || s.t_s - last_.t_s > s_.restart_gap_s) {
     Restart(s, earth);
-    r->status |= kLiveRestarted;
+    r->status |= kLiveRestarted | kWorkerRestarted;
   }
+  // Compute runs on the worker thread and may throw (an allocation): an exception while stepping leaves the
+  // solution between two snapshots, so it counts as not started until the steps are done; the next snapshot then
+  // restarts it instead of stepping on from a half-advanced state.
+  started_ = false;
   // step from the last snapshot's time to this one's, on the line between the two
   const double dt = s_.dt_s;
   const double ta = last_.t_s, tb = s.t_s, span = tb - ta;
@@ -309,6 +313,7 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
     if (!pending_snapshots_.empty()) TakeSnapshots();
   }
   last_ = s;
+  started_ = true;
   // the running mean over the local encounter period ending at the last step
   const double we = LocalEncounter();
   long n = std::lround(2 * kPi / std::max(std::abs(we), 1e-3 * s_.wave.omega_radps) / dt);
@@ -335,7 +340,7 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
   if (diverged) {
     started_ = false;
     ++divergences_;
-    r->status = (r->status & kLiveRestarted) | kWorkerNotReady | kLiveDiverged;
+    r->status = (r->status & (kLiveRestarted | kWorkerRestarted)) | kWorkerNotReady | kLiveDiverged | kWorkerDiverged;
     UpdateGrid(false);
     return;
   }

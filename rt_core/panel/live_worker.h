@@ -28,7 +28,9 @@
 //  - a snapshot more than restart_gap_s after the last (the loop skipped requests while the worker was busy, or a
 //    restart is cheaper than catching up);
 //  - a change of the sea state (height, period or direction).
-// Each restart is counted (restarts()) and flagged in the answer's status (kLiveRestarted).
+//  - the first snapshot after Compute was left by an exception (the solution may be half-stepped).
+// Each restart is counted (restarts()) and flagged in the answer's status (kLiveRestarted and the loop's generic
+// kWorkerRestarted; a divergence also sets kWorkerDiverged: the loop counts both, LoopTelemetry and SimStatus).
 //
 // Seas: a regular wave whose frequency is within frequency_tolerance of the design wave the free surface was
 // sized for (LiveWorkerSettings::wave); any height and direction. Anything else is answered kLiveUnsupportedSea |

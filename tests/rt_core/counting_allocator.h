@@ -25,10 +25,21 @@ class AllocationCounter {
  private:
   long start_;
 };
+
+// Makes the nth allocation on this thread from now (1 = the next) fail with std::bad_alloc, as an exhausted heap
+// would: for tests of what an exception from inside a computation leaves behind. Disarmed when it fires or dies.
+inline thread_local long t_fail_countdown = 0;
+class AllocationFailure {
+ public:
+  explicit AllocationFailure(long nth) { t_fail_countdown = nth; }
+  ~AllocationFailure() { t_fail_countdown = 0; }
+  bool fired() const { return t_fail_countdown == 0; }
+};
 }  // namespace shipsim::testing
 
 void* operator new(std::size_t n) {
   if (shipsim::testing::t_count_allocations) shipsim::testing::g_counted_allocations.fetch_add(1);
+  if (shipsim::testing::t_fail_countdown > 0 && --shipsim::testing::t_fail_countdown == 0) throw std::bad_alloc();
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }

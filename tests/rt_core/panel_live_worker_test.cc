@@ -15,6 +15,7 @@
 #include "rt_core/panel/turning_response.h"
 #include "rt_core/seakeeping/frames.h"
 #include "rt_core/waves.h"
+#include "tests/rt_core/counting_allocator.h"
 
 namespace shipsim::panel {
 namespace {
@@ -240,14 +241,14 @@ GTEST_TEST(PanelLiveWorkerTest, ItWarmsUpRestartsAfterAGapAResetOrANewSeaAndRefu
   };
   // warming up: the ramp (2 periods) and a window (1): not ready until 3 periods have run
   const double period = 2 * kPi / we;
-  EXPECT_EQ(at(0, sea), kWorkerNotReady | kLiveWarmingUp | kLiveRestarted);
+  EXPECT_EQ(at(0, sea), kWorkerNotReady | kLiveWarmingUp | kLiveRestarted | kWorkerRestarted);
   double t = 0;
   for (; t < 3 * period - 2 * ls.dt_s; t += ls.dt_s) EXPECT_TRUE(at(t, sea) & kWorkerNotReady) << t;
   for (t += 4 * ls.dt_s; t < 4 * period; t += ls.dt_s) EXPECT_EQ(at(t, sea), 0u) << t;
   EXPECT_EQ(lw.restarts(), 1);
   // a gap longer than restart_gap_s: a new ramp
   t += 1.5;
-  EXPECT_EQ(at(t, sea), kWorkerNotReady | kLiveWarmingUp | kLiveRestarted);
+  EXPECT_EQ(at(t, sea), kWorkerNotReady | kLiveWarmingUp | kLiveRestarted | kWorkerRestarted);
   EXPECT_EQ(lw.restarts(), 2);
   // a gap shorter than it: caught up, no restart
   t += 0.5;
@@ -312,7 +313,7 @@ GTEST_TEST(PanelLiveWorkerTest, ItDoesNotAnswerNearTauAQuarterAndRestartsWhenThe
   EXPECT_EQ(lw.critical_tau_snapshots(), 2);
   t += ls.dt_s;
   lw.Compute(design.At(t, sea), &r);  // out of the band: a new ramp
-  EXPECT_EQ(r.status, kWorkerNotReady | kLiveWarmingUp | kLiveRestarted);
+  EXPECT_EQ(r.status, kWorkerNotReady | kLiveWarmingUp | kLiveRestarted | kWorkerRestarted);
   EXPECT_EQ(lw.restarts(), 2);
   EXPECT_EQ(lw.divergences(), 0);
 }
@@ -342,7 +343,10 @@ GTEST_TEST(PanelLiveWorkerTest, ASolutionBeyondFirstOrderIsDroppedAndTheSolverRe
       status[tight].push_back(r.status);
       if (r.status & kLiveDiverged) {
         EXPECT_EQ(r.wave_forces.norm(), 0.0);
+        EXPECT_TRUE(r.status & kWorkerNotReady);
+        EXPECT_TRUE(r.status & kWorkerDiverged);  // the loop's generic bit: counted there, reported in SimStatus
       }
+      EXPECT_EQ((r.status & kLiveRestarted) != 0, (r.status & kWorkerRestarted) != 0) << t;
     }
     divergences[tight] = lw.divergences();
     if (tight) {
@@ -491,6 +495,57 @@ GTEST_TEST(PanelLiveWorkerTest, TheAnswersAreAFunctionOfTheSnapshotsAlone) {
   }
   EXPECT_GT(ready, 60);
   EXPECT_EQ((*a)->panel_steps(), 80);
+}
+
+GTEST_TEST(PanelLiveWorkerTest, AnExceptionWhileSteppingRestartsTheSolutionAtTheNextSnapshot) {
+  // Compute runs on the worker thread and may throw: here a real std::bad_alloc from inside it (the free surface's
+  // snapshot at 1.2 periods is kept while the solver steps through it, and that allocation fails), after some of the
+  // snapshot's steps are done. The WorkerThread catches it (the loop counts worker_exceptions); what matters here
+  // is the solution it leaves: half-stepped. The next snapshot must restart it, not step on from there: its answers
+  // from then on are those of a fresh worker started at that snapshot, to the bit.
+  const Mesh body = MakeHemisphere(1.0, 12, 4);
+  LiveWorkerSettings ls = HeldCoarse();
+  ls.wave.system.deterministic = true;
+  const double period = 2 * kPi / EncounterFrequency(ls.wave.omega_radps, ls.wave.direction_rad,
+                                                     ls.wave.forward_speed_mps, kG);
+  ls.snapshot_times_s = {1.2 * period};
+  auto a = LiveWorker::Create(body, ls);
+  ASSERT_TRUE(a) << a.error();
+  ls.snapshot_times_s.clear();
+  auto b = LiveWorker::Create(body, ls);
+  ASSERT_TRUE(b) << b.error();
+  const WaveEnvironment sea = SeaFor(ls.wave);
+  const LoopTrack track{ls.wave.forward_speed_mps, 0.02, 0.05};
+  WorkerResult ra, rb;
+  // snapshots every 5 panel steps; the one past 1.2 periods holds the step that takes the free-surface snapshot
+  const double every = 5 * ls.dt_s;
+  int n = 0;
+  for (; n * every < 1.2 * period - 0.5 * ls.dt_s; ++n) (*a)->Compute(track.At(n * every, sea), &ra);
+  const long steps_before = (*a)->panel_steps();
+  {
+    shipsim::testing::AllocationFailure fail(1);
+    EXPECT_THROW((*a)->Compute(track.At(n * every, sea), &ra), std::bad_alloc);
+    EXPECT_TRUE(fail.fired());
+  }
+  const long stepped = (*a)->panel_steps() - steps_before;
+  EXPECT_GT(stepped, 0);  // half-stepped: some of the snapshot's 5 steps were done
+  EXPECT_LT(stepped, 5);
+  const long restarts = (*a)->restarts();
+  int ready = 0;
+  for (int k = n + 1; k <= n + 40; ++k) {
+    const WorkerSnapshot s = track.At(k * every, sea);
+    (*a)->Compute(s, &ra);
+    (*b)->Compute(s, &rb);
+    if (k == n + 1) {
+      EXPECT_EQ(ra.status & (kLiveRestarted | kWorkerRestarted), kLiveRestarted | kWorkerRestarted);
+      EXPECT_EQ((*a)->restarts(), restarts + 1);
+    }
+    for (int j = 0; j < 4; ++j) ASSERT_EQ(ra.wave_forces(j), rb.wave_forces(j)) << k << " " << j;
+    ASSERT_EQ(ra.motions, rb.motions) << k;
+    ASSERT_EQ(ra.status, rb.status) << k;
+    if (!(ra.status & kWorkerNotReady)) ++ready;
+  }
+  EXPECT_GT(ready, 20);  // and it answers again once warmed up
 }
 
 }  // namespace
