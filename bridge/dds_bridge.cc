@@ -204,6 +204,12 @@ void DdsBridge::Impl::Run() {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
   }
+  // a last SimStatus with the run's final counters (the loop publishes its telemetry once more when it ends, and
+  // the bridge is stopped after the loop): a console keeps the figures the run ended with, faults included
+  if (telemetry->Update()) tel = telemetry->front();
+  if (can.Update()) can_latest = can.front();
+  if (state->Update()) rec = state->front();
+  PublishStatus();
 }
 
 void DdsBridge::Impl::Cycle() {
@@ -336,6 +342,8 @@ void DdsBridge::Impl::PublishStatus() {
   s.worker_exceptions = tel.worker_exceptions, s.worker_stalls = tel.worker_stalls;
   s.worker_degradations = tel.worker_degradations, s.worker_degraded_ticks = tel.worker_degraded_ticks;
   s.worker_weight = tel.worker_weight;
+  s.worker_not_ready = tel.worker_not_ready, s.worker_restarts = tel.worker_restarts;
+  s.worker_diverged = tel.worker_diverged;
   shipsim_msgs_msg_dds__RejectedCommand_ rej[kMaxRejections];
   for (size_t i = 0; i < rejections.size(); ++i)
     rej[i] = {rejections[i].sim_time_s, const_cast<char*>("dds"), C(rejections[i].reason)};

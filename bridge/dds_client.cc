@@ -143,6 +143,9 @@ json ToJson(const shipsim_msgs_msg_dds__SimStatus_& s) {
               {"worker_degradations", s.worker_degradations},
               {"worker_degraded_ticks", s.worker_degraded_ticks},
               {"worker_weight", s.worker_weight},
+              {"worker_not_ready", s.worker_not_ready},
+              {"worker_restarts", s.worker_restarts},
+              {"worker_diverged", s.worker_diverged},
               {"ship_id_clashes", s.ship_id_clashes},
               {"recent_rejections", rej}};
 }

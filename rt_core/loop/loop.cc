@@ -332,8 +332,17 @@ void Loop::ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept {
     case WorkerVerdict::kImplausible: ++worker_implausible_; break;
   }
   last_result_rejected_ = verdict != WorkerVerdict::kAccepted;
+  if (verdict != WorkerVerdict::kThrew) {  // a thrown answer's bits are the thread's, not the worker's
+    worker_not_ready_ += (r.status & kWorkerNotReady) != 0;
+    worker_restarts_ += (r.status & kWorkerRestarted) != 0;
+    worker_diverged_ += (r.status & kWorkerDiverged) != 0;
+  }
   if (config_.worker_coupling == WorkerCoupling::kBlend) {
-    // a rejected or not-ready answer is not applied; the weight fades the last usable one out (UpdateBlend)
+    // a rejected or not-ready answer is not applied; the weight fades the last usable one out (UpdateBlend) -
+    // except after an answer beyond the ship's plausibility bound: that is a runaway solver, whose last accepted
+    // answer was already on its way up (x4 an answer crosses 2 W from a quarter of it), so its share goes at once,
+    // a step down to the table model rather than seconds more of the suspect force
+    if (verdict == WorkerVerdict::kImplausible) weight_ = 0;
     worker_usable_ = !last_result_rejected_ && (r.status & kWorkerNotReady) == 0;
     if (!worker_usable_) return;
     // interpolate from where the worker's part is now (or, while it has no weight, from the new answer itself)
@@ -581,6 +590,7 @@ LoopTelemetry Loop::Telemetry() const noexcept {
   t.worker_rejected_nonfinite = worker_nonfinite_, t.worker_rejected_implausible = worker_implausible_;
   t.worker_exceptions = worker_exceptions_, t.worker_stalls = worker_stalls_;
   t.worker_degradations = degradations_, t.worker_degraded_ticks = degraded_ticks_, t.worker_weight = weight_;
+  t.worker_not_ready = worker_not_ready_, t.worker_restarts = worker_restarts_, t.worker_diverged = worker_diverged_;
   t.seakeeping_speed_clamps = speed_clamps_;
   t.seakeeping_frequency_clamps = frequency_clamps_;
   t.step = state_.counters;

@@ -192,6 +192,7 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   t.watchdog_trips = 2, t.rudder_orders_overridden = 11;
   t.worker_rejected_nonfinite = 5, t.worker_rejected_implausible = 6, t.worker_exceptions = 8, t.worker_stalls = 9;
   t.worker_degradations = 2, t.worker_degraded_ticks = 345, t.worker_weight = 0.25;
+  t.worker_not_ready = 71, t.worker_restarts = 3, t.worker_diverged = 1;
   rig.telemetry.Write(t);
   rig.state.Write(Record(12345, 0.005));
   CanSummary can;
@@ -233,6 +234,9 @@ TEST(DdsBridge, SimStatusCarriesTelemetry) {
   EXPECT_EQ(j["worker_degradations"], 2u);
   EXPECT_EQ(j["worker_degraded_ticks"], 345u);
   EXPECT_EQ(j["worker_weight"], 0.25);
+  EXPECT_EQ(j["worker_not_ready"], 71u);
+  EXPECT_EQ(j["worker_restarts"], 3u);
+  EXPECT_EQ(j["worker_diverged"], 1u);
   EXPECT_EQ(j["can_rx_frames"], 100u);
   EXPECT_EQ(j["can_tx_frames"], 200u);
   EXPECT_EQ(j["can_commands_accepted"], 30u);

@@ -38,6 +38,7 @@ class BlendWorker final : public SeakeepingWorker {
     r->motions = {0.1, 0.2, 0.3, 0.01, 0.02, 0.003};
     if (call >= not_ready_from && call < not_ready_to) r->status = kWorkerNotReady;
     if (call >= nan_from && call < nan_to) r->wave_forces(0) = std::nan("");
+    if (call >= runaway_from && call < runaway_to) r->wave_forces *= std::pow(4.0, call - runaway_from + 1);
   }
   void Hold() { held.store(true); }
   void Release() {
@@ -45,6 +46,7 @@ class BlendWorker final : public SeakeepingWorker {
     held.notify_all();
   }
   int not_ready_from = 0, not_ready_to = 0, nan_from = 0, nan_to = 0;
+  int runaway_from = 0, runaway_to = 0;  // x4 an answer from call runaway_from on: a diverging solver
   std::atomic<int> calls{0};
   std::atomic<bool> held{false}, waiting{false};
 };
@@ -199,6 +201,36 @@ GTEST_TEST(LoopBlendTest, ARejectedOrNotReadyAnswerFadesTheWorkerOutNotAStep) {
   for (size_t k = 1; k < rec.size(); ++k)
     for (int j = 0; j < 4; ++j) ASSERT_TRUE(std::isfinite(rec[k].wave_forces(j))) << k;
   for (int j = 0; j < 4; ++j) EXPECT_LT(MaxJump(rec, 1, j), 0.02 * std::abs(BlendWorker::Drift(0)(j))) << j;
+}
+
+GTEST_TEST(LoopBlendTest, ARunawayAnswerBeyondTheBoundDropsTheWorkersShareAtOnce) {
+  // x4 an answer from request 310: 4^n x 40 MN m in N_W crosses the KVLCC2's 2 W Lpp (about 2e12 N m) at n = 8,
+  // request 380; the answers before it are accepted and blended in. The one beyond it is rejected, and the
+  // worker's share goes at once: the next record is the table's drift alone, not the runaway fading out over 2 s.
+  Fixture f;
+  Loop loop(f.model, f.Config(LoopMode::kRealTime), f.initial, f.input, f.sea);
+  loop.AttachSeakeeping(&f.rom);
+  BlendWorker w;
+  w.runaway_from = 30, w.runaway_to = 1000;
+  WorkerThread wt(&w);
+  loop.AttachWorker(&wt);
+  std::vector<TickRecord> rec{TickRecord{}};
+  Tick(loop, wt, w, 500, &rec);
+  const LoopTelemetry t = loop.Telemetry();
+  const WorkerBounds b = WorkerBounds::For(f.model);
+  ASSERT_LT(4e7 * std::pow(4.0, 7) * 1.1, b.moment_nm);
+  ASSERT_GT(4e7 * std::pow(4.0, 8) * 0.9, b.moment_nm);
+  EXPECT_EQ(t.worker_rejected_implausible, 12u);  // requests 380 .. 490
+  EXPECT_FALSE(rec[380].flags & kFlagWorkerRejected);
+  EXPECT_GT(rec[380].worker_weight, 0.99);
+  EXPECT_TRUE(rec[381].flags & kFlagWorkerRejected);
+  EXPECT_EQ(rec[381].worker_weight, 0.0);  // not 1 - 1/200
+  // the table's drift alone from then on (the reduced-order model's, unchanged by the worker)
+  for (size_t k = 381; k < rec.size(); ++k) {
+    ASSERT_EQ(rec[k].worker_weight, 0.0) << k;
+    ASSERT_LT(rec[k].wave_forces.cwiseAbs().maxCoeff(), 1e7) << k;
+  }
+  for (size_t k = 1; k < rec.size(); ++k) ASSERT_TRUE(std::isfinite(rec[k].wave_forces.sum())) << k;
 }
 
 // Deterministic mode: the history does not depend on the worker's timing (answers held for random times).

@@ -236,6 +236,43 @@ GTEST_TEST(LoopWorkerFaultTest, RejectionsKeepTheDeterministicHistoryBitIdentica
   EXPECT_EQ(a_tel.worker_exceptions, b_tel.worker_exceptions);
 }
 
+// A worker that reports on its own answers (loop/worker.h status bits), as the live panel solver does: call 0
+// restarts and is not ready, 1..2 warm up (not ready), 3..5 are ready, 6 is a solution it found diverging (dropped,
+// not ready), 7 restarts, 8 throws after setting bits (they must not count: the thread's answer replaces it), the
+// rest are ready.
+class ReportingWorker final : public SeakeepingWorker {
+ public:
+  void Compute(const WorkerSnapshot& s, WorkerResult* r) override {
+    const int call = calls++;
+    r->wave_forces = testing::TestWorker::Forces(s);
+    r->status = 0;
+    if (call == 0 || call == 7) r->status |= kWorkerRestarted | kWorkerNotReady;
+    if (call == 1 || call == 2 || call == 8) r->status |= kWorkerNotReady;
+    if (call == 6) {
+      r->wave_forces.setZero();
+      r->status = kWorkerDiverged | kWorkerNotReady;
+    }
+    if (call == 8) {
+      r->status |= kWorkerRestarted | kWorkerDiverged;
+      throw std::runtime_error("half-way");
+    }
+  }
+  int calls = 0;
+};
+
+GTEST_TEST(LoopWorkerFaultTest, WhatTheWorkerSaysOfItsAnswersIsCountedAsTheyAreTaken) {
+  ReportingWorker w;
+  LoopTelemetry tel;
+  const auto rec = RunDeterministic(&w, kTicks, &tel);
+  ExpectScheduleKeptAndFinite(rec, kTicks);
+  EXPECT_EQ(tel.worker_results, kResults);
+  EXPECT_EQ(tel.worker_restarts, 2u);
+  EXPECT_EQ(tel.worker_diverged, 1u);
+  EXPECT_EQ(tel.worker_not_ready, 5u);  // 0, 1, 2, 6, 7 (8 threw: counted as an exception, not by its bits)
+  EXPECT_EQ(tel.worker_exceptions, 1u);
+  EXPECT_EQ(tel.worker_rejected_nonfinite + tel.worker_rejected_implausible, 0u);
+}
+
 // Real-time mode driven by hand on simulated time: tick i at i * period; the worker answers each request before the
 // next tick unless it stalls (then the loop goes on without waiting).
 void TickRealTime(Loop& loop, WorkerThread& wt, const FaultWorker& w, int n, std::vector<TickRecord>* rec) {

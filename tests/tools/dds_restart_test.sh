@@ -49,7 +49,7 @@ kill -INT "$echo2_pid"
 wait "$echo2_pid" || fail "restarted dds-echo exit $? on SIGINT"
 kill -TERM "$con_pid"
 wait "$con_pid" || fail "console exit $? on SIGTERM"
-grep -q "^worker     rejected: non-finite 0  implausible 0  threw 0   stalls 0$" "$tmp/console.txt" \
+grep -q "^worker     rejected: non-finite 0  implausible 0  threw 0   stalls 0   diverged 0  restarts 0$" "$tmp/console.txt" \
   || fail "console: no worker-fault line"
 
 python3 - "$tmp" <<'PY' || fail "samples"

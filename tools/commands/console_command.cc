@@ -202,9 +202,11 @@ std::vector<std::string> Lines(const View& v, const std::string& ship_id, bool k
                               Num(st, "tick_compute_us_p50"), Num(st, "tick_compute_us_p99"),
                               Num(st, "wake_latency_us_p99"), Count(st, "overruns"), Count(st, "worker_late"),
                               Count(st, "worker_results"), Num(st, "worker_latency_us_p99")));
-    out.push_back(fmt::format("worker     rejected: non-finite {}  implausible {}  threw {}   stalls {}",
+    out.push_back(fmt::format("worker     rejected: non-finite {}  implausible {}  threw {}   stalls {}   "
+                              "diverged {}  restarts {}",
                               Count(st, "worker_rejected_nonfinite"), Count(st, "worker_rejected_implausible"),
-                              Count(st, "worker_exceptions"), Count(st, "worker_stalls")));
+                              Count(st, "worker_exceptions"), Count(st, "worker_stalls"),
+                              Count(st, "worker_diverged"), Count(st, "worker_restarts")));
     // the blended coupling with the panel solver (a run without it has neither weight nor degraded ticks)
     if (Count(st, "worker_degraded_ticks") > 0 || Num(st, "worker_weight") > 0)
       out.push_back(fmt::format("panel      weight {:.2f} (1: the panel solver's drift, 0: the table's)   "
