@@ -48,6 +48,7 @@ add_library(shipsim_tools_lib STATIC
   session/run_session.cc
   session/status_line.cc
   session/telemetry_file.cc
+  session/worker_faults.cc
   session/trace_writer.cc
 )
 target_include_directories(shipsim_tools_lib PUBLIC ${PROJECT_SOURCE_DIR})

@@ -16,6 +16,11 @@ set_tests_properties(tools_run_panel PROPERTIES LABELS threads)
 # the live coupling's waves in WaveField over DDS (a private network namespace)
 add_test(NAME tools_run_panel_dds COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/run_panel_dds_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_run_panel_dds PROPERTIES LABELS "dds;netns;threads" SKIP_RETURN_CODE 77 TIMEOUT 180)
+# the live panel worker's faults in the whole simulator: its own divergence, and NaN, runaway, throwing and
+# stalling answers laid over it (--worker-fault), counted in the JSON and SimStatus (a private network namespace).
+# Not `threads`: its threads are tools_run_panel_dds's, which the TSan pass runs
+add_test(NAME tools_worker_fault COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/worker_fault_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_worker_fault PROPERTIES LABELS "dds;netns" SKIP_RETURN_CODE 77 TIMEOUT 240)
 # DDS end to end in its own network namespace (unshare -n; lo only): run, dds-echo, instructor, console, tshark
 add_test(NAME tools_dds_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/dds_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_dds_cli PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 180)
@@ -48,6 +53,7 @@ set_tests_properties(tools_panel_live_findings PROPERTIES TIMEOUT 300)
 shipsim_test(tools_panel_live_physics_test tools/panel_live_physics_test.cc LIBS shipsim_tools_lib)
 # the panel system cache (tools/session/panel_cache.h)
 shipsim_test(tools_panel_cache_test tools/panel_cache_test.cc LIBS shipsim_tools_lib)
+shipsim_test(tools_worker_faults_test tools/worker_faults_test.cc LIBS shipsim_tools_lib)
 # plots (tools/output/plot): the same panels as SVG and PNG
 shipsim_test(tools_plot_output_test tools/plot_output_test.cc LIBS shipsim_tools_lib)
 add_test(NAME tools_panel_cli COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/panel_cli_test.sh $<TARGET_FILE:shipsim> ${PROJECT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 #include "tools/common/load_scenario.h"
 #include "tools/common/stop_signal.h"
 #include "tools/session/panel_worker.h"
+#include "tools/session/worker_faults.h"
 
 namespace shipsim::tools {
 
@@ -36,6 +37,15 @@ int RunMain(const RunOptions& opt) {
     loaded->scenario.initial_waves = *w;
   }
   if (opt.no_panel) loaded->scenario.panel.reset();  // the table model alone
+  std::vector<WorkerFaultSpec> faults;
+  for (const std::string& f : opt.worker_faults) {
+    auto spec = ParseWorkerFault(f);
+    if (!spec) return RunFail(2, spec.error());
+    faults.push_back(std::move(*spec));
+  }
+  if (!faults.empty() && !loaded->scenario.panel)
+    return RunFail(2, "--worker-fault: this scenario runs no seakeeping worker (no seakeeping.panel section, or "
+                      "--no-panel): there is nothing to inject a fault into");
   // the live panel coupling (seakeeping.panel): built before the loop starts, with its progress on stderr
   std::optional<PanelWorkerSetup> panel;
   if (loaded->scenario.panel) {
@@ -72,7 +82,14 @@ int RunMain(const RunOptions& opt) {
   // the live solver's waves on WaveField's grid, at its rate (the bridge adds them to the sea state's)
   if (panel && o.dds.enabled && o.dds.wavefield_rate_hz > 0)
     panel->worker->EnableDisturbanceGrid(o.dds.wavefield_n, o.dds.wavefield_spacing_m, 1.0 / o.dds.wavefield_rate_hz);
-  const auto run = RunSession(*sc, *model, o, panel ? panel->worker.get() : nullptr, StopFlag());
+  // --worker-fault: the live solver underneath, the faults laid over its answers where the loop takes them
+  std::unique_ptr<FaultInjectingWorker> injecting;
+  SeakeepingWorker* worker = panel ? panel->worker.get() : nullptr;
+  if (!faults.empty()) {
+    injecting = std::make_unique<FaultInjectingWorker>(worker, faults, panel->worker.get(), &StopFlag());
+    worker = injecting.get();
+  }
+  const auto run = RunSession(*sc, *model, o, worker, StopFlag());
   if (!run) {
     std::fprintf(stderr, "shipsim run: %s\n", run.error().c_str());
     return 1;
@@ -92,6 +109,23 @@ int RunMain(const RunOptions& opt) {
     out["panel"]["divergences"] = panel->worker->divergences();
     out["panel"]["worker_degradations"] = r.telemetry.worker_degradations;
     out["panel"]["worker_weight"] = r.telemetry.worker_weight;
+    // the loop's view of the worker's answers (the same counters as SimStatus and the telemetry file)
+    const LoopTelemetry& t = r.telemetry;
+    out["worker"] = {{"requests", t.worker_requests},
+                     {"results", t.worker_results},
+                     {"late", t.worker_late},
+                     {"busy_skips", t.worker_busy_skips},
+                     {"rejected_nonfinite", t.worker_rejected_nonfinite},
+                     {"rejected_implausible", t.worker_rejected_implausible},
+                     {"exceptions", t.worker_exceptions},
+                     {"stalls", t.worker_stalls},
+                     {"not_ready", t.worker_not_ready},
+                     {"restarts", t.worker_restarts},
+                     {"diverged", t.worker_diverged},
+                     {"degradations", t.worker_degradations},
+                     {"degraded_ticks", t.worker_degraded_ticks},
+                     {"weight", t.worker_weight}};
+    if (injecting) out["worker"]["injected_faults"] = injecting->Report();
   }
   std::printf("%s\n", out.dump().c_str());
   return 0;
@@ -131,6 +165,10 @@ CommandHandler AddRunCommand(CLI::App* parent) {
   c->add_option("--worker-jitter-ms", run.worker_jitter_ms,
                 "(tests) the seakeeping worker sleeps a random 0..MAX ms before each result")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--worker-fault", run.worker_faults,
+                "(drills, tests) make the live panel worker fail on purpose: KIND@START[:DURATION] in seconds, KIND "
+                "nan, diverge, throw (simulated time) or stall (DURATION of wall time); repeatable "
+                "(docs/loop.md, \"Faults\")");
   c->add_option("--rt-priority", run.rt_priority, "SCHED_FIFO priority of the loop thread (1-99)")
       ->check(CLI::Range(1, 99));
   c->add_flag("--mlockall", run.mlock, "lock all memory (mlockall)");

@@ -8,6 +8,7 @@
 #include <expected>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +35,7 @@ struct RunOptions {
   std::optional<double> rate_hz;      // overrides the scenario's (dt = 1/rate)
   std::string trace_file, telemetry_file;
   double worker_jitter_ms = 0;
+  std::vector<std::string> worker_faults;  // RunMain only: --worker-fault KIND@START[:DURATION] (worker_faults.h)
   int rt_priority = 0;                // SCHED_FIFO priority, 0 = normal scheduling
   bool mlock = false;
   int cpu = -1;                       // pin the loop thread to this CPU, -1 = no pinning
