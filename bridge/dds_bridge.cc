@@ -290,6 +290,7 @@ void DdsBridge::Impl::PublishState(const TickRecord& r) {
   if (r.flags & kFlagRudderProgram) f |= 1u << 4;
   if (r.flags & kFlagWorkerRejected) f |= 1u << 5;
   if (r.flags & kFlagWorkerStalled) f |= 1u << 6;
+  if (r.flags & kFlagWorkerDegraded) f |= 1u << 7;
   s.status_flags = f;
   Write(w_state, &s, &n_state);
 }

@@ -134,7 +134,7 @@ TEST(DdsBridge, PausedStateKeepsFlowingWithFlag) {
   Rig rig(cfg);
   ASSERT_TRUE(rig.bridge);
   TickRecord r = Record(500, 0.01);
-  r.flags = kFlagPaused | kFlagWorkerLate | kFlagWorkerRejected | kFlagWorkerStalled;
+  r.flags = kFlagPaused | kFlagWorkerLate | kFlagWorkerRejected | kFlagWorkerStalled | kFlagWorkerDegraded;
   rig.state.Write(r);  // simulated time stands still
   rig.bridge->Start();
   auto client = Client(cfg, {Topic::kShipState});
@@ -144,8 +144,8 @@ TEST(DdsBridge, PausedStateKeepsFlowingWithFlag) {
   while (n < 5 && std::chrono::steady_clock::now() < end)
     for (const Sample& s : client->Poll(20)) {
       EXPECT_EQ(s.data["tick"], 500u);
-      // degraded seakeeping, paused, worker result rejected, worker stalled
-      EXPECT_EQ(s.data["status_flags"].get<uint32_t>(), (1u << 1) | (1u << 2) | (1u << 5) | (1u << 6));
+      // degraded seakeeping, paused, worker result rejected, worker stalled, on the table model
+      EXPECT_EQ(s.data["status_flags"].get<uint32_t>(), (1u << 1) | (1u << 2) | (1u << 5) | (1u << 6) | (1u << 7));
       ++n;
     }
   EXPECT_GE(n, 5);

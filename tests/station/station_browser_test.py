@@ -17,6 +17,7 @@ ap.add_argument("--token", required=True)
 ap.add_argument("--station-pid", type=int, required=True)
 ap.add_argument("--bin", required=True)             # shipsim, for the ship-id clash at the end
 ap.add_argument("--ship2-scenario", required=True)
+ap.add_argument("--panel-scenario", required=True)  # the CI-size live panel coupling, for the worker's flags
 a = ap.parse_args()
 BASE, REMOTE = "http://127.0.0.1:8080/", "http://127.0.0.1:8081/"
 
@@ -388,6 +389,27 @@ try:
         assert clash.wait(20) == 0, "the clashing run's exit on SIGTERM"
     err = open(os.path.join(a.tmp, "clash.err")).read()
     assert "another simulator publishes ship id 'ship2'" in err, err
+    # ---- a third ship on the live panel solver, whose answers throw from 3 s on: its card says so ----
+    step("a ship whose live panel worker fails: ship3's card flags it")
+    env = dict(os.environ, SHIPSIM_CACHE_DIR=os.path.join(a.tmp, "panel_cache"), OPENBLAS_NUM_THREADS="1")
+    failing = subprocess.Popen([a.bin, "run", a.panel_scenario, "--ship-id", "ship3", "--deterministic", "--speed", "1",
+                                "--dds-state-rate", "10", "--no-status", "--worker-fault", "throw@3"],
+                               stdout=open(os.path.join(a.tmp, "failing.out"), "w"),
+                               stderr=open(os.path.join(a.tmp, "failing.err"), "w"), env=env)
+    try:
+        for flag in ("worker-rejected", "seakeeping-table"):
+            wait_for(f"ship3's card flags {flag}", lambda: d.execute_script(
+                f"return !!document.querySelector('#card-ship3 [data-flag={flag}]')"), 40)
+        wait_for("ship3's card counts the exceptions", lambda: d.execute_script(
+            "const e = document.querySelector('#card-ship3 [data-field=worker_faults]');"
+            "return !!e && / exc [1-9]/.test(e.textContent)"), 20)
+        assert d.execute_script("return document.querySelector('#card-ship3 [data-field=worker_weight]')"
+                                ".textContent") == "0.00"
+        assert d.execute_script("return !document.querySelector('#card-ship1 [data-flag=worker-rejected]')"), \
+            "ship1 (no worker) flags a worker fault"
+    finally:
+        failing.send_signal(signal.SIGTERM)
+        assert failing.wait(20) == 0, "the failing ship's exit on SIGTERM"
 finally:
     d.quit()
 print("browser checks passed")

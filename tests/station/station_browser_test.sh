@@ -66,7 +66,7 @@ token=$(sed -n 's/^shipsim station: token \([0-9a-f]*\)$/\1/p' "$tmp/remote.out"
 
 "$py" "$root/tests/station/station_browser_test.py" --tmp "$tmp" --artefacts "$artefacts" --token "$token" \
   --station-pid "$station_pid" --bin "$bin" --ship2-scenario "$root/tests/testdata/scenarios/s175_station_ship2.yaml" \
-  || fail "browser checks"
+  --panel-scenario "$root/tests/testdata/scenarios/s175_panel_small.yaml" || fail "browser checks"
 
 # ---- afterwards: the simulator ran on undisturbed and counted exactly the page's commands -----------------------
 kill -TERM "$run_pid" "$run2_pid"

@@ -160,6 +160,14 @@ function drawPanels() {
     const keys = ["heading", "rot", "sog", "stw", "cog", "roll", "rudder_ordered", "rudder_actual", "engine_ordered",
                   "engine_actual", "drift_x", "drift_y", "drift_n", "pitch", "x", "y", "tick", "overruns", "wake",
                   "loop"];
+    // a ship with a seakeeping worker (the live panel solver): its weight in the drift, and its own faults
+    if (st.worker_results > 0) {
+      rows.push(["panel weight", `${fmt(st.worker_weight, 2)}`, "faults",
+                 `div ${st.worker_diverged ?? 0} · rej ${(st.worker_rejected_nonfinite ?? 0) +
+                   (st.worker_rejected_implausible ?? 0)} · exc ${st.worker_exceptions ?? 0} · ` +
+                 `stall ${st.worker_stalls ?? 0} · restarts ${st.worker_restarts ?? 0}`]);
+      keys.push("worker_weight", "worker_faults");
+    }
     let k = 0, html = "";
     for (const r of rows) {
       html += `<tr><td class="k">${r[0]}</td><td class="v" data-field="${keys[k++]}">${r[1]}</td>` +
@@ -170,6 +178,14 @@ function drawPanels() {
     if ((flags & 4) || st.paused) fl += `<span class="flag" data-flag="paused">PAUSED</span>`;
     if (flags & 1) fl += `<span class="flag">RUDDER WATCHDOG</span>`;
     if (flags & 16) fl += `<span class="flag">PROGRAM OWNS RUDDER</span>`;
+    // the seakeeping worker (ShipState status_flags bits 5-7, docs/dds.md)
+    if (flags & 128) {
+      fl += `<span class="flag" data-flag="seakeeping-table" title="the live panel solver has no usable answer ` +
+            `(warming up, restarting, near tau = 1/4, diverged, rejected or stalled): the drift is the table ` +
+            `model's">SEAKEEPING ON TABLE</span>`;
+    }
+    if (flags & 32) fl += `<span class="flag" data-flag="worker-rejected">WORKER ANSWER REJECTED</span>`;
+    if (flags & 64) fl += `<span class="flag" data-flag="worker-stalled">WORKER STALLED</span>`;
     // another simulator publishes this ship id: the card shows both processes' samples, mixed
     if (st.ship_id_clashes > 0) {
       fl += `<span class="flag" data-flag="ship-id-clash" title="another simulator publishes ship id ` +
