@@ -131,12 +131,14 @@ print("  stall@30:2 deterministic: waited for, the trace byte for byte the unfau
 # a real-time stall: the loop goes on without the worker, counts one stall, takes the answer late
 r, rows = load("stall_rt", 5000)
 w = r["worker"]
-assert w["injected_faults"][0]["injected"] == 1 and w["stalls"] == 1 and w["late"] >= 1, w
+# the injected stall is one; the count is at least one (the worker thread descheduled for a quarter of a second of
+# wall time on a loaded machine would be a stall of its own, and rightly counted)
+assert w["injected_faults"][0]["injected"] == 1 and w["stalls"] >= 1 and w["late"] >= 1, w
 assert w["busy_skips"] > 0, w
 stalled = [float(x["t_s"]) for x in rows if int(x["flags"]) & STALLED]
 assert stalled and min(stalled) > 20, stalled[:3]
 assert all(int(x["flags"]) & DEGRADED for x in rows if stalled[0] <= float(x["t_s"]) <= stalled[-1]), "on the table"
-print(f"  stall@20:3 real time: 1 stall, {w['busy_skips']} requests skipped, stalled {stalled[0]:.2f}-{stalled[-1]:.2f} s "
+print(f"  stall@20:3 real time: {w['stalls']} stall(s), {w['busy_skips']} requests skipped, stalled {stalled[0]:.2f}-{stalled[-1]:.2f} s "
       f"of simulated time, {w['restarts']} restarts")
 PY
 # bad specs: exit 2, the spec named, nothing run

@@ -168,7 +168,8 @@ CommandHandler AddRunCommand(CLI::App* parent) {
   c->add_option("--worker-fault", run.worker_faults,
                 "(drills, tests) make the live panel worker fail on purpose: KIND@START[:DURATION] in seconds, KIND "
                 "nan, diverge, throw (simulated time) or stall (DURATION of wall time); repeatable "
-                "(docs/loop.md, \"Faults\")");
+                "(docs/loop.md, \"Faults\")")
+      ->allow_extra_args(false);  // one spec per --worker-fault: a scenario file after it stays the positional
   c->add_option("--rt-priority", run.rt_priority, "SCHED_FIFO priority of the loop thread (1-99)")
       ->check(CLI::Range(1, 99));
   c->add_flag("--mlockall", run.mlock, "lock all memory (mlockall)");
