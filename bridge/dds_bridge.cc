@@ -210,6 +210,7 @@ void DdsBridge::Impl::Run() {
   if (can.Update()) can_latest = can.front();
   if (state->Update()) rec = state->front();
   PublishStatus();
+  dds_wait_for_acks(w_status, DDS_MSECS(500));  // reliable: delivered before the writer is deleted
 }
 
 void DdsBridge::Impl::Cycle() {

@@ -246,7 +246,8 @@ double Loop::BlendFraction() const noexcept {
 
 // Blended coupling, before the step: the weight moves one tick towards 1 while the worker's last answer is usable
 // and fresh, towards 0 otherwise; the step gets (1 - w) table + w worker, the worker's part interpolated between
-// its answers, so that neither an arrival nor a fault makes a step in the applied force.
+// its answers, so that neither an arrival nor a fault makes a step in the applied force (but an answer beyond the
+// plausibility bound: ApplyResult drops the worker's share at once).
 void Loop::UpdateBlend() noexcept {
   const double age_s = static_cast<double>(sim_ticks_ - held_snapshot_tick_) * dt_s_;
   const bool target = worker_ != nullptr && worker_usable_ && !stalled_ && age_s <= config_.worker_max_age_s + 1e-9;
@@ -332,11 +333,10 @@ void Loop::ApplyResult(const WorkerResult& r, int64_t now_ns) noexcept {
     case WorkerVerdict::kImplausible: ++worker_implausible_; break;
   }
   last_result_rejected_ = verdict != WorkerVerdict::kAccepted;
-  if (verdict != WorkerVerdict::kThrew) {  // a thrown answer's bits are the thread's, not the worker's
-    worker_not_ready_ += (r.status & kWorkerNotReady) != 0;
-    worker_restarts_ += (r.status & kWorkerRestarted) != 0;
-    worker_diverged_ += (r.status & kWorkerDiverged) != 0;
-  }
+  // what the worker says of its answer (a thrown one carries kWorkerThrew alone: WorkerThread replaces it)
+  worker_not_ready_ += (r.status & kWorkerNotReady) != 0;
+  worker_restarts_ += (r.status & kWorkerRestarted) != 0;
+  worker_diverged_ += (r.status & kWorkerDiverged) != 0;
   if (config_.worker_coupling == WorkerCoupling::kBlend) {
     // a rejected or not-ready answer is not applied; the weight fades the last usable one out (UpdateBlend) -
     // except after an answer beyond the ship's plausibility bound: that is a runaway solver, whose last accepted

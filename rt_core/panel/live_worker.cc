@@ -284,6 +284,7 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
     return;
   }
   if (!started_ || !SameSea(s.waves, sea_) || s.t_s < last_.t_s || s.t_s - last_.t_s > s_.restart_gap_s) {
+    started_ = false;  // until Restart is through (it may throw too)
     Restart(s, earth);
     r->status |= kLiveRestarted | kWorkerRestarted;
   }

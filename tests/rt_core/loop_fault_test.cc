@@ -238,8 +238,8 @@ GTEST_TEST(LoopWorkerFaultTest, RejectionsKeepTheDeterministicHistoryBitIdentica
 
 // A worker that reports on its own answers (loop/worker.h status bits), as the live panel solver does: call 0
 // restarts and is not ready, 1..2 warm up (not ready), 3..5 are ready, 6 is a solution it found diverging (dropped,
-// not ready), 7 restarts, 8 throws after setting bits (they must not count: the thread's answer replaces it), the
-// rest are ready.
+// not ready), 7 restarts, 8 throws after setting bits (the WorkerThread replaces the answer with kWorkerThrew alone,
+// so they never reach the loop), the rest are ready.
 class ReportingWorker final : public SeakeepingWorker {
  public:
   void Compute(const WorkerSnapshot& s, WorkerResult* r) override {

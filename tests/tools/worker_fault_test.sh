@@ -113,13 +113,16 @@ print("  nan@30:5: 50 answers rejected as non-finite, live again")
 r, rows = load("runaway", 6000)
 w = r["worker"]
 n = w["injected_faults"][0]["injected"]
-assert n == 301 and n - 10 <= w["rejected_implausible"] < n, w
+# the roll bound W GM sin 30 deg (1.2e8 N m for the S-175) rejects first: K = 1e5 x 4^k passes for k <= 5, so 6
+# runaway answers are applied; the last of the 301 laid over (the request at 60 s) is never taken
+applied = n - 1 - w["rejected_implausible"]
+assert n == 301 and applied == 6, (n, w)
 assert w["weight"] == 0.0, w
 heel = max(abs(float(x["phi_deg"])) for x in rows)
 r0, rows0 = load("plain", 6000)
 heel0 = max(abs(float(x["phi_deg"])) for x in rows0)
 assert heel < heel0 + 5, (heel, heel0)
-print(f"  diverge@30: {n - w['rejected_implausible']} runaway answers applied, {w['rejected_implausible']} rejected; "
+print(f"  diverge@30: {applied} runaway answers applied, {w['rejected_implausible']} rejected; "
       f"largest heel {heel:.1f} deg (unfaulted {heel0:.1f})")
 
 # a deterministic stall is waited for: nothing changes, to the byte
@@ -135,11 +138,25 @@ w = r["worker"]
 # wall time on a loaded machine would be a stall of its own, and rightly counted)
 assert w["injected_faults"][0]["injected"] == 1 and w["stalls"] >= 1 and w["late"] >= 1, w
 assert w["busy_skips"] > 0, w
-stalled = [float(x["t_s"]) for x in rows if int(x["flags"]) & STALLED]
-assert stalled and min(stalled) > 20, stalled[:3]
-assert all(int(x["flags"]) & DEGRADED for x in rows if stalled[0] <= float(x["t_s"]) <= stalled[-1]), "on the table"
-print(f"  stall@20:3 real time: {w['stalls']} stall(s), {w['busy_skips']} requests skipped, stalled {stalled[0]:.2f}-{stalled[-1]:.2f} s "
-      f"of simulated time, {w['restarts']} restarts")
+# the injected stall's run of stalled ticks: the one that starts a second of simulated time after the request at
+# 20 s was due (another, of the machine's own, may come and go elsewhere)
+runs, start = [], None
+for k, x in enumerate(rows):
+    on = bool(int(x["flags"]) & STALLED)
+    if on and start is None:
+        start = k
+    if not on and start is not None:
+        runs.append((start, k - 1))
+        start = None
+if start is not None:
+    runs.append((start, len(rows) - 1))
+mine = [(a, b) for a, b in runs if 20.0 <= float(rows[a]["t_s"]) < 23.0]
+assert len(mine) == 1, [(rows[a]["t_s"], rows[b]["t_s"]) for a, b in runs]
+a, b = mine[0]
+assert float(rows[b]["t_s"]) - float(rows[a]["t_s"]) > 3, "a 3 s wall stall at 4x real time lasts seconds"
+assert all(int(x["flags"]) & DEGRADED for x in rows[a:b + 1]), "on the table through the stall"
+print(f"  stall@20:3 real time: {w['stalls']} stall(s), {w['busy_skips']} requests skipped, stalled "
+      f"{float(rows[a]['t_s']):.2f}-{float(rows[b]['t_s']):.2f} s of simulated time, {w['restarts']} restarts")
 PY
 # bad specs: exit 2, the spec named, nothing run
 for bad in "bogus@3" "nan" "stall@3" "throw@-1" "nan@3:0"; do

@@ -19,7 +19,7 @@ namespace {
 class Inner final : public SeakeepingWorker, public seakeeping::DisturbanceWaveSource {
  public:
   void Compute(const WorkerSnapshot& s, WorkerResult* r) override {
-    ++calls;
+    calls.fetch_add(1);
     r->wave_forces = Vector4d(s.t_s, 2 * s.t_s, 3 * s.t_s, 4 * s.t_s);
     r->status = s.t_s < 1 ? kWorkerNotReady : 0u;
   }
@@ -27,7 +27,7 @@ class Inner final : public SeakeepingWorker, public seakeeping::DisturbanceWaveS
     out->n = 3;
     return true;
   }
-  int calls = 0;
+  std::atomic<int> calls{0};  // read by the test thread while a stalled Compute runs on another
 };
 
 WorkerSnapshot At(double t) {

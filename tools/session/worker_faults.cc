@@ -94,7 +94,7 @@ void FaultInjectingWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
     stalled_[i] = true;
     ++injected_[i];
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(f.duration_s);
-    while (std::chrono::steady_clock::now() < until && !(stop_ && stop_->load(std::memory_order_relaxed)))
+    while (std::chrono::steady_clock::now() < until && !(stop_ && stop_->load(std::memory_order_acquire)))
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   const auto active = [&](const WorkerFaultSpec& f) { return s.t_s >= f.start_s && s.t_s < f.start_s + f.duration_s; };
@@ -108,14 +108,15 @@ void FaultInjectingWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
   for (size_t i = 0; i < faults_.size(); ++i) {
     const WorkerFaultSpec& f = faults_[i];
     if (!active(f)) continue;
+    // both marked usable, and not dropped: a solver that believes its answer (kWorkerRestarted, if set, stays true)
     if (f.kind == InjectedFault::kNan) {
       r->wave_forces(1) = std::numeric_limits<double>::quiet_NaN();
-      r->status &= ~kWorkerNotReady;
+      r->status &= ~(kWorkerNotReady | kWorkerDiverged);
       ++injected_[i];
     } else if (f.kind == InjectedFault::kDiverge) {
       const double g = 1e5 * std::pow(4.0, static_cast<double>(injected_[i]));
       r->wave_forces += Vector4d(g, g, g, 100 * g);
-      r->status &= ~kWorkerNotReady;
+      r->status &= ~(kWorkerNotReady | kWorkerDiverged);
       ++injected_[i];
     }
   }

@@ -11,7 +11,9 @@
 //            gap beyond the live solver's restart_gap_s restarts it): worker_exceptions;
 //   stall    the first snapshot at or after START blocks its Compute for DURATION seconds of wall time (a worker
 //            descheduled or swapped out), then it answers: real-time mode counts worker_stalls and runs on the table,
-//            deterministic mode waits (by design: its results do not depend on timing). A stop request ends it.
+//            deterministic mode waits (by design: its results do not depend on timing). A stop request ends it;
+//            a stall that outlasts the run holds the process's exit until it ends, as a real stalled Compute would
+//            (the WorkerThread waits for the request in flight).
 // START and DURATION of nan, diverge and throw are simulated time (the snapshot's t_s): the same faults at the same
 // ticks on a rerun, in either mode; DURATION defaults to the rest of the run. The live solver's own faults - a
 // solution it finds diverging (worker_diverged), no answer near tau = 1/4 - need no injection: they are its own.
