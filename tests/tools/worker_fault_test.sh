@@ -8,7 +8,7 @@
 #  - returning NaN, diverging (a runaway answer), throwing, stalling: laid over the real solver's answers with
 #    --worker-fault (tools/session/worker_faults.h).
 # In every case: the schedule on simulated time (one trace row per tick, t = k dt), the state finite, the fault
-# counted in the run's JSON and - for the DDS runs - in the last SimStatus, and the outputs written. Exact counts
+# counted in the run's JSON and in the last SimStatus (key for key), and the outputs written. Exact counts
 # in deterministic mode; the real-time stall only by what does not depend on this machine's timing.
 # Exit 77 (skip) when no namespace can be made.
 # Usage: tests/tools/worker_fault_test.sh BIN REPO
@@ -48,11 +48,12 @@ run_dds() {
 
 run_dds diverged "$tmp/long.yaml" --deterministic --speed max
 run_dds throw "$src" --deterministic --speed 20 --duration 70 --worker-fault throw@30:8
-run nan "$src" --deterministic --speed max --worker-fault nan@30:5
-run runaway "$src" --deterministic --speed max --worker-fault diverge@30
-run plain "$src" --deterministic --speed max
-run stall_det "$src" --deterministic --speed max --worker-fault stall@30:2
-run stall_rt "$src" --speed 4 --duration 50 --worker-fault stall@20:3 --no-dds
+# paced (20 x real time: 3 s a run) so that the witness sees SimStatus during the run, not only the last one
+run_dds nan "$src" --deterministic --speed 20 --worker-fault nan@30:5
+run_dds runaway "$src" --deterministic --speed 20 --worker-fault diverge@30
+run_dds plain "$src" --deterministic --speed 20
+run_dds stall_det "$src" --deterministic --speed 20 --worker-fault stall@30:2
+run_dds stall_rt "$src" --speed 4 --duration 50 --worker-fault stall@20:3
 
 python3 - "$tmp" <<'PY' || fail "checks"
 import csv, json, math, sys
@@ -75,6 +76,15 @@ def last_status(name):
     assert st, f"{name}: no SimStatus"
     return max(st, key=lambda s: s["sim_time_s"])
 
+# the last SimStatus (the bridge's, when it stops) carries the run's final counters: the JSON's, key for key
+def agrees(name, r):
+    s, w = last_status(name), r["worker"]
+    assert s["sim_time_s"] == r["final_state"]["t_s"], (name, s["sim_time_s"])
+    for k in ("results", "late", "rejected_nonfinite", "rejected_implausible", "exceptions", "stalls", "not_ready",
+              "restarts", "diverged", "degradations", "degraded_ticks", "weight"):
+        assert s["worker_" + k] == w[k], (name, k, s["worker_" + k], w[k])
+    return s
+
 # the live solver's own divergence: dropped by the worker, counted by the loop, in SimStatus
 r, rows = load("diverged", 142000)
 w, p = r["worker"], r["panel"]
@@ -84,9 +94,8 @@ assert w["rejected_nonfinite"] + w["rejected_implausible"] + w["exceptions"] == 
 assert w["weight"] == 1.0, w  # live again at the end
 late = [float(x["worker_weight"]) for x in rows if float(x["t_s"]) > 1300]
 assert min(late) == 0.0, "the loop ran on the table while the solver restarted"
-s = last_status("diverged")
-assert s["sim_time_s"] == 1420 and s["worker_diverged"] == w["diverged"] and s["worker_restarts"] == w["restarts"], s
-assert s["worker_not_ready"] == w["not_ready"] and s["worker_degradations"] == w["degradations"], s
+s = agrees("diverged", r)
+assert s["sim_time_s"] == 1420, s
 print(f"  diverged: {w['diverged']} divergence(s) of the live solver, {w['restarts']} restarts, "
       f"{w['degradations']} fallbacks to the table; SimStatus at {s['sim_time_s']} s agrees")
 
@@ -98,8 +107,7 @@ assert inj["injected"] == 80 and w["exceptions"] == 80, w
 assert w["restarts"] == 2 and w["weight"] == 1.0, w
 assert all(int(x["flags"]) & REJECTED for x in rows if 30.2 <= float(x["t_s"]) < 38.0), "rejected from 30 s"
 assert not int(rows[-1]["flags"]) & (REJECTED | DEGRADED), rows[-1]["flags"]
-s = last_status("throw")
-assert s["sim_time_s"] == 70 and s["worker_exceptions"] == 80 and s["worker_restarts"] == 2, s
+agrees("throw", r)
 print(f"  throw@30:8: 80 exceptions, 2 restarts (the 8 s gap), live again; SimStatus agrees")
 
 # nan@30:5: 50 answers rejected whole, the solver's own history untouched (no restart), live again
@@ -107,6 +115,7 @@ r, rows = load("nan", 6000)
 w = r["worker"]
 assert w["injected_faults"][0]["injected"] == 50 and w["rejected_nonfinite"] == 50, w
 assert w["restarts"] == 1 and w["weight"] == 1.0, w
+agrees("nan", r)
 print("  nan@30:5: 50 answers rejected as non-finite, live again")
 
 # diverge@30: applied until the bound, then rejected; the share dropped at once, not faded: the ship barely feels it
@@ -118,6 +127,7 @@ n = w["injected_faults"][0]["injected"]
 applied = n - 1 - w["rejected_implausible"]
 assert n == 301 and applied == 6, (n, w)
 assert w["weight"] == 0.0, w
+agrees("runaway", r)
 heel = max(abs(float(x["phi_deg"])) for x in rows)
 r0, rows0 = load("plain", 6000)
 heel0 = max(abs(float(x["phi_deg"])) for x in rows0)
@@ -129,6 +139,7 @@ print(f"  diverge@30: {applied} runaway answers applied, {w['rejected_implausibl
 assert open(f"{d}/stall_det.csv").read() == open(f"{d}/plain.csv").read(), "a deterministic stall changed the trace"
 r, _ = load("stall_det", 6000)
 assert r["worker"]["injected_faults"][0]["injected"] == 1 and r["worker"]["stalls"] == 0, r["worker"]
+agrees("stall_det", r)
 print("  stall@30:2 deterministic: waited for, the trace byte for byte the unfaulted run's")
 
 # a real-time stall: the loop goes on without the worker, counts one stall, takes the answer late
@@ -138,6 +149,7 @@ w = r["worker"]
 # wall time on a loaded machine would be a stall of its own, and rightly counted)
 assert w["injected_faults"][0]["injected"] == 1 and w["stalls"] >= 1 and w["late"] >= 1, w
 assert w["busy_skips"] > 0, w
+agrees("stall_rt", r)
 # the injected stall's run of stalled ticks: the one that starts a second of simulated time after the request at
 # 20 s was due (another, of the machine's own, may come and go elsewhere)
 runs, start = [], None
