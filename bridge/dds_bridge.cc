@@ -96,6 +96,7 @@ struct DdsBridge::Impl {
   std::expected<void, std::string> Init();
   void Run();
   void Cycle();
+  bool TakeLatest();
   void PublishState(const TickRecord& r);
   void PublishStatus();
   void PublishWaveField();
@@ -206,19 +207,23 @@ void DdsBridge::Impl::Run() {
   }
   // a last SimStatus with the run's final counters (the loop publishes its telemetry once more when it ends, and
   // the bridge is stopped after the loop): a console keeps the figures the run ended with, faults included
-  if (telemetry->Update()) tel = telemetry->front();
-  if (can.Update()) can_latest = can.front();
-  if (state->Update()) rec = state->front();
+  TakeLatest();
   PublishStatus();
   dds_wait_for_acks(w_status, DDS_MSECS(500));  // reliable: delivered before the writer is deleted
 }
 
-void DdsBridge::Impl::Cycle() {
-  const auto now = std::chrono::steady_clock::now();
+// The newest CAN summary, telemetry and state record the loop and the session have published; true if the state is new.
+bool DdsBridge::Impl::TakeLatest() {
   if (can.Update()) can_latest = can.front();
   if (telemetry->Update()) tel = telemetry->front();
   const bool fresh = state->Update();
   if (fresh) rec = state->front();
+  return fresh;
+}
+
+void DdsBridge::Impl::Cycle() {
+  const auto now = std::chrono::steady_clock::now();
+  const bool fresh = TakeLatest();
   TakeCommands();  // after the state: a rejection carries the current simulation time
   if (r_info > 0 && now >= next_id_check) {
     WatchShipId();

@@ -252,7 +252,6 @@ void LiveWorker::Restart(const WorkerSnapshot& s, const waves::PlaneWave& earth)
   earth_ = earth;
   last_ = s;
   pushed_ = 0;
-  started_ = true;
   ++restarts_;
 }
 
@@ -283,15 +282,16 @@ void LiveWorker::Compute(const WorkerSnapshot& s, WorkerResult* r) {
     UpdateGrid(false);
     return;
   }
-  if (!started_ || !SameSea(s.waves, sea_) || s.t_s < last_.t_s || s.t_s - last_.t_s > s_.restart_gap_s) {
-    started_ = false;  // until Restart is through (it may throw too)
+  const bool restart =
+      !started_ || !SameSea(s.waves, sea_) || s.t_s < last_.t_s || s.t_s - last_.t_s > s_.restart_gap_s;
+  // Compute runs on the worker thread and may throw (an allocation): an exception in Restart or while stepping
+  // leaves the solution between two snapshots, so it counts as not started until the steps are done; the next
+  // snapshot then restarts it instead of stepping on from a half-advanced state.
+  started_ = false;
+  if (restart) {
     Restart(s, earth);
     r->status |= kLiveRestarted | kWorkerRestarted;
   }
-  // Compute runs on the worker thread and may throw (an allocation): an exception while stepping leaves the
-  // solution between two snapshots, so it counts as not started until the steps are done; the next snapshot then
-  // restarts it instead of stepping on from a half-advanced state.
-  started_ = false;
   // step from the last snapshot's time to this one's, on the line between the two
   const double dt = s_.dt_s;
   const double ta = last_.t_s, tb = s.t_s, span = tb - ta;

@@ -1,6 +1,8 @@
 #include "tools/session/worker_faults.h"
 
+#include <algorithm>
 #include <charconv>
+#include <iterator>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -14,13 +16,18 @@ namespace shipsim::tools {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// the kinds by their names on the command line and in the report
+constexpr struct {
+  const char* name;
+  InjectedFault kind;
+} kKinds[] = {{"nan", InjectedFault::kNan},
+              {"diverge", InjectedFault::kDiverge},
+              {"throw", InjectedFault::kThrow},
+              {"stall", InjectedFault::kStall}};
+
 const char* KindName(InjectedFault k) {
-  switch (k) {
-    case InjectedFault::kNan: return "nan";
-    case InjectedFault::kDiverge: return "diverge";
-    case InjectedFault::kThrow: return "throw";
-    case InjectedFault::kStall: return "stall";
-  }
+  for (const auto& e : kKinds)
+    if (e.kind == k) return e.name;
   return "?";
 }
 
@@ -48,17 +55,9 @@ std::expected<WorkerFaultSpec, std::string> ParseWorkerFault(std::string_view te
   const size_t at = text.find('@');
   if (at == std::string_view::npos) return fail("no '@START'");
   const std::string_view kind = text.substr(0, at);
-  if (kind == "nan") {
-    f.kind = InjectedFault::kNan;
-  } else if (kind == "diverge") {
-    f.kind = InjectedFault::kDiverge;
-  } else if (kind == "throw") {
-    f.kind = InjectedFault::kThrow;
-  } else if (kind == "stall") {
-    f.kind = InjectedFault::kStall;
-  } else {
-    return fail(fmt::format("unknown kind '{}'", kind));
-  }
+  const auto* known = std::find_if(std::begin(kKinds), std::end(kKinds), [&](const auto& e) { return kind == e.name; });
+  if (known == std::end(kKinds)) return fail(fmt::format("unknown kind '{}'", kind));
+  f.kind = known->kind;
   std::string_view rest = text.substr(at + 1);
   const size_t colon = rest.find(':');
   const auto start = Seconds(rest.substr(0, colon), "START");
