@@ -94,6 +94,13 @@ add_subdirectory(rt_core)   # shipsim_rt_core (std, Eigen), shipsim_analysis, sh
 add_subdirectory(io)        # -> rt_core
 add_subdirectory(bridge)    # -> rt_core
 add_subdirectory(config)    # -> rt_core (the only yaml-cpp user)
+# The checkout's path for the tests, benchmarks and fuzz targets (tests/support/source_dir.h), in this one object only,
+# so that no other object's compile line names the clone and ccache shares them between clones (tools/build)
+if(SHIPSIM_BUILD_TESTS OR SHIPSIM_BUILD_BENCHMARKS OR SHIPSIM_FUZZ)
+  add_library(shipsim_source_dir STATIC tests/support/source_dir.cc)
+  target_compile_definitions(shipsim_source_dir PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(shipsim_source_dir PUBLIC ${PROJECT_SOURCE_DIR})
+endif()
 if(SHIPSIM_FUZZ)
   add_subdirectory(tests/fuzz)  # -> io, config, bridge (no tools: nothing of the executable is fuzzed)
 else()

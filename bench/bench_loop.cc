@@ -11,11 +11,12 @@
 #include "config/config.h"
 #include "rt_core/loop/loop.h"
 #include "rt_core/step.h"
+#include "tests/support/source_dir.h"
 
 namespace {
 
 shipsim::ShipModel Model() {
-  auto p = shipsim::config::LoadShipFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/s175.yaml");
+  auto p = shipsim::config::LoadShipFile(shipsim_test::SourcePath("config/ships/s175.yaml"));
   if (!p) std::abort();
   auto m = shipsim::BuildShipModel(*p);
   if (!m) std::abort();

@@ -22,6 +22,7 @@
 #include "rt_core/step.h"
 #if __has_include("config/hydro_db_file.cc")
 #include "config/hydro_db_file.h"
+#include "tests/support/source_dir.h"
 #endif
 
 namespace {
@@ -29,7 +30,7 @@ namespace {
 using namespace shipsim;
 
 ShipModel Load(const char* ship) {
-  auto p = config::LoadShipFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/" + ship);
+  auto p = config::LoadShipFile(shipsim_test::SourcePath("config/ships/") + ship);
   if (!p) std::abort();
   auto m = BuildShipModel(*p);
   if (!m) std::abort();
@@ -38,7 +39,7 @@ ShipModel Load(const char* ship) {
 
 seakeeping::HydroDatabase Database() {
 #if __has_include("config/hydro_db_file.cc")
-  const std::string nc = std::string(SHIPSIM_SOURCE_DIR) + "/config/hydro/s175_veres.nc";
+  const std::string nc = shipsim_test::SourcePath("config/hydro/s175_veres.nc");
   if (std::filesystem::exists(nc)) {
     auto db = config::LoadHydroDatabase(nc);
     if (db) {
@@ -47,7 +48,7 @@ seakeeping::HydroDatabase Database() {
       return *db;
     }
   }
-  const std::string base = std::string(SHIPSIM_SOURCE_DIR) + "/config/hydro/s175_veres";
+  const std::string base = shipsim_test::SourcePath("config/hydro/s175_veres");
   if (std::filesystem::exists(base + ".re1")) {
     auto db = config::ImportVeres(base + ".re1", base + ".re2", base + ".re8");
     if (db) {

@@ -15,11 +15,12 @@
 #include "rt_core/analysis/maneuver.h"
 #include "rt_core/det_math.h"
 #include "rt_core/step.h"
+#include "tests/support/source_dir.h"
 
 namespace {
 
 shipsim::ShipModel Load(const char* ship) {
-  auto p = shipsim::config::LoadShipFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/" + ship);
+  auto p = shipsim::config::LoadShipFile(shipsim_test::SourcePath("config/ships/") + ship);
   if (!p) {
     for (const auto& d : p.error()) std::fprintf(stderr, "%s\n", shipsim::config::Format(d).c_str());
     std::abort();

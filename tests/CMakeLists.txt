@@ -9,9 +9,7 @@ function(shipsim_test name)
     set(T_COST 0)
   endif()
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${name} PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             SHIPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} shipsim_source_dir GTest::gtest GTest::gtest_main GTest::gmock)
   # One OpenBLAS thread per test: ctest runs as many tests as there are CPUs, and a panel test's threaded kernels
   # beside them would oversubscribe the machine and starve the real-time VM tests (a watchdog trip under load).
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60

@@ -15,13 +15,14 @@
 
 #include "bridge/dds_bridge.h"
 #include "bridge/dds_client.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::bridge::testing {
 
 using nlohmann::json;
 
 inline constexpr double kPi = std::numbers::pi;
-inline const std::string kLoopbackXml = std::string(SHIPSIM_SOURCE_DIR) + "/config/dds/loopback.xml";
+inline const std::string kLoopbackXml = shipsim_test::SourcePath("config/dds/loopback.xml");
 
 inline DdsConfig Cfg(uint32_t domain) {
   DdsConfig c;

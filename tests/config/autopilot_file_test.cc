@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "tests/config/test_util.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::config {
 namespace {
@@ -87,12 +88,12 @@ TEST_F(AutopilotFile, ErrorsNameFileLineAndKey) {
 }
 
 TEST(ShippedAutopilotGains, S175Loads) {
-  const auto g = LoadAutopilotGainsFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/autopilot/s175.yaml");
+  const auto g = LoadAutopilotGainsFile(shipsim_test::SourcePath("config/autopilot/s175.yaml"));
   ASSERT_TRUE(g) << testing::Dump(g.error());
   EXPECT_GT(g->kp, 0);
   EXPECT_GT(g->max_rudder_rad, 0);
   EXPECT_FALSE(g->source.empty());
-  EXPECT_TRUE(CheckFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/autopilot/s175.yaml").empty());  // check-config
+  EXPECT_TRUE(CheckFile(shipsim_test::SourcePath("config/autopilot/s175.yaml")).empty());  // check-config
 }
 
 }  // namespace

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "config/hydro_db_file.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::config {
 namespace {
@@ -41,7 +42,7 @@ constexpr double kDeg = kPi / 180;
 // S-175 particulars of the VERES files' header (s175_reference.md §1, §5.1)
 constexpr double kRho = 1025, kLpp = 175, kBeam = 25.4;
 
-std::string Hydro(const std::string& name) { return std::string(SHIPSIM_SOURCE_DIR) + "/config/hydro/" + name; }
+std::string Hydro(const std::string& name) { return shipsim_test::SourcePath("config/hydro/") + name; }
 
 const HydroDatabase& Veres() {
   static const HydroDatabase db = [] {
@@ -242,7 +243,7 @@ TEST(HydroDbFile, MissingFileAndNotNetcdf) {
 // come back with an error naming the file, not crash. The input is the fuzz corpus's file minus its mode byte.
 TEST(HydroDbFile, ClassicHeaderWithAHugeNameLength) {
   TempDir dir;
-  std::ifstream in(std::string(SHIPSIM_SOURCE_DIR) + "/tests/fuzz/corpus/hydro_db/crash-classic-name-length-4GiB",
+  std::ifstream in(shipsim_test::SourcePath("tests/fuzz/corpus/hydro_db/crash-classic-name-length-4GiB"),
                    std::ios::binary);
   ASSERT_TRUE(in);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -262,7 +263,7 @@ TEST(HydroDbFile, ClassicHeaderWithAHugeRankIsCaughtBeforeNetcdf) {
            {"oom-classic-rank-1.1e9", "a variable of rank 1107362304 (NetCDF allows 1024)"},
            {"crash-classic-name-length-4GiB", "a dimension name of 4294967295 bytes"},
            {"classic_truncated", "7 variables in a header of 200 bytes"}}) {
-    std::ifstream in(std::string(SHIPSIM_SOURCE_DIR) + "/tests/fuzz/corpus/hydro_db/" + input, std::ios::binary);
+    std::ifstream in(shipsim_test::SourcePath("tests/fuzz/corpus/hydro_db/") + input, std::ios::binary);
     ASSERT_TRUE(in) << input;
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     ASSERT_GT(bytes.size(), 1u);
@@ -435,7 +436,7 @@ std::pair<double, int> CompareWithCsv(const HydroDatabase& db, const std::string
   const size_t b = DirIndex(db, beta);
   double worst = 0;
   int compared = 0;
-  for (const auto& row : ReadCsv(std::string(SHIPSIM_SOURCE_DIR) + "/tests/testdata/hydro/" + file)) {
+  for (const auto& row : ReadCsv(shipsim_test::SourcePath("tests/testdata/hydro/") + file)) {
     const double omega = row[1], k = row[2];
     if (omega < db.omega_radps.front() - 1e-5 || omega > db.omega_radps.back() + 1e-5) continue;  // CSV-only rows
     const size_t w = OmegaIndex(db, omega, 1e-5);

@@ -8,6 +8,7 @@
 
 #include "config/config.h"
 #include "tests/config/test_util.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::config {
 namespace {
@@ -22,7 +23,7 @@ using testing::TempDir;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(ShipFile, S175LoadsInSi) {
-  const auto ship = LoadShipFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/s175.yaml");
+  const auto ship = LoadShipFile(shipsim_test::SourcePath("config/ships/s175.yaml"));
   ASSERT_TRUE(ship.has_value()) << testing::Dump(ship.error());
   EXPECT_EQ(ship->name, "S-175 container ship, condition A (T 9.5 m even keel)");
   EXPECT_DOUBLE_EQ(ship->env.rho_kgpm3, 1025.0);
@@ -85,7 +86,7 @@ TEST(ShipFile, S175LoadsInSi) {
 }
 
 TEST(ShipFile, SonNomotoFixtureLoads) {
-  const auto ship = LoadShipFile(std::string(SHIPSIM_SOURCE_DIR) + "/tests/testdata/config/son_nomoto_ship.yaml");
+  const auto ship = LoadShipFile(shipsim_test::SourcePath("tests/testdata/config/son_nomoto_ship.yaml"));
   ASSERT_TRUE(ship.has_value()) << testing::Dump(ship.error());
   ASSERT_TRUE(std::holds_alternative<SonNomotoHull>(ship->hull));
   const auto& h = std::get<SonNomotoHull>(ship->hull);

@@ -8,6 +8,7 @@
 
 #include "config/config.h"
 #include "tests/config/test_util.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::config {
 namespace {
@@ -27,7 +28,7 @@ std::vector<fs::path> YamlFiles(const fs::path& dir) {
 }
 
 TEST(ShippedFiles, EveryShipFileLoads) {
-  const auto files = YamlFiles(fs::path(SHIPSIM_SOURCE_DIR) / "config" / "ships");
+  const auto files = YamlFiles(fs::path(shipsim_test::SourceDir()) / "config" / "ships");
   EXPECT_TRUE(std::ranges::any_of(files, [](const fs::path& p) { return p.filename() == "s175.yaml"; }));
   for (const auto& f : files) {
     SCOPED_TRACE(f.string());
@@ -38,7 +39,7 @@ TEST(ShippedFiles, EveryShipFileLoads) {
 }
 
 TEST(ShippedFiles, EveryScenarioFileLoads) {
-  for (const auto& f : YamlFiles(fs::path(SHIPSIM_SOURCE_DIR) / "config" / "scenarios")) {
+  for (const auto& f : YamlFiles(fs::path(shipsim_test::SourceDir()) / "config" / "scenarios")) {
     SCOPED_TRACE(f.string());
     const auto sc = LoadScenarioFile(f.string());
     EXPECT_TRUE(sc.has_value()) << testing::Dump(sc.error());

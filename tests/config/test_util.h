@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "config/config.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::config::testing {
 
@@ -27,7 +28,7 @@ inline std::string ReadText(const fs::path& path) {
 
 // The text of tests/testdata/config/NAME.
 inline std::string Fixture(std::string_view name) {
-  const fs::path path = fs::path(SHIPSIM_SOURCE_DIR) / "tests" / "testdata" / "config" / name;
+  const fs::path path = fs::path(shipsim_test::SourceDir()) / "tests" / "testdata" / "config" / name;
   const std::string text = ReadText(path);
   EXPECT_FALSE(text.empty()) << "missing fixture " << path;
   return text;

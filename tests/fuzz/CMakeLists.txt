@@ -12,4 +12,4 @@ shipsim_fuzz_target(config shipsim_config)     # ship and scenario YAML files th
 shipsim_fuzz_target(hydro_db shipsim_config PkgConfig::NETCDF)  # the hydrodynamic database (NetCDF) loader
 shipsim_fuzz_target(dds_command shipsim_bridge)  # the DDS instructor command validation
 # the config target resolves a scenario's ../ships/*.yaml against the repository's config/ (config_fuzz.cc)
-target_compile_definitions(fuzz_config PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fuzz_config PRIVATE shipsim_source_dir)

@@ -16,10 +16,7 @@
 
 #include "config/config.h"
 #include "tests/fuzz/fuzz_util.h"
-
-#ifndef SHIPSIM_SOURCE_DIR
-#error "SHIPSIM_SOURCE_DIR must name the repository (tests/fuzz/CMakeLists.txt)"
-#endif
+#include "tests/support/source_dir.h"
 
 namespace {
 
@@ -36,7 +33,7 @@ class ScratchTree {
     fs::remove_all(root_, ec);
     fs::create_directories(root_ / "scenarios");
     for (const char* d : {"ships", "hulls", "hydro"})
-      fs::create_directory_symlink(fs::path(SHIPSIM_SOURCE_DIR) / "config" / d, root_ / d);
+      fs::create_directory_symlink(fs::path(shipsim_test::SourceDir()) / "config" / d, root_ / d);
   }
   ~ScratchTree() {
     std::error_code ec;

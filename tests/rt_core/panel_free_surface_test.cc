@@ -14,6 +14,7 @@
 #include "config/hull_offsets.h"
 #include "rt_core/panel/mesh.h"
 #include "tests/config/test_util.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::panel {
 namespace {
@@ -29,7 +30,7 @@ double TotalArea(const Mesh& m) {
 }
 
 HullOffsets S175Offsets() {
-  const auto r = config::LoadShipxMgf(std::string(SHIPSIM_SOURCE_DIR) + "/config/hulls/s175_shipx_geometry.mgf");
+  const auto r = config::LoadShipxMgf(shipsim_test::SourcePath("config/hulls/s175_shipx_geometry.mgf"));
   EXPECT_TRUE(r.has_value()) << (r ? "" : config::testing::Dump(r.error()));
   return r.value_or(HullOffsets{});
 }

@@ -17,6 +17,7 @@
 #include "rt_core/panel/analytic_hydrostatics.h"
 #include "rt_core/panel/mesh.h"
 #include "tests/config/test_util.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::panel {
 namespace {
@@ -25,8 +26,8 @@ using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 constexpr double kRho = 1025.0, kG = 9.81;
 
-const std::string kMgf = std::string(SHIPSIM_SOURCE_DIR) + "/config/hulls/s175_shipx_geometry.mgf";
-const std::string kS175Ship = std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/s175.yaml";
+const std::string kMgf = shipsim_test::SourcePath("config/hulls/s175_shipx_geometry.mgf");
+const std::string kS175Ship = shipsim_test::SourcePath("config/ships/s175.yaml");
 
 // Reverses a panel's vertex order (its normal then points the other way).
 void Flip(Mesh& m, int panel) {
@@ -599,7 +600,7 @@ TEST(HullGeometry, S175ShipFileNamesItsOffsets) {
 }
 
 TEST(HullGeometry, OptionalAndStrict) {
-  const auto none = LoadHullGeometry(std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/kvlcc2.yaml");
+  const auto none = LoadHullGeometry(shipsim_test::SourcePath("config/ships/kvlcc2.yaml"));
   ASSERT_TRUE(none.has_value()) << testing::Dump(none.error());
   EXPECT_FALSE(none->has_value());
   TempDir dir;

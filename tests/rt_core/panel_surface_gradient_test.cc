@@ -21,6 +21,7 @@
 #include "rt_core/panel/mesh.h"
 #include "rt_core/panel/surface_gradient.h"
 #include "tests/rt_core/counting_allocator.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::panel {
 namespace {
@@ -156,7 +157,7 @@ Mesh Wigley(int level) {
 
 const HullOffsets& S175Offsets() {
   static const HullOffsets o = [] {
-    auto offsets = config::LoadShipxMgf(SHIPSIM_SOURCE_DIR "/config/hulls/s175_shipx_geometry.mgf");
+    auto offsets = config::LoadShipxMgf(shipsim_test::SourcePath("config/hulls/s175_shipx_geometry.mgf"));
     EXPECT_TRUE(offsets.has_value());
     return *offsets;
   }();

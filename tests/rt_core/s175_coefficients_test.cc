@@ -14,6 +14,7 @@
 
 #include "config/config.h"
 #include "rt_core/step.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim {
 namespace {
@@ -43,7 +44,7 @@ double BSeriesKt(double j, double pd, double ae, double z) {
 }
 
 MmgHull LoadS175(ShipParams* params) {
-  const auto ship = config::LoadShipFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/s175.yaml");
+  const auto ship = config::LoadShipFile(shipsim_test::SourcePath("config/ships/s175.yaml"));
   EXPECT_TRUE(ship.has_value());
   *params = ship.value_or(ShipParams{});
   return std::get<MmgHull>(params->hull);

@@ -31,6 +31,7 @@
 #include "rt_core/loop/loop.h"
 #include "rt_core/step.h"
 #include "tests/rt_core/test_ships.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim {
 namespace {
@@ -121,7 +122,7 @@ seakeeping::HydroDatabase VeresTableDb() {
 }
 
 seakeeping::HydroDatabase S175Db() {
-  const std::string nc = std::string(SHIPSIM_SOURCE_DIR) + "/config/hydro/s175_veres.nc";
+  const std::string nc = shipsim_test::SourcePath("config/hydro/s175_veres.nc");
 #if __has_include("config/hydro_db_file.cc")  // the loader is being written (issue #11): use the file once both exist
   if (std::filesystem::exists(nc)) {
     auto db = config::LoadHydroDatabase(nc);
@@ -132,7 +133,7 @@ seakeeping::HydroDatabase S175Db() {
     ADD_FAILURE() << nc << " exists but does not load with drift forces";
   }
   {  // else the raw VERES files (the same data) through the importer
-    const std::string base = std::string(SHIPSIM_SOURCE_DIR) + "/config/hydro/s175_veres";
+    const std::string base = shipsim_test::SourcePath("config/hydro/s175_veres");
     auto db = config::ImportVeres(base + ".re1", base + ".re2", base + ".re8");
     if (db && db->has_drift()) {
       std::printf("database: ImportVeres(%s.re1/.re2/.re8)\n", base.c_str());

@@ -14,6 +14,7 @@
 #include "config/config.h"
 #include "rt_core/step.h"
 #include "tests/rt_core/test_ships.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim {
 namespace {
@@ -110,7 +111,7 @@ GTEST_TEST(SteeringLagTest, NoTimeConstantIsThePureRateLimitBitForBit) {
 
 GTEST_TEST(SteeringLagTest, Sr108FileIsContainerMsRudder) {
   // config/ships/sr108.yaml must carry container.m's gear: delta_dot = delta_c - delta (T = 1 s), 5 deg/s
-  const auto ship = config::LoadShipFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/sr108.yaml");
+  const auto ship = config::LoadShipFile(shipsim_test::SourcePath("config/ships/sr108.yaml"));
   ASSERT_TRUE(ship.has_value());
   const SteeringGear& gear = ship->steering;
   EXPECT_DOUBLE_EQ(gear.time_constant_s, 1.0);

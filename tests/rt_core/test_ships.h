@@ -10,6 +10,7 @@
 
 #include "config/config.h"
 #include "rt_core/ship_model.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::testing {
 
@@ -73,7 +74,7 @@ inline ShipModel Build(const ShipParams& p) {
 
 // A shipped ship file, loaded through the config loader.
 inline ShipModel LoadShip(const std::string& file) {
-  auto p = config::LoadShipFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/" + file);
+  auto p = config::LoadShipFile(shipsim_test::SourcePath("config/ships/") + file);
   if (!p) {
     std::string all;
     for (const auto& d : p.error()) all += config::Format(d) + "\n";

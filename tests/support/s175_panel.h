@@ -18,6 +18,7 @@
 #include "rt_core/panel/free_decay.h"
 #include "rt_core/panel/mesh.h"
 #include "rt_core/panel/wave_response.h"
+#include "tests/support/source_dir.h"
 
 namespace shipsim::panel::testing {
 
@@ -28,7 +29,7 @@ inline constexpr double kS175RollDampingNmsPerRad = 6.8411e7;  // the Capytaine 
 
 inline const HullOffsets& S175Offsets() {
   static const HullOffsets offsets = [] {
-    const std::string path = SHIPSIM_SOURCE_DIR "/config/hulls/s175_shipx_geometry.mgf";
+    const std::string path = shipsim_test::SourcePath("config/hulls/s175_shipx_geometry.mgf");
     auto o = config::LoadShipxMgf(path);
     if (!o) throw std::runtime_error(path + ": cannot read the S-175 offsets");
     return *o;

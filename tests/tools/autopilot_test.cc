@@ -3,6 +3,7 @@
 // the beam sea of tests/testdata/scenarios/s175_autopilot_beam.yaml with the shipped gains
 // (config/autopilot/s175.yaml): the host-side twin of the VM test (tests/vcan/shipsim_autopilot_vm_test.sh), in
 // simulated time, with the same bounds.
+#include "tests/support/source_dir.h"
 #include "tools/common/autopilot.h"
 
 #include <gtest/gtest.h>
@@ -149,15 +150,15 @@ TEST(AutopilotNode, OneOrderPerHeadingFromTheSimulatorOnly) {
 // model, the node's order frames decoded by the simulator's checks and applied at the next tick (as the CAN node
 // does). Course 0 deg, hold for 120 s, then +30 deg; 276 s in all, as the VM test's autopilot.
 TEST(AutopilotS175, HoldsCourseInBeamSeasAndChangesCourse30Deg) {
-  const auto loaded = LoadScenarioAndShip(std::string(SHIPSIM_SOURCE_DIR) +
-                                          "/tests/testdata/scenarios/s175_autopilot_beam.yaml");
+  const auto loaded =
+      LoadScenarioAndShip(shipsim_test::SourcePath("tests/testdata/scenarios/s175_autopilot_beam.yaml"));
   ASSERT_TRUE(loaded);
   const auto& sc = loaded->scenario;
   const ShipModel& model = loaded->model;
   auto sk = LoadSeakeeping(sc);
   ASSERT_TRUE(sk) << sk.error();
   ASSERT_TRUE(sk->rom);
-  const auto gains = config::LoadAutopilotGainsFile(std::string(SHIPSIM_SOURCE_DIR) + "/config/autopilot/s175.yaml");
+  const auto gains = config::LoadAutopilotGainsFile(shipsim_test::SourcePath("config/autopilot/s175.yaml"));
   ASSERT_TRUE(gains);
   SeaState sea;
   BuildSeaState(sc.initial_waves, model.params.env.g_mps2, &sea);

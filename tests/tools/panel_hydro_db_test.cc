@@ -20,12 +20,9 @@
 
 #include "config/hydro_db_file.h"
 #include "rt_core/panel/wave_response.h"
+#include "tests/support/source_dir.h"
 #include "tools/commands/panel_drift_setup.h"
 #include "tools/commands/panel_hydro_db_command.h"
-
-#ifndef SHIPSIM_SOURCE_DIR
-#error "SHIPSIM_SOURCE_DIR must be defined"
-#endif
 
 namespace shipsim::tools {
 namespace {
@@ -34,7 +31,7 @@ constexpr double kPi = std::numbers::pi;
 
 PanelHydroDbOptions Coarse(const std::string& out) {
   PanelHydroDbOptions o;
-  o.run.body.body = std::string(SHIPSIM_SOURCE_DIR) + "/config/ships/s175.yaml";
+  o.run.body.body = shipsim_test::SourcePath("config/ships/s175.yaml");
   o.run.body.n_length = 20;
   o.run.body.n_girth = 4;
   o.run.panels_per_wavelength = 8;
@@ -213,7 +210,7 @@ TEST_F(PanelHydroDbTest, BadInputIsRefusedWithTheFlagNamed) {
 // size of their neighbours'. The file holds NaN there and nothing beyond the bound anywhere else: before this check
 // it held the 1e85 of lambda/L 1.6, which the reduced-order model would have fed to the MMG in long following seas.
 TEST(PanelHydroDbShipped, TheDivergedCasesAreUnknownAndNothingElseIsOutOfBounds) {
-  const std::string nc = std::string(SHIPSIM_SOURCE_DIR) + "/config/hydro/s175_panel.nc";
+  const std::string nc = shipsim_test::SourcePath("config/hydro/s175_panel.nc");
   const std::vector<nlohmann::json> cases = Cases(nc + ".cases.jsonl");
   ASSERT_EQ(cases.size(), 80u);
   constexpr double kRho = 1025, kG = 9.81, kL = 175;

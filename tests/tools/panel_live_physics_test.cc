@@ -17,12 +17,9 @@
 #include <string>
 
 #include "config/hydro_db_file.h"
+#include "tests/support/source_dir.h"
 #include "tools/common/load_scenario.h"
 #include "tools/session/panel_worker.h"
-
-#ifndef SHIPSIM_SOURCE_DIR
-#error "SHIPSIM_SOURCE_DIR must be defined"
-#endif
 
 namespace shipsim::tools {
 namespace {
@@ -35,7 +32,7 @@ struct Drift {
 
 // The worker's answer after 70 s straight north at the approach speed in a sea of lambda/L from `from_rad`.
 Drift LiveDrift(double lambda_over_l, double from_rad) {
-  auto loaded = LoadScenarioAndShip(std::string(SHIPSIM_SOURCE_DIR) + "/tests/testdata/scenarios/s175_panel_small.yaml");
+  auto loaded = LoadScenarioAndShip(shipsim_test::SourcePath("tests/testdata/scenarios/s175_panel_small.yaml"));
   EXPECT_TRUE(loaded);
   if (!loaded) return {};
   config::Scenario sc = loaded->scenario;
@@ -60,7 +57,7 @@ Drift LiveDrift(double lambda_over_l, double from_rad) {
 
 // The panel database's (full mesh) drift at Fn 0.15 for the ship heading north in that sea, in maneuvering axes.
 Drift DatabaseDrift(double lambda_over_l, bool beam) {
-  auto db = config::LoadHydroDatabase(std::string(SHIPSIM_SOURCE_DIR) + "/config/hydro/s175_panel.nc");
+  auto db = config::LoadHydroDatabase(shipsim_test::SourcePath("config/hydro/s175_panel.nc"));
   EXPECT_TRUE(db);
   if (!db) return {};
   const double omega = std::sqrt(2 * kPi * 9.81 / (lambda_over_l * 175.0));

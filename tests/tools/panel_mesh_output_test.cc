@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "tests/support/source_dir.h"
 #include "tools/commands/panel_mesh_command.h"
 #include "tools/output/png_render.h"
 #include "tools/output/vtk_writer.h"
@@ -521,7 +522,7 @@ TEST(PanelMeshCommand, BadInputIsExitTwoWithAMessage) {
   o.beach_width_m = 2;
   EXPECT_NE(error(o).find("--beach-width"), std::string::npos);
   o = {};
-  o.body = SHIPSIM_SOURCE_DIR "/config/ships/kvlcc2.yaml";
+  o.body = shipsim_test::SourcePath("config/ships/kvlcc2.yaml");
   EXPECT_NE(error(o).find("hull_geometry"), std::string::npos);
 }
 

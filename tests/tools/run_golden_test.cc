@@ -14,6 +14,7 @@
 
 #include "config/config.h"
 #include "tests/rt_core/test_worker.h"
+#include "tests/support/source_dir.h"
 #include "tools/session/run_session.h"
 
 namespace shipsim {
@@ -71,7 +72,7 @@ struct GoldenRun {
 };
 
 GoldenRun RunOnce(double jitter_ms, const std::string& tag) {
-  const auto sc = config::LoadScenarioFile(std::string(SHIPSIM_SOURCE_DIR) + "/tests/testdata/scenarios/s175_script_600s.yaml");
+  const auto sc = config::LoadScenarioFile(shipsim_test::SourcePath("tests/testdata/scenarios/s175_script_600s.yaml"));
   EXPECT_TRUE(sc.has_value());
   const auto model = BuildShipModel(sc->ship);
   EXPECT_TRUE(model.has_value());
