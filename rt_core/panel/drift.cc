@@ -1,5 +1,9 @@
 #include "rt_core/panel/drift.h"
 
+#include <algorithm>
+#include <map>
+#include <utility>
+
 #include "rt_core/waves.h"
 
 namespace shipsim::panel {
@@ -66,6 +70,8 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
     d.gen_normals_.col(i).head<3>() = p.normal;
     d.gen_normals_.col(i).tail<3>() = (p.centroid - xr).cross(p.normal);
   }
+  d.by_parts_ = o.delta_grad_by_parts;
+  if (d.by_parts_) d.BuildEdges(body);
   d.phit_d_.setZero(nb);
   d.zeta_wl_.setZero(d.waterline_.size());
   d.zeta_r_.setZero(d.waterline_.size());
@@ -79,6 +85,61 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
     for (auto& m : d.hessian_work_) m.setZero(3, nb);
   }
   return d;
+}
+
+void DriftIntegrator::BuildEdges(const Mesh& body) {
+  std::map<std::pair<int, int>, int> index;
+  edges_.clear();
+  for (int i = 0; i < body.size(); ++i) {
+    const Panel& p = body.panels[static_cast<std::size_t>(i)];
+    for (int k = 0; k < 4; ++k) {
+      const int va = p.v[static_cast<std::size_t>(k)], vb = p.v[static_cast<std::size_t>((k + 1) % 4)];
+      if (va == vb) continue;
+      const auto key = std::make_pair(std::min(va, vb), std::max(va, vb));
+      auto [it, fresh] = index.emplace(key, static_cast<int>(edges_.size()));
+      if (fresh) edges_.emplace_back();
+      BodyEdge& e = edges_[static_cast<std::size_t>(it->second)];
+      if (e.sides >= 2) continue;  // a third panel on one edge: not a manifold; ignored
+      EdgeSide& sd = e.side[static_cast<std::size_t>(e.sides++)];
+      sd.panel = i;
+      const Eigen::Vector3d n = p.normal, c = p.centroid;
+      const Eigen::Vector3d a = body.vertices[static_cast<std::size_t>(va)], b = body.vertices[static_cast<std::size_t>(vb)];
+      sd.a = a - (a - c).dot(n) * n;
+      sd.b = b - (b - c).dot(n) * n;
+      sd.length_m = (sd.b - sd.a).norm();
+      Eigen::Vector3d nu = (sd.b - sd.a).cross(n);
+      if (nu.norm() > 0) nu.normalize();
+      if (nu.dot(0.5 * (sd.a + sd.b) - c) < 0) nu = -nu;
+      sd.nu = nu;
+    }
+  }
+  const std::vector<WaterlineEdge>& wl = waterline_.edges();
+  open_edges_ = 0;
+  for (BodyEdge& e : edges_) {
+    if (e.sides == 2) {
+      const Eigen::Vector3d m = 0.5 * (e.side[0].a + e.side[0].b);
+      const double d0 = (m - body.panels[static_cast<std::size_t>(e.side[0].panel)].centroid).norm();
+      const double d1 = (m - body.panels[static_cast<std::size_t>(e.side[1].panel)].centroid).norm();
+      e.w0 = d1 / (d0 + d1);
+      e.w1 = d0 / (d0 + d1);
+      continue;
+    }
+    // one panel: the waterline edge it is, by its owning panel and midpoint
+    const Eigen::Vector3d m = 0.5 * (e.side[0].a + e.side[0].b);
+    double best = 1e300;
+    for (int j = 0; j < static_cast<int>(wl.size()); ++j) {
+      if (wl[static_cast<std::size_t>(j)].panel != e.side[0].panel) continue;
+      const double dist = (wl[static_cast<std::size_t>(j)].midpoint - m).norm();
+      if (dist < best) {
+        best = dist;
+        e.waterline = j;
+      }
+    }
+    if (e.waterline < 0 || best > 1e-3 * e.side[0].length_m + 1e-9) {
+      e.waterline = -1;
+      ++open_edges_;
+    }
+  }
 }
 
 void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out) {
@@ -168,7 +229,8 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
       dphidt_dn += u * (solver.velocity()(4) * n.z() - solver.velocity()(5) * n.y()) - u * dn_phix_(i);
     }
     const Eigen::Vector3d grad_phi = gi + grad_phi_.col(i) + n * dphi_dn(i);
-    const Eigen::Vector3d grad_phit = git + grad_phit_.col(i) + n * dphidt_dn;
+    const Eigen::Vector3d grad_phit =
+        by_parts_ ? Eigen::Vector3d(git + n * dphidt_dn) : Eigen::Vector3d(git + grad_phit_.col(i) + n * dphidt_dn);
     const double phit = phiit + phit_d_(i);
     const double area = area_(i);
     const Eigen::Vector3d delta = xt + alpha.cross(rel);
@@ -185,6 +247,33 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
     out.pressure_n1 += (rho * phit * area) * n1;
     out.hydrostatic_n2 += (rho * g * z_static * area) * n2;
     out.displacement_2 += (rho * g * (h * rel).z() * area) * gn;
+    if (by_parts_)  // the panel's own part of the tangential term by parts: -int f (delta_t . grad_s N) dS
+      out.delta_grad.tail<3>() -= (rho * phit_d_(i) * area) * delta.cross(n);
+  }
+  if (by_parts_) waterline_.Extrapolate(phit_d_, zeta_wl_);
+  // ... and its edges' part: int_dP f N (delta . nu) dl, f interpolated to the edge (the waterline's extrapolated)
+  if (by_parts_) {
+    constexpr double kGauss = 0.28867513459481287;  // 1 / (2 sqrt 3)
+    for (const BodyEdge& e : edges_) {
+      double f = 0;
+      if (e.sides == 2)
+        f = e.w0 * phit_d_(e.side[0].panel) + e.w1 * phit_d_(e.side[1].panel);
+      else
+        f = e.waterline >= 0 ? zeta_wl_(e.waterline) : phit_d_(e.side[0].panel);
+      for (int k = 0; k < e.sides; ++k) {
+        const EdgeSide& sd = e.side[static_cast<std::size_t>(k)];
+        const Eigen::Vector3d n = normals_.col(sd.panel);
+        for (const double s : {0.5 - kGauss, 0.5 + kGauss}) {
+          const Eigen::Vector3d x = sd.a + s * (sd.b - sd.a);
+          const Eigen::Vector3d rel = x - xr;
+          const double dnu = (xt + alpha.cross(rel)).dot(sd.nu);
+          Vector6d nn;
+          nn.head<3>() = n;
+          nn.tail<3>() = rel.cross(n);
+          out.delta_grad += (rho * f * dnu * 0.5 * sd.length_m) * nn;
+        }
+      }
+    }
   }
 
   // waterline: zeta = -Phi_t / g at z = 0, the disturbance's extrapolated from the body's top panels

@@ -41,6 +41,11 @@
 //
 // Gradients: grad Phi = grad phi_I (exact) + the tangential gradient of phi_d on the body (surface_gradient.h) + n
 // (dphi_d/dn from the body boundary condition); the same for Phi_t, whose normal derivative is xi_ddot . N - dphi_I,t/dn.
+// DriftOptions::delta_grad_by_parts takes delta_grad's tangential part of the disturbance by parts on each flat panel
+// instead (grad_s . delta_t = 0 there for a rigid delta): rho sum over the panel edges of phi_t at the edge times
+// int N (delta . nu) dl on both its panels (nu the edge's in-plane normal out of the panel), minus rho int phi_t
+// (delta x n) dS in the moments; phi_t at an edge interpolated between the two centroids, on the waterline the
+// waterline term's extrapolated value. No derivative of phi_t: a check on the fit (docs/seakeeping.md).
 // Evaluate() allocates nothing, takes no locks and throws nothing (it can run on the worker with the time step).
 #pragma once
 
@@ -76,6 +81,9 @@ struct DriftTerms {
 struct DriftOptions {
   int waterline_order = 2;  // extrapolation of Phi_t to the waterline: 1 linear, 2 quadratic (surface_gradient.h)
   SurfaceGradientOptions gradient;
+  // delta_grad's tangential part of the disturbance, rho int (delta_t . grad_s phi_d,t) N dS, integrated by parts on
+  // each flat panel (below) instead of from the fitted tangential gradient
+  bool delta_grad_by_parts = false;
 };
 
 // The instantaneous second-order force of eq. (9) on a RankineTimeDomain's current state.
@@ -92,6 +100,8 @@ class DriftIntegrator {
   const SurfaceGradient& gradient() const { return gradient_; }
   // the last Evaluate()'s relative wave elevation at the waterline edges (m)
   const Eigen::VectorXd& relative_elevation() const { return zeta_r_; }
+  // delta_grad_by_parts: edges bounding one panel off the waterline (0 on a welded hull)
+  int open_edges() const { return open_edges_; }
 
  private:
   SurfaceGradient gradient_;
@@ -99,6 +109,24 @@ class DriftIntegrator {
   Eigen::Matrix3Xd centroids_, normals_;  // 3 x nb
   Eigen::VectorXd area_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> gen_normals_;
+  // delta_grad by parts: the body's panel edges, each with the one or two panels it bounds (the edge projected on
+  // each panel's plane, its in-plane normal out of that panel), the weights that interpolate a centroid field to it
+  // and, on the waterline, the waterline edge whose extrapolated value it takes
+  struct EdgeSide {
+    int panel = -1;
+    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero(), nu = Eigen::Vector3d::Zero();
+    double length_m = 0;
+  };
+  struct BodyEdge {
+    std::array<EdgeSide, 2> side;
+    int sides = 0;
+    double w0 = 1, w1 = 0;
+    int waterline = -1;
+  };
+  void BuildEdges(const Mesh& body);
+  bool by_parts_ = false;
+  std::vector<BodyEdge> edges_;
+  int open_edges_ = 0;  // edges with one panel that are not on the waterline (an unwelded seam)
   // workspace
   Eigen::VectorXd phit_d_, zeta_wl_, zeta_r_;
   Eigen::Matrix3Xd grad_phi_, grad_phit_;

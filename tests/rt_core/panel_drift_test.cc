@@ -66,9 +66,9 @@ struct Small {
   Mesh body, fs;
 };
 
-Small SmallHemisphere() {
+Small SmallHemisphere(int n_azimuth = 16, int n_polar = 6) {
   Small s;
-  s.body = MakeHemisphere(1.0, 16, 6);
+  s.body = MakeHemisphere(1.0, n_azimuth, n_polar);
   FreeSurfaceSpec spec;
   spec.outer_distance_m = 6;
   spec.beach_width_m = 2.5;
@@ -129,6 +129,66 @@ GTEST_TEST(DriftIntegratorTest, EvaluateAllocatesNothingAndRepeatsBitForBit) {
   Vector6d sum = Vector6d::Zero();
   for (int i = 0; i < DriftTerms::kCount - 1; ++i) sum += a[i];
   EXPECT_LT((sum - a.total).norm(), 1e-12 * a.total.norm() + 1e-300);
+}
+
+// eq. (9)'s delta . grad Phi_t with the disturbance's tangential derivative integrated by parts on each flat panel
+// (DriftOptions::delta_grad_by_parts: the edge values of Phi_t, the waterline's extrapolated, and no fitted
+// gradient) is the same integral as the fitted gradient's: on the small free hemisphere in an oblique wave the two
+// agree to the discretisation's error, every other term is the same to the bit, the hemisphere's edges all close
+// (each bounds two panels, or lies on the waterline), and the by-parts form allocates nothing either.
+// The difference of the two forms' delta_grad (force, and moment against the force x the radius: the mean moment is a
+// near-cancellation) after 40 steps of the small free hemisphere in an oblique wave, on a body of n_azimuth x n_polar
+struct ByPartsDifference {
+  double force = 0, moment = 0;
+};
+ByPartsDifference DeltaGradFormsApart(int n_azimuth, int n_polar) {
+  const Small m = SmallHemisphere(n_azimuth, n_polar);
+  RankineTimeDomain td = MakeSolver(m, true);
+  DriftOptions parts;
+  parts.delta_grad_by_parts = true;
+  auto fitted = DriftIntegrator::Create(m.body, td);
+  auto by_parts = DriftIntegrator::Create(m.body, td, parts);
+  EXPECT_TRUE(fitted.has_value()) << fitted.error();
+  EXPECT_TRUE(by_parts.has_value()) << by_parts.error();
+  if (!fitted || !by_parts) return {1e9, 1e9};
+  EXPECT_EQ(by_parts->open_edges(), 0);
+  for (int k = 0; k < 40; ++k) td.Step();
+  DriftTerms a, b;
+  fitted->Evaluate(td, a);
+  long allocations = 0;
+  {
+    testing::AllocationCounter counter;
+    by_parts->Evaluate(td, b);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  for (int i = 0; i < DriftTerms::kCount - 1; ++i) {
+    if (i == 5) continue;  // delta_grad
+    EXPECT_EQ(a[i], b[i]) << DriftTerms::Name(i);
+  }
+  const double f = a.delta_grad.head<3>().norm();
+  EXPECT_GT(f, 0.0);
+  ByPartsDifference d{(a.delta_grad.head<3>() - b.delta_grad.head<3>()).norm() / f,
+                      (a.delta_grad.tail<3>() - b.delta_grad.tail<3>()).norm() / f};
+  std::printf("%d x %d: delta_grad fitted (%.4g %.4g %.4g | %.4g %.4g %.4g), by parts (%.4g %.4g %.4g | %.4g %.4g "
+              "%.4g): force %.2f %%, moment %.2f %% (of the force x a) apart\n",
+              n_azimuth, n_polar, a.delta_grad(0), a.delta_grad(1), a.delta_grad(2), a.delta_grad(3),
+              a.delta_grad(4), a.delta_grad(5), b.delta_grad(0), b.delta_grad(1), b.delta_grad(2), b.delta_grad(3),
+              b.delta_grad(4), b.delta_grad(5), 100 * d.force, 100 * d.moment);
+  return d;
+}
+
+// eq. (9)'s delta . grad Phi_t with the disturbance's tangential derivative integrated by parts on each flat panel
+// (DriftOptions::delta_grad_by_parts: the edge values of Phi_t, the waterline's extrapolated, and no fitted
+// gradient) is the same integral as the fitted gradient's: the two differ by the discretisation's error, which
+// shrinks as the body is refined; every other term is the same to the bit; every edge of the hemisphere bounds two
+// panels or lies on the waterline; the by-parts form allocates nothing either.
+GTEST_TEST(DriftIntegratorTest, DeltaGradByPartsIsTheFittedGradientsIntegral) {
+  const ByPartsDifference coarse = DeltaGradFormsApart(16, 6), fine = DeltaGradFormsApart(32, 12);
+  EXPECT_LT(coarse.force, 0.05);
+  EXPECT_LT(coarse.moment, 0.05);
+  EXPECT_LT(fine.force, 0.5 * coarse.force);
+  EXPECT_LT(fine.moment, 0.5 * coarse.moment);
 }
 
 GTEST_TEST(DriftIntegratorTest, CalmWaterAtRestGivesNothing) {

@@ -133,6 +133,23 @@ assert b["run"]["deterministic"] is True and a["run"]["deterministic"] is False
 assert abs(b["fx_nd"] - a["fx_nd"]) <= 1e-8 * abs(a["fx_nd"]), (a["fx_nd"], b["fx_nd"])
 print(f"--deterministic: fx_nd {b['fx_nd']!r} against {a['fx_nd']!r}")
 PY
+# --delta-grad-by-parts: the same delta . grad integral without the fitted gradient (docs/seakeeping.md, "The delta .
+# grad term by parts"), on the free hemisphere (held fixed there is no delta): the other terms to the bit,
+# delta_grad and the total close (a coarse mesh: within 10 %)
+"$bin" panel drift hemisphere --ka 1 "${fast[@]}" --free --delta-grad-by-parts --json > "$tmp/parts.json" \
+  2> "$tmp/parts.err" || { cat "$tmp/parts.err"; fail "free hemisphere --delta-grad-by-parts"; }
+python3 - "$tmp/free.json" "$tmp/parts.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f))[0] for f in sys.argv[1:3])
+assert b["run"]["delta_grad_by_parts"] is True and a["run"]["delta_grad_by_parts"] is False
+for t in a["terms"]:
+    if t not in ("delta_grad", "total"):
+        assert a["terms"][t] == b["terms"][t], (t, a["terms"][t], b["terms"][t])
+da, db = a["terms"]["delta_grad"]["fx_nd"], b["terms"]["delta_grad"]["fx_nd"]
+assert da != db and abs(db - da) < 0.1 * max(abs(da), abs(a["fx_nd"])), (da, db)
+assert abs(b["fx_nd"] - a["fx_nd"]) < 0.1 * abs(a["fx_nd"]), (a["fx_nd"], b["fx_nd"])
+print(f"--delta-grad-by-parts: delta_grad {db:.4f} against {da:.4f}, fx_nd {b['fx_nd']:.4f} against {a['fx_nd']:.4f}")
+PY
 # --radiation: the S-175 pitching in calm water on a coarse mesh (a second): no incident wave, so no Maruo form; the
 # near field and the radiated waves' momentum flux agree in sign and roughly in size (on this 20 x 4 mesh within
 # 40 %; the converged comparison is docs/seakeeping.md's), the flux is the same on both contours, no sway force or

@@ -201,6 +201,7 @@ nlohmann::json CaseJson(const DriftSetup& s0, const PanelDriftOptions& o, const 
               {"dt_s", r.dt_s},
               {"steps_per_period", o.steps_per_period},
               {"deterministic", o.deterministic},
+              {"delta_grad_by_parts", o.delta_grad_by_parts},
               {"periods", o.periods},
               {"ramp_periods", o.ramp_periods},
               {"ramp_s", r.ramp_s},
@@ -487,6 +488,10 @@ CommandHandler AddPanelDriftCommand(CLI::App* panel) {
                 "forward speed U / sqrt(g L) (L: the ship's Lpp, the waterline length of the other bodies; negative: "
                 "astern); the waves are met at the encounter frequency, the far-field checks are left out")
       ->capture_default_str();
+  c->add_flag("--delta-grad-by-parts", opt->delta_grad_by_parts,
+              "eq. (9)'s delta . grad Phi_t term with the disturbance's tangential derivative integrated by parts on "
+              "each flat panel (edge values of Phi_t instead of its fitted tangential gradient): a check of the "
+              "gradient fit's share of the drift (docs/seakeeping.md)");
   c->add_flag("--zero-speed-free-surface", opt->zero_speed_free_surface,
               "with --froude-number: keep the zero-speed free-surface conditions (speed in the body condition's "
               "m-terms, the pressure and the forces only, as strip theory)");

@@ -92,6 +92,7 @@ struct PanelDriftOptions {
   double panels_per_short_wavelength = 10;     // at speed: per wavelength of the shortest wave (0: not sized to it)
   double downstream_wavelengths = 0;           // at speed: the free surface this much further out downstream
   int downstream_column_density = 1;           // at speed: this many times the columns downstream
+  bool delta_grad_by_parts = false;            // eq. (9)'s delta . grad term by parts (drift.h: DriftOptions)
 };
 
 int PanelDriftMain(const PanelDriftOptions& opt);

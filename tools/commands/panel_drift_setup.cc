@@ -223,6 +223,7 @@ panel::WaveResponseSettings DriftCaseSettings(const DriftSetup& s, const PanelDr
   w.panels_per_short_wavelength = opt.panels_per_short_wavelength;
   w.downstream_wavelengths = opt.downstream_wavelengths;
   w.downstream_column_density = opt.downstream_column_density;
+  w.drift.delta_grad_by_parts = opt.delta_grad_by_parts;
   return w;
 }
 
