@@ -90,6 +90,7 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
 void DriftIntegrator::BuildEdges(const Mesh& body) {
   std::map<std::pair<int, int>, int> index;
   edges_.clear();
+  int non_manifold = 0;
   for (int i = 0; i < body.size(); ++i) {
     const Panel& p = body.panels[static_cast<std::size_t>(i)];
     for (int k = 0; k < 4; ++k) {
@@ -99,11 +100,15 @@ void DriftIntegrator::BuildEdges(const Mesh& body) {
       auto [it, fresh] = index.emplace(key, static_cast<int>(edges_.size()));
       if (fresh) edges_.emplace_back();
       BodyEdge& e = edges_[static_cast<std::size_t>(it->second)];
-      if (e.sides >= 2) continue;  // a third panel on one edge: not a manifold; ignored
+      if (e.sides >= 2) {  // a third panel on one edge: not a manifold; its part is left out, counted as open
+        ++non_manifold;
+        continue;
+      }
       EdgeSide& sd = e.side[static_cast<std::size_t>(e.sides++)];
       sd.panel = i;
       const Eigen::Vector3d n = p.normal, c = p.centroid;
-      const Eigen::Vector3d a = body.vertices[static_cast<std::size_t>(va)], b = body.vertices[static_cast<std::size_t>(vb)];
+      const Eigen::Vector3d a = body.vertices[static_cast<std::size_t>(va)];
+      const Eigen::Vector3d b = body.vertices[static_cast<std::size_t>(vb)];
       sd.a = a - (a - c).dot(n) * n;
       sd.b = b - (b - c).dot(n) * n;
       sd.length_m = (sd.b - sd.a).norm();
@@ -114,7 +119,7 @@ void DriftIntegrator::BuildEdges(const Mesh& body) {
     }
   }
   const std::vector<WaterlineEdge>& wl = waterline_.edges();
-  open_edges_ = 0;
+  open_edges_ = non_manifold;
   for (BodyEdge& e : edges_) {
     if (e.sides == 2) {
       const Eigen::Vector3d m = 0.5 * (e.side[0].a + e.side[0].b);
@@ -171,7 +176,7 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
   }
   // tangential gradients of the disturbance by the surface fit
   gradient_.Tangential(solver.body_potential(), grad_phi_);
-  gradient_.Tangential(phit_d_, grad_phit_);
+  if (!by_parts_) gradient_.Tangential(phit_d_, grad_phit_);  // (by parts delta_grad needs no gradient of phi_t)
 
   const AiryWave& aw = solver.incident_wave();
   const bool incident = aw.active();
@@ -250,8 +255,11 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
     if (by_parts_)  // the panel's own part of the tangential term by parts: -int f (delta_t . grad_s N) dS
       out.delta_grad.tail<3>() -= (rho * phit_d_(i) * area) * delta.cross(n);
   }
-  if (by_parts_) waterline_.Extrapolate(phit_d_, zeta_wl_);
-  // ... and its edges' part: int_dP f N (delta . nu) dl, f interpolated to the edge (the waterline's extrapolated)
+  // the disturbance's phi_t extrapolated to the waterline edges (the waterline term's, below, and by parts the
+  // waterline edges')
+  waterline_.Extrapolate(phit_d_, zeta_wl_);
+  // ... and by parts the edges' part: int_dP f N (delta . nu) dl, f interpolated to the edge (on the waterline the
+  // extrapolated value)
   if (by_parts_) {
     constexpr double kGauss = 0.28867513459481287;  // 1 / (2 sqrt 3)
     for (const BodyEdge& e : edges_) {
@@ -277,7 +285,6 @@ void DriftIntegrator::Evaluate(const RankineTimeDomain& solver, DriftTerms& out)
   }
 
   // waterline: zeta = -Phi_t / g at z = 0, the disturbance's extrapolated from the body's top panels
-  waterline_.Extrapolate(phit_d_, zeta_wl_);
   const std::vector<WaterlineEdge>& edges = waterline_.edges();
   for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
     const WaterlineEdge& we = edges[static_cast<std::size_t>(e)];

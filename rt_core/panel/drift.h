@@ -100,7 +100,7 @@ class DriftIntegrator {
   const SurfaceGradient& gradient() const { return gradient_; }
   // the last Evaluate()'s relative wave elevation at the waterline edges (m)
   const Eigen::VectorXd& relative_elevation() const { return zeta_r_; }
-  // delta_grad_by_parts: edges bounding one panel off the waterline (0 on a welded hull)
+  // delta_grad_by_parts: edges bounding one panel off the waterline, or a third one (0 on a welded hull)
   int open_edges() const { return open_edges_; }
 
  private:
