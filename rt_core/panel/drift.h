@@ -126,7 +126,7 @@ class DriftIntegrator {
   void BuildEdges(const Mesh& body);
   bool by_parts_ = false;
   std::vector<BodyEdge> edges_;
-  int open_edges_ = 0;  // edges with one panel that are not on the waterline (an unwelded seam)
+  int open_edges_ = 0;  // see open_edges()
   // workspace
   Eigen::VectorXd phit_d_, zeta_wl_, zeta_r_;
   Eigen::Matrix3Xd grad_phi_, grad_phit_;

@@ -131,11 +131,6 @@ GTEST_TEST(DriftIntegratorTest, EvaluateAllocatesNothingAndRepeatsBitForBit) {
   EXPECT_LT((sum - a.total).norm(), 1e-12 * a.total.norm() + 1e-300);
 }
 
-// eq. (9)'s delta . grad Phi_t with the disturbance's tangential derivative integrated by parts on each flat panel
-// (DriftOptions::delta_grad_by_parts: the edge values of Phi_t, the waterline's extrapolated, and no fitted
-// gradient) is the same integral as the fitted gradient's: on the small free hemisphere in an oblique wave the two
-// agree to the discretisation's error, every other term is the same to the bit, the hemisphere's edges all close
-// (each bounds two panels, or lies on the waterline), and the by-parts form allocates nothing either.
 // The difference of the two forms' delta_grad (force, and moment against the force x the radius: the mean moment is a
 // near-cancellation) after 40 steps of the small free hemisphere in an oblique wave, on a body of n_azimuth x n_polar
 struct ByPartsDifference {
@@ -163,7 +158,7 @@ ByPartsDifference DeltaGradFormsApart(int n_azimuth, int n_polar) {
   }
   EXPECT_EQ(allocations, 0);
   for (int i = 0; i < DriftTerms::kCount - 1; ++i) {
-    if (i == 5) continue;  // delta_grad
+    if (&a[i] == &a.delta_grad) continue;
     EXPECT_EQ(a[i], b[i]) << DriftTerms::Name(i);
   }
   const double f = a.delta_grad.head<3>().norm();
