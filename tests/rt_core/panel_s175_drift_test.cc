@@ -15,7 +15,9 @@
 //    measured 0.0-0.7 %) and 5 % held fixed (asserted at 6 %), the momentum flux within 3.4-6 %;
 //  * the VERES strip-theory drift (../shared/reference/s175_reference.md Tables 5.3a/b), reported, not asserted:
 //    strip theory is a peer, not the truth, and its beam-sea sigma_Y exceeds the total-reflection bound
-//    1/2 (L/B)^2 = 23.7 at lambda/L 0.5-0.6, which no 3D result can (docs/seakeeping.md explains).
+//    1/2 (L/B)^2 = 23.7 at lambda/L 0.5-0.6, which no 3D result can (docs/seakeeping.md explains);
+//  * an exact identity for the second-order static terms on this hull's ends: pitched quasi-statically, no
+//    horizontal force.
 // Label `slow`.
 #include <gtest/gtest.h>
 
@@ -23,7 +25,12 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
+#include "rt_core/panel/bvp.h"
+#include "rt_core/panel/drift.h"
+#include "rt_core/panel/free_surface_mesh.h"
+#include "rt_core/panel/time_domain.h"
 #include "rt_core/panel/wave_response.h"
 #include "tests/support/s175_panel.h"
 
@@ -143,6 +150,64 @@ GTEST_TEST(S175DriftTest, FixedInBeamSeasNearFieldEqualsFarField) {
   EXPECT_EQ(r->far_field_maruo.dissipated_power_w, 0.0);
 }
 GTEST_TEST(S175DriftTest, BeamSeasLambdaOverL06) { RunCase(kCases[1], true); }
+
+// The second-order static terms on the ship's own ends (the transom, the bulb's flat face at the FP, flare), which
+// the Wigley hulls of panel_drift_test.cc do not have: the hull pitched quasi-statically (omega 0.002 rad/s, so the
+// radiated waves' share of the relative elevation is negligible) about a point off its centre of flotation. Buoyancy
+// stays vertical, so the waterline term -1/2 rho g oint zeta_r^2 n_x dl and the first-order hydrostatic term
+// rho g a5^2 int_WP (x - x_r) dA cancel to the discretisation. Measured 2026-12-25: the sum is 0.28 % of the
+// waterline term (+2,111 N against -2,103 N, the rest -2 N); the first-order term is 0.27 % off the waterline
+// polygon's exact value (on the Wigley grid 1e-9: this hull's quads between its sections are up to 2.5 % of their
+// diameter out of plane, and their flat projections do not close exactly on the polygon). So the free S-175's
+// head-sea gap (docs/seakeeping.md) is not in the static terms.
+GTEST_TEST(S175DriftTest, QuasiStaticPitchGivesNoHorizontalForce) {
+  const Mesh& body = S175().body;
+  FreeSurfaceSpec spec;
+  spec.outer_distance_m = 150;
+  spec.beach_width_m = 50;
+  spec.max_panel_m = 10;
+  const Mesh fs = MakeFreeSurface(body, spec);
+  TimeDomainOptions o;
+  o.dt_s = 0.2;
+  o.beach_nu_max_1ps = 0.05;
+  o.reference_point = Eigen::Vector3d(-2.5, 0.0, -0.05);
+  auto sys = BoundarySystem::Build(body, fs);
+  ASSERT_TRUE(sys.has_value()) << sys.error();
+  auto td = RankineTimeDomain::Create(body, fs, std::move(*sys), o);
+  ASSERT_TRUE(td.has_value()) << td.error();
+  PrescribedMotion m;
+  m.mode = 4;
+  m.amplitude = 0.01;
+  m.omega_radps = 0.002;
+  ASSERT_TRUE(td->SetPrescribedMotion(m).has_value());
+  auto d = DriftIntegrator::Create(body, *td);
+  ASSERT_TRUE(d.has_value()) << d.error();
+  for (int k = 0; k < 1000; ++k) td->Step();  // 200 s: pitch 0.01 sin(0.4) = 0.0039 rad
+  DriftTerms t;
+  d->Evaluate(*td, t);
+  const double a5 = td->position()(4);
+  double area = 0, first_moment = 0;  // the waterplane from the waterline polygon
+  const std::vector<int> loop = WaterlineLoop(body);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Eigen::Vector3d& p = body.vertices[static_cast<std::size_t>(loop[i])];
+    const Eigen::Vector3d& q = body.vertices[static_cast<std::size_t>(loop[(i + 1) % loop.size()])];
+    const double cr = p.x() * q.y() - q.x() * p.y();
+    area += 0.5 * cr;
+    first_moment += cr * (p.x() + q.x()) / 6.0;
+  }
+  const double expected = kRho * kG * a5 * a5 * (first_moment - o.reference_point.x() * area);
+  std::printf("S-175 pitched %.4f rad about x_r = %.1f m: waterline Fx %.1f N, hydrostatic_n1 Fx %.1f N (exact "
+              "%+.1f), total Fx %.2f N (%.2f %% of the waterline term)\n",
+              a5, o.reference_point.x(), t.waterline(0), t.hydrostatic_n1(0), expected, t.total(0),
+              100 * t.total(0) / t.waterline(0));
+  EXPECT_GT(std::abs(a5), 0.003);
+  EXPECT_NEAR(t.hydrostatic_n1(0), expected, 0.01 * std::abs(expected));
+  EXPECT_NEAR(t.waterline(0), -expected, 0.02 * std::abs(expected));
+  EXPECT_LT(std::abs(t.total(0)), 0.01 * std::abs(t.waterline(0)));
+  // the hull is symmetric about y = 0: no side force or yaw moment
+  EXPECT_LT(std::abs(t.total(1)), 1e-9 * std::abs(expected));
+  EXPECT_LT(std::abs(t.total(5)), 1e-9 * std::abs(expected) * kL);
+}
 
 }  // namespace
 }  // namespace shipsim::panel
