@@ -6,7 +6,8 @@
 # never against the waves at zero speed), its sway force and yaw moment vanish by symmetry, and the far field agrees
 # in sign (both the momentum flux and Maruo's form, with the contours apart); --free adds the motions, the heave RAO within 10 % of the one-degree-of-freedom response with Hulme's
 # (1982) added mass and damping and the fixed run's exciting force (the hemisphere at ka 1 is near its heave
-# resonance, so this checks the damping); bad input exits 2 with a message naming the flag.
+# resonance, so this checks the damping); near_far compares near and far field and warns exactly when they differ by
+# more than 3 %; bad input exits 2 with a message naming the flag.
 set -euo pipefail
 bin=$1
 root=$2
@@ -191,6 +192,40 @@ k, B, L = r["k_1pm"], r["beam_m"], r["lpp_m"]
 fx_per_rad2 = r["drift_force"]["fx_n_per_m2"]
 assert abs(-fx_per_rad2 * k**2 / (1025 * 9.81 * B**2 / L) / near - 1) < 1e-9, (fx_per_rad2, near)
 print(f"S-175 radiating in pitch (20 x 4): sigma_x {near:.4f}, momentum flux {far:.4f}, contours {flux}")
+PY
+
+# near_far: the near field against the far field on the contour nearest the body (Maruo's form for a wave, the
+# momentum flux for --radiation), near / far - 1 in the force the far field carries most of, and a warning on stderr
+# exactly when it is not within 3 %. The hemisphere at the command's defaults and 80 steps per period agrees
+# (measured 2026-12-25: +1.5 % half a wavelength out, where the ring has 8 points per wavelength; +3.0 % at the
+# default 40 steps); the fast settings above do not (+5.5 %).
+"$bin" panel drift hemisphere --ka 1 --steps-per-period 80 --json > "$tmp/def.json" 2> "$tmp/def.err" \
+  || { cat "$tmp/def.err"; fail "hemisphere at the defaults, 80 steps per period"; }
+python3 - "$tmp" <<'PY'
+import json, math, sys
+d = sys.argv[1]
+for name, ref in (("def", "maruo"), ("fixed", "maruo"), ("free", "maruo"), ("rad", "momentum_flux")):
+    r = json.load(open(f"{d}/{name}.json"))[0]
+    err = open(f"{d}/{name}.err").read()
+    nf = r["near_far"]
+    assert nf["far_field"] == ref, (name, nf)
+    k = nf["component"]
+    c = r["far_field_contours"][0]
+    assert nf["wavelengths_out"] == c["wavelengths_out"] == 0.5, (name, nf, c["wavelengths_out"])
+    assert nf["ring_points_per_wavelength"] == c["ring_points_per_wavelength"], (name, nf)
+    assert nf["near"] == r[k] and nf["far"] == c[ref][k], (name, nf)
+    forces = [x for x in r if x in ("fx_nd", "fy_nd", "sigma_x", "sigma_y")]
+    assert all(abs(c[ref][x]) <= abs(nf["far"]) for x in forces), (name, nf, c[ref])  # the largest far-field force
+    assert abs(nf["relative_difference"] - (r[k] / c[ref][k] - 1)) < 1e-12, (name, nf)
+    assert nf["within_3_percent"] == (abs(nf["relative_difference"]) <= 0.03), (name, nf)
+    warned = "warning: the near field's" in err
+    assert warned == (not nf["within_3_percent"]), (name, nf, warned)
+    print(f"{name}: near_far {k} {nf['near']:.4f} against {nf['far']:.4f} ({ref}), "
+          f"{100 * nf['relative_difference']:+.1f} %, warned {warned}")
+r = json.load(open(f"{d}/def.json"))[0]
+assert r["near_far"]["within_3_percent"], r["near_far"]  # the defaults at 80 steps agree
+r = json.load(open(f"{d}/fixed.json"))[0]
+assert not r["near_far"]["within_3_percent"], r["near_far"]  # the coarse settings do not, and say so
 PY
 
 # --froude-number: the S-175 at Fn 0.15 in head seas of lambda/L 0.7 (the validation case's speed and wave) on a

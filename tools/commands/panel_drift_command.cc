@@ -82,6 +82,40 @@ double MaruoOf(const nlohmann::json& row, const std::string& k) {
   return row.contains("far_field_maruo") ? row.at("far_field_maruo").at(k).get<double>() : std::nan("");
 }
 
+// The near field against the far field of the same solution (zero speed only), on the contour nearest the body
+// (half a wavelength out unless the domain is smaller), where its ring resolves the waves best and where the
+// validation tests compare them: Maruo's form for a wave (the momentum flux for --radiation, which has no cross
+// term), in the force component the far field carries most of, and near / far - 1. 3 % is the agreement that
+// validates a run (issue #13); where it is not reached, docs/seakeeping.md says which to trust.
+nlohmann::json NearFar(const DriftSetup& s, const nlohmann::json& j, bool radiation) {
+  nlohmann::json n = {{"far_field", radiation ? "momentum_flux" : "maruo"}, {"component", nullptr}};
+  const nlohmann::json& contours = j.at("far_field_contours");
+  if (contours.empty()) return n;  // no ring between the body and the beach
+  const nlohmann::json& c = contours.front();
+  const nlohmann::json& ref = c.at(radiation ? "momentum_flux" : "maruo");
+  const std::vector<std::string> keys = DriftKeys(s);
+  std::string component;
+  double far = 0;
+  for (int i = 0; i < 2; ++i) {
+    const double f = ref.at(keys[static_cast<std::size_t>(i)]).get<double>();
+    if (std::isfinite(f) && std::abs(f) > std::abs(far)) {
+      far = f;
+      component = keys[static_cast<std::size_t>(i)];
+    }
+  }
+  if (component.empty()) return n;  // none of it in the forces
+  const double near = j.at(component).get<double>();
+  const double rel = near / far - 1;  // < 0: the near field is the smaller in size
+  n["component"] = component;
+  n["near"] = near;
+  n["far"] = far;
+  n["wavelengths_out"] = c.at("wavelengths_out");
+  n["ring_points_per_wavelength"] = c.at("ring_points_per_wavelength");
+  n["relative_difference"] = rel;
+  n["within_3_percent"] = std::abs(rel) <= 0.03;
+  return n;
+}
+
 nlohmann::json CaseJson(const DriftSetup& s0, const PanelDriftOptions& o, const Case& c) {
   const panel::WaveResponseResult& r = c.r;
   const DriftSetup s = ForCase(s0, r.k_1pm);
@@ -122,6 +156,7 @@ nlohmann::json CaseJson(const DriftSetup& s0, const PanelDriftOptions& o, const 
     contours.push_back(row);
   }
   j["far_field_contours"] = contours;
+  if (s.speed_mps == 0) j["near_far"] = NearFar(s, j, radiation);
   j["drift_force"] = {{"fx_n_per_m2", d.total(0)}, {"fy_n_per_m2", d.total(1)}, {"fz_n_per_m2", d.total(2)},
                       {"mx_nm_per_m2", d.total(3)}, {"my_nm_per_m2", d.total(4)}, {"mz_nm_per_m2", d.total(5)},
                       {"moment_point_m", {s.ref.x(), s.ref.y(), s.ref.z()}}};
@@ -296,6 +331,19 @@ int PanelDriftMain(const PanelDriftOptions& opt) {
     }
     Progress(fmt::format("{}: {}({} + {} panels, dt {:.4g} s; setup {:.1f} s, stepping {:.1f} s)", head, line,
                          c.r.n_body, c.r.n_fs, c.r.dt_s, c.r.setup_s, c.r.stepping_s));
+    if (row.contains("near_far") && !row["near_far"]["component"].is_null() &&
+        !row["near_far"]["within_3_percent"].get<bool>()) {
+      const nlohmann::json& nf = row["near_far"];
+      Progress(fmt::format("{}: warning: the near field's {} {:.4g} and the far field's ({}, {:.2g} wavelengths out) "
+                           "{:.4g} differ by {:+.1f} %, "
+                           "more than the 3 % that validates a run: refine the body and the free surface first "
+                           "(docs/seakeeping.md, \"Convergence of the drift\"); on a hull with flat end faces in "
+                           "motion the far field is the value to use (\"Flat end faces in motion\")",
+                           head, nf["component"].get<std::string>(), nf["near"].get<double>(),
+                           nf["far_field"].get<std::string>() == "maruo" ? "Maruo's form" : "momentum flux",
+                           nf["wavelengths_out"].get<double>(), nf["far"].get<double>(),
+                           100 * nf["relative_difference"].get<double>()));
+    }
     if (s.speed_mps != 0 && c.r.stability.courant_smallest_panel > 0.6)
       Progress(fmt::format("{}: warning: Courant number {:.3g} on the smallest free-surface panels, above the 0.6 up "
                            "to which the march's stability was measured (docs/forward_speed.md; check it with "
