@@ -213,6 +213,7 @@ for name, ref in (("def", "maruo"), ("fixed", "maruo"), ("free", "maruo"), ("rad
     c = r["far_field_contours"][0]
     assert nf["wavelengths_out"] == c["wavelengths_out"] == 0.5, (name, nf, c["wavelengths_out"])
     assert nf["ring_points_per_wavelength"] == c["ring_points_per_wavelength"], (name, nf)
+    assert nf["distance_m"] == c["distance_m"] > 0, (name, nf)
     assert nf["near"] == r[k] and nf["far"] == c[ref][k], (name, nf)
     forces = [x for x in r if x in ("fx_nd", "fy_nd", "sigma_x", "sigma_y")]
     assert all(abs(c[ref][x]) <= abs(nf["far"]) for x in forces), (name, nf, c[ref])  # the largest far-field force

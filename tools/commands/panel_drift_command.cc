@@ -83,10 +83,10 @@ double MaruoOf(const nlohmann::json& row, const std::string& k) {
 }
 
 // The near field against the far field of the same solution (zero speed only), on the contour nearest the body
-// (half a wavelength out unless the domain is smaller), where its ring resolves the waves best and where the
-// validation tests compare them: Maruo's form for a wave (the momentum flux for --radiation, which has no cross
-// term), in the force component the far field carries most of, and near / far - 1. 3 % is the agreement that
-// validates a run (issue #13); where it is not reached, docs/seakeeping.md says which to trust.
+// (half a wavelength out, or nearer where the beach starts before that), where its ring resolves the waves best and
+// where the validation tests compare them: Maruo's form for a wave (the momentum flux for --radiation, which has no
+// cross term), in the force component the far field carries most of, and near / far - 1. 3 % is the agreement
+// that validates a run (issue #13); where it is not reached, docs/seakeeping.md says which to trust.
 nlohmann::json NearFar(const DriftSetup& s, const nlohmann::json& j, bool radiation) {
   nlohmann::json n = {{"far_field", radiation ? "momentum_flux" : "maruo"}, {"component", nullptr}};
   const nlohmann::json& contours = j.at("far_field_contours");
@@ -110,6 +110,7 @@ nlohmann::json NearFar(const DriftSetup& s, const nlohmann::json& j, bool radiat
   n["near"] = near;
   n["far"] = far;
   n["wavelengths_out"] = c.at("wavelengths_out");
+  n["distance_m"] = c.at("distance_m");
   n["ring_points_per_wavelength"] = c.at("ring_points_per_wavelength");
   n["relative_difference"] = rel;
   n["within_3_percent"] = std::abs(rel) <= 0.03;
