@@ -12,6 +12,7 @@
 #include "rt_core/panel/mesh.h"
 #include "rt_core/panel/wave_response.h"
 #include "tests/rt_core/counting_allocator.h"
+#include "tests/rt_core/quasi_static_pitch.h"
 
 namespace shipsim::panel {
 namespace {
@@ -221,31 +222,10 @@ GTEST_TEST(DriftIntegratorTest, PitchAboutAPointOffTheCentreOfFlotationGivesNoHo
   o.dt_s = 0.02;
   o.beach_nu_max_1ps = 1.0;
   o.reference_point = Eigen::Vector3d(-0.6, 0.0, 0.05);
-  auto sys = BoundarySystem::Build(body, fs);
-  ASSERT_TRUE(sys.has_value());
-  auto td = RankineTimeDomain::Create(body, fs, std::move(*sys), o);
-  ASSERT_TRUE(td.has_value()) << td.error();
-  PrescribedMotion m;
-  m.mode = 4;
-  m.amplitude = 0.05;
-  m.omega_radps = 0.02;
-  ASSERT_TRUE(td->SetPrescribedMotion(m).has_value());
-  auto d = DriftIntegrator::Create(body, *td);
-  ASSERT_TRUE(d.has_value()) << d.error();
-  for (int k = 0; k < 1000; ++k) td->Step();  // 20 s: pitch 0.05 sin(0.4) = 0.019 rad
-  DriftTerms t;
-  d->Evaluate(*td, t);
-  const double a5 = td->position()(4);
-  double area = 0, first_moment = 0;  // the waterplane from the waterline polygon
-  const std::vector<int> loop = WaterlineLoop(body);
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Eigen::Vector3d& p = body.vertices[static_cast<std::size_t>(loop[i])];
-    const Eigen::Vector3d& q = body.vertices[static_cast<std::size_t>(loop[(i + 1) % loop.size()])];
-    const double cr = p.x() * q.y() - q.x() * p.y();
-    area += 0.5 * cr;
-    first_moment += cr * (p.x() + q.x()) / 6.0;
-  }
-  const double expected = 1025.0 * 9.81 * a5 * a5 * (first_moment - o.reference_point.x() * area);
+  const auto q = testing::RunQuasiStaticPitch(body, fs, o, 0.05, 0.02, 1000);  // 20 s: 0.05 sin(0.4) = 0.019 rad
+  ASSERT_TRUE(q.has_value()) << q.error();
+  const DriftTerms& t = q->terms;
+  const double a5 = q->a5_rad, expected = q->expected_fx_n;
   std::printf("pitch %.4f rad about x_r = %.2f m: waterline Fx %.5f N, hydrostatic_n1 Fx %.5f N (exact %+.5f), "
               "sum %.2e N\n",
               a5, o.reference_point.x(), t.waterline(0), t.hydrostatic_n1(0), expected,

@@ -25,13 +25,11 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <vector>
 
-#include "rt_core/panel/bvp.h"
-#include "rt_core/panel/drift.h"
 #include "rt_core/panel/free_surface_mesh.h"
 #include "rt_core/panel/time_domain.h"
 #include "rt_core/panel/wave_response.h"
+#include "tests/rt_core/quasi_static_pitch.h"
 #include "tests/support/s175_panel.h"
 
 namespace shipsim::panel {
@@ -171,31 +169,11 @@ GTEST_TEST(S175DriftTest, QuasiStaticPitchGivesNoHorizontalForce) {
   o.dt_s = 0.2;
   o.beach_nu_max_1ps = 0.05;
   o.reference_point = Eigen::Vector3d(-2.5, 0.0, -0.05);
-  auto sys = BoundarySystem::Build(body, fs);
-  ASSERT_TRUE(sys.has_value()) << sys.error();
-  auto td = RankineTimeDomain::Create(body, fs, std::move(*sys), o);
-  ASSERT_TRUE(td.has_value()) << td.error();
-  PrescribedMotion m;
-  m.mode = 4;
-  m.amplitude = 0.01;
-  m.omega_radps = 0.002;
-  ASSERT_TRUE(td->SetPrescribedMotion(m).has_value());
-  auto d = DriftIntegrator::Create(body, *td);
-  ASSERT_TRUE(d.has_value()) << d.error();
-  for (int k = 0; k < 1000; ++k) td->Step();  // 200 s: pitch 0.01 sin(0.4) = 0.0039 rad
-  DriftTerms t;
-  d->Evaluate(*td, t);
-  const double a5 = td->position()(4);
-  double area = 0, first_moment = 0;  // the waterplane from the waterline polygon
-  const std::vector<int> loop = WaterlineLoop(body);
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Eigen::Vector3d& p = body.vertices[static_cast<std::size_t>(loop[i])];
-    const Eigen::Vector3d& q = body.vertices[static_cast<std::size_t>(loop[(i + 1) % loop.size()])];
-    const double cr = p.x() * q.y() - q.x() * p.y();
-    area += 0.5 * cr;
-    first_moment += cr * (p.x() + q.x()) / 6.0;
-  }
-  const double expected = kRho * kG * a5 * a5 * (first_moment - o.reference_point.x() * area);
+  // 200 s: 0.01 sin(0.4) = 0.0039 rad
+  const auto q = shipsim::testing::RunQuasiStaticPitch(body, fs, o, 0.01, 0.002, 1000);
+  ASSERT_TRUE(q.has_value()) << q.error();
+  const DriftTerms& t = q->terms;
+  const double a5 = q->a5_rad, expected = q->expected_fx_n;
   std::printf("S-175 pitched %.4f rad about x_r = %.1f m: waterline Fx %.1f N, hydrostatic_n1 Fx %.1f N (exact "
               "%+.1f), total Fx %.2f N (%.2f %% of the waterline term)\n",
               a5, o.reference_point.x(), t.waterline(0), t.hydrostatic_n1(0), expected, t.total(0),
