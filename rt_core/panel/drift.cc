@@ -1,9 +1,8 @@
 #include "rt_core/panel/drift.h"
 
 #include <algorithm>
-#include <map>
-#include <utility>
 
+#include "rt_core/panel/mesh_internal.h"
 #include "rt_core/waves.h"
 
 namespace shipsim::panel {
@@ -88,27 +87,19 @@ std::expected<DriftIntegrator, std::string> DriftIntegrator::Create(const Mesh& 
 }
 
 void DriftIntegrator::BuildEdges(const Mesh& body) {
-  std::map<std::pair<int, int>, int> index;
   edges_.clear();
-  int non_manifold = 0;
-  for (int i = 0; i < body.size(); ++i) {
-    const Panel& p = body.panels[static_cast<std::size_t>(i)];
-    for (int k = 0; k < 4; ++k) {
-      const int va = p.v[static_cast<std::size_t>(k)], vb = p.v[static_cast<std::size_t>((k + 1) % 4)];
-      if (va == vb) continue;
-      const auto key = std::make_pair(std::min(va, vb), std::max(va, vb));
-      auto [it, fresh] = index.emplace(key, static_cast<int>(edges_.size()));
-      if (fresh) edges_.emplace_back();
-      BodyEdge& e = edges_[static_cast<std::size_t>(it->second)];
-      if (e.sides >= 2) {  // a third panel on one edge: not a manifold; its part is left out, counted as open
-        ++non_manifold;
-        continue;
-      }
+  open_edges_ = 0;
+  for (const auto& [ends, use] : mesh_detail::Edges(body)) {
+    BodyEdge& e = edges_.emplace_back();
+    open_edges_ += std::max(0, use.count - 2);  // a third panel on one edge: its part is left out, counted as open
+    for (const int i : use.first) {
+      if (i < 0) break;
+      const Panel& p = body.panels[static_cast<std::size_t>(i)];
       EdgeSide& sd = e.side[static_cast<std::size_t>(e.sides++)];
       sd.panel = i;
       const Eigen::Vector3d n = p.normal, c = p.centroid;
-      const Eigen::Vector3d a = body.vertices[static_cast<std::size_t>(va)];
-      const Eigen::Vector3d b = body.vertices[static_cast<std::size_t>(vb)];
+      const Eigen::Vector3d a = body.vertices[static_cast<std::size_t>(ends.first)];
+      const Eigen::Vector3d b = body.vertices[static_cast<std::size_t>(ends.second)];
       sd.a = a - (a - c).dot(n) * n;
       sd.b = b - (b - c).dot(n) * n;
       sd.length_m = (sd.b - sd.a).norm();
@@ -119,7 +110,6 @@ void DriftIntegrator::BuildEdges(const Mesh& body) {
     }
   }
   const std::vector<WaterlineEdge>& wl = waterline_.edges();
-  open_edges_ = non_manifold;
   for (BodyEdge& e : edges_) {
     if (e.sides == 2) {
       const Eigen::Vector3d m = 0.5 * (e.side[0].a + e.side[0].b);

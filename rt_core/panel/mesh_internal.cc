@@ -20,6 +20,7 @@ std::map<std::pair<int, int>, EdgeUse> Edges(const Mesh& m) {
       const int a = p.v[k], b = p.v[(k + 1) % nv];
       if (a == b) continue;
       auto& e = edges[{std::min(a, b), std::max(a, b)}];
+      if (e.count < 2) e.first[static_cast<std::size_t>(e.count)] = pi;
       ++e.count;
       if (a < b) ++e.forward;
       e.panel = pi;

@@ -100,6 +100,7 @@ struct EdgeUse {
   int forward = 0;       // uses in the direction low index -> high index
   int panel = -1;        // a panel using it (for an open edge: the only one)
   int from = 0, to = 0;  // its direction in that panel
+  std::array<int, 2> first{-1, -1};  // the first two panels using it, in panel order (-1: fewer)
 };
 std::map<std::pair<int, int>, EdgeUse> Edges(const Mesh& m);
 
